@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(reflexgrasp LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RG_WERROR "Treat warnings as errors (CI)" OFF)
+option(RG_BUILD_TESTS "Build the tests" ON)
+option(RG_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(RG_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Debian's mujocoConfig.cmake points at a qhull include directory no package installs, so the
+# library is located directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_library(mujoco::mujoco UNKNOWN IMPORTED)
+set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
+                                                INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# where the CLI and tests find models/ and scenarios/ when run from the build tree.
+set(RG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# one library per layer keeps the include rules of DESIGN.md §2 visible to the linker:
+# control/ and core/ never link MuJoCo.
+file(GLOB RG_CORE_SRC CONFIGURE_DEPENDS src/core/*.cc src/control/*.cc)
+add_library(rg_control STATIC ${RG_CORE_SRC})
+target_include_directories(rg_control PUBLIC src)
+target_link_libraries(rg_control PUBLIC Eigen3::Eigen)
+
+file(GLOB RG_SIM_SRC CONFIGURE_DEPENDS src/scenario/*.cc src/sim/*.cc src/experiment/*.cc)
+add_library(rg_sim STATIC ${RG_SIM_SRC})
+target_link_libraries(rg_sim PUBLIC rg_control mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
+                                     PkgConfig::CAIRO Threads::Threads)
+target_compile_definitions(rg_sim PUBLIC RG_SOURCE_DIR="${RG_SOURCE_DIR}")
+
+file(GLOB RG_APP_SRC CONFIGURE_DEPENDS src/app/*.cc)
+add_executable(reflexgrasp ${RG_APP_SRC})
+target_link_libraries(reflexgrasp PRIVATE rg_sim CLI11::CLI11)
+
+if(RG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB_RECURSE RG_TEST_SRC CONFIGURE_DEPENDS test/*_test.cc)
+  add_executable(reflexgrasp_tests ${RG_TEST_SRC})
+  target_include_directories(reflexgrasp_tests PRIVATE test)
+  target_link_libraries(reflexgrasp_tests PRIVATE rg_sim GTest::gtest GTest::gtest_main)
+  target_compile_definitions(reflexgrasp_tests PRIVATE
+    RG_CLI_PATH="$<TARGET_FILE:reflexgrasp>")
+  add_dependencies(reflexgrasp_tests reflexgrasp)
+  gtest_discover_tests(reflexgrasp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(RG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

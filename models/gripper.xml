@@ -1,0 +1,76 @@
+<!--
+  Gripper bodies (fragment): included by arm.xml INSIDE body link7 (frame = wrist centre).
+  Cables, finger motors and ToF sensors are in gripper_drive.xml (they must sit at the top
+  level of the model, so they cannot live in a file that is included inside a body).
+
+  Gripper frame = site "palm": wrist centre + (0.097, 0, 0), x forward (approach), y towards
+  the LEFT finger, z up. Nothing but the fingers is ahead of the palm plane (x_palm > 0).
+  Finger base (abduction axis, y) at palm + (0, +-0.0565, 0); then MCP at +0.0185 x, PIP at
+  +0.050, DIP at +0.040, fingertip sphere centre at +0.0325 (distal body frame).
+  Flexion axes: left (0,0,-1), right (0,0,1): positive flexion closes both fingers.
+  Masses per finger: base 0.03 + proximal 0.05 + middle 0.04 + distal 0.03 = 0.15 kg.
+-->
+<mujoco>
+  <site name="palm" pos="0.097 0 0" size="0.005" rgba="1 1 0 0.8"/>
+  <site name="tof_palm" class="tof" pos="0.097 0 0" zaxis="1 0 0"/>
+  <geom name="wrist_roll_motor" class="arm_housing" type="cylinder" size="0.026 0.021"
+        pos="0.046 0 0" zaxis="1 0 0"/>
+  <!-- palm plate: x in [0.067, 0.097] (wrist frame) = [-0.03, 0] in the palm frame -->
+  <geom name="palm_plate" type="box" size="0.015 0.07 0.03" pos="0.082 0 0" rgba="0.30 0.32 0.36 1"/>
+
+  <!-- ============================ LEFT finger (+y) ============================ -->
+  <body name="l_base" pos="0.097 0.0565 0" childclass="finger">
+    <inertial pos="0.00925 0 0" mass="0.03" diaginertia="2e-6 3e-6 3e-6"/>
+    <joint name="l_abd" axis="0 1 0" range="-0.5 0.5"/>
+    <geom name="l_base_link" fromto="0 0 0 0.0185 0 0"/>
+    <body name="l_proximal" pos="0.0185 0 0">
+      <inertial pos="0.025 0 0" mass="0.05" diaginertia="2e-6 1.1e-5 1.1e-5"/>
+      <joint name="l_mcp" axis="0 0 -1" range="-1.0 1.6"/>
+      <geom name="l_proximal_link" fromto="0 0 0 0.050 0 0"/>
+      <body name="l_middle" pos="0.050 0 0">
+        <inertial pos="0.02 0 0" mass="0.04" diaginertia="1.5e-6 6e-6 6e-6"/>
+        <joint name="l_pip" axis="0 0 -1" range="-0.3 1.6"/>
+        <geom name="l_middle_link" fromto="0 0 0 0.040 0 0"/>
+        <body name="l_distal" pos="0.040 0 0">
+          <inertial pos="0.022 0 0" mass="0.03" diaginertia="1.5e-6 4e-6 4e-6"/>
+          <joint name="l_dip" axis="0 0 -1" range="-0.3 1.6"/>
+          <geom name="l_distal_link" fromto="0 0 0 0.0225 0 0"/>
+          <geom name="l_tip" class="fingertip" pos="0.0325 0 0"/>
+          <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = -y_link, y_f = +z_link -->
+          <site name="l_tip_site" pos="0.0325 0 0" xyaxes="1 0 0 0 0 1"/>
+          <site name="tof_l_out" class="tof" pos="0.0325 0 0" zaxis="0 1 0"/>
+          <site name="tof_l_fwd" class="tof" pos="0.0325 0 0" zaxis="1 0 0"/>
+          <site name="tof_l_in"  class="tof" pos="0.0325 0 0" zaxis="0 -1 0"/>
+        </body>
+      </body>
+    </body>
+  </body>
+
+  <!-- ============================ RIGHT finger (-y) =========================== -->
+  <body name="r_base" pos="0.097 -0.0565 0" childclass="finger">
+    <inertial pos="0.00925 0 0" mass="0.03" diaginertia="2e-6 3e-6 3e-6"/>
+    <joint name="r_abd" axis="0 1 0" range="-0.5 0.5"/>
+    <geom name="r_base_link" fromto="0 0 0 0.0185 0 0"/>
+    <body name="r_proximal" pos="0.0185 0 0">
+      <inertial pos="0.025 0 0" mass="0.05" diaginertia="2e-6 1.1e-5 1.1e-5"/>
+      <joint name="r_mcp" axis="0 0 1" range="-1.0 1.6"/>
+      <geom name="r_proximal_link" fromto="0 0 0 0.050 0 0"/>
+      <body name="r_middle" pos="0.050 0 0">
+        <inertial pos="0.02 0 0" mass="0.04" diaginertia="1.5e-6 6e-6 6e-6"/>
+        <joint name="r_pip" axis="0 0 1" range="-0.3 1.6"/>
+        <geom name="r_middle_link" fromto="0 0 0 0.040 0 0"/>
+        <body name="r_distal" pos="0.040 0 0">
+          <inertial pos="0.022 0 0" mass="0.03" diaginertia="1.5e-6 4e-6 4e-6"/>
+          <joint name="r_dip" axis="0 0 1" range="-0.3 1.6"/>
+          <geom name="r_distal_link" fromto="0 0 0 0.0225 0 0"/>
+          <geom name="r_tip" class="fingertip" pos="0.0325 0 0"/>
+          <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = +y_link, y_f = -z_link -->
+          <site name="r_tip_site" pos="0.0325 0 0" xyaxes="1 0 0 0 0 -1"/>
+          <site name="tof_r_out" class="tof" pos="0.0325 0 0" zaxis="0 -1 0"/>
+          <site name="tof_r_fwd" class="tof" pos="0.0325 0 0" zaxis="1 0 0"/>
+          <site name="tof_r_in"  class="tof" pos="0.0325 0 0" zaxis="0 1 0"/>
+        </body>
+      </body>
+    </body>
+  </body>
+</mujoco>

@@ -1,0 +1,37 @@
+<!--
+  Table scene: platform + floor + table (top surface z = 0.70, x 0.15..0.95, y -0.5..0.5).
+  Nominal grasp location of the study: site "grasp_nominal" at (0.55, 0, 0.755) (cup centre).
+  View: mujoco-simulate models/scenes/table_cup.xml
+-->
+<mujoco model="table">
+  <include file="../platform.xml"/>
+  <statistic center="0.45 0 0.8" extent="1.2"/>
+
+  <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.65 0.8" rgb2="0.1 0.1 0.15"
+             width="256" height="256"/>
+    <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.32 0.34 0.37" rgb2="0.26 0.28 0.30"
+             width="256" height="256"/>
+    <material name="floor_mat" texture="floor_tex" texrepeat="8 8" reflectance="0.05"/>
+    <material name="wood" rgba="0.62 0.48 0.34 1"/>
+  </asset>
+
+  <worldbody>
+    <light name="key" pos="0.8 -0.6 2.4" dir="-0.2 0.25 -1" directional="true" diffuse="0.7 0.7 0.7"
+           specular="0.2 0.2 0.2" castshadow="true"/>
+    <light name="fill" pos="-0.5 0.8 2.0" dir="0.4 -0.3 -1" directional="true" diffuse="0.3 0.3 0.3"
+           specular="0 0 0" castshadow="false"/>
+    <geom name="floor" type="plane" size="3 3 0.05" material="floor_mat"/>
+
+    <geom name="table_top" type="box" size="0.40 0.50 0.025" pos="0.55 0 0.675" material="wood" friction="0.5 0.005 0.0001"/>
+    <geom name="table_leg1" type="box" size="0.025 0.025 0.325" pos="0.19 0.46 0.325" material="wood"/>
+    <geom name="table_leg2" type="box" size="0.025 0.025 0.325" pos="0.19 -0.46 0.325" material="wood"/>
+    <geom name="table_leg3" type="box" size="0.025 0.025 0.325" pos="0.91 0.46 0.325" material="wood"/>
+    <geom name="table_leg4" type="box" size="0.025 0.025 0.325" pos="0.91 -0.46 0.325" material="wood"/>
+
+    <site name="grasp_nominal" pos="0.55 0 0.755" size="0.005" rgba="0 0.6 1 0.5" group="4"/>
+
+    <camera name="overview" pos="1.5 -1.1 1.6" xyaxes="0.7234 0.6905 0 -0.3215 0.3368 0.8850" fovy="45"/>
+    <camera name="front" pos="1.7 0 1.15" xyaxes="0 1 0 -0.2425 0 0.9701" fovy="40"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,70 @@
+#pragma once
+// Kinematic and inertial parameters of the platform, as the controller knows them.
+//
+// The controller never reads the MJCF; it carries its own model of the robot, as it would on the
+// real hardware. models/platform.xml is written to the same numbers, and
+// test/control/kinematics_vs_model_test.cc checks the two agree (FK against MuJoCo's site poses).
+// Lengths in metres, masses in kg, angles in radians.
+
+#include <array>
+
+namespace rg {
+
+inline constexpr int kArmJoints = 7;
+inline constexpr int kFingerJointsPerFinger = 4;
+inline constexpr int kFingerJoints = 2 * kFingerJointsPerFinger;  // left finger first
+
+// Finger index and the joints of one finger, in the order of RobotState::finger_q.
+enum Finger : int { kLeft = 0, kRight = 1 };
+enum FingerJoint : int { kAbd = 0, kMcp = 1, kPip = 2, kDip = 3 };
+
+struct ArmGeometry {
+  // shoulder centre (the intersection of joints 1-3) in the world frame.
+  std::array<double, 3> shoulder_world = {0.0, 0.0, 0.95};
+  double upper_arm = 0.30;       // shoulder centre -> elbow axis, along link 3 x
+  double forearm = 0.30;         // elbow axis -> wrist centre, along link 4 x
+  double wrist_to_palm = 0.097;  // wrist centre -> palm origin (gripper frame), along link 7 x
+
+  // joint limits [rad], joint i in order j1..j7.
+  std::array<double, kArmJoints> q_min = {-2.9, -1.75, -2.9, -0.1, -1.9, -1.5, -2.9};
+  std::array<double, kArmJoints> q_max = {2.9, 1.75, 2.9, 2.6, 1.9, 1.5, 2.9};
+  // torque limits [N m] of the proprioceptive actuators (j1-j6) and the XM540 wrist roll (j7).
+  std::array<double, kArmJoints> tau_max = {36.0, 36.0, 24.0, 24.0, 8.0, 8.0, 8.0};
+  std::array<double, kArmJoints> qd_max = {10.0, 10.0, 12.0, 12.0, 15.0, 15.0, 8.0};
+
+  // link masses and centres of mass in the link's own frame; link i moves with joint i.
+  // link 7 lumps the gripper (wrist roll actuator, palm, both fingers at rest): 1.2 kg.
+  std::array<double, kArmJoints> link_mass = {0.6, 0.4, 1.0, 0.6, 0.2, 0.2, 1.2};
+  std::array<std::array<double, 3>, kArmJoints> link_com = {{{0.0, 0.0, 0.0},
+                                                             {0.0, 0.0, 0.0},
+                                                             {0.15, 0.0, 0.0},
+                                                             {0.15, 0.0, 0.0},
+                                                             {0.0, 0.0, 0.0},
+                                                             {0.0, 0.0, 0.0},
+                                                             {0.085, 0.0, 0.0}}};
+};
+
+struct FingerGeometry {
+  // finger bases (abduction axes) in the gripper frame: left at +y, right at -y.
+  double base_x = 0.0;
+  double base_half_spacing = 0.0565;  // bases 113 mm apart
+  double abd_to_mcp = 0.0185;
+  double proximal = 0.050;  // MCP -> PIP
+  double middle = 0.040;    // PIP -> DIP
+  double distal = 0.0325;   // DIP -> fingertip sphere centre
+  double tip_radius = 0.010;
+
+  // joint limits [rad] in the closing-positive convention (both fingers alike).
+  std::array<double, kFingerJointsPerFinger> q_min = {-0.5, -1.0, -0.3, -0.3};
+  std::array<double, kFingerJointsPerFinger> q_max = {0.5, 1.6, 1.6, 1.6};
+  // XM430-W350 stall torque at 12 V [N m], per motor.
+  double motor_tau_max = 4.1;
+  double qd_max = 8.0;
+};
+
+struct PlatformGeometry {
+  ArmGeometry arm;
+  FingerGeometry finger;
+};
+
+}  // namespace rg

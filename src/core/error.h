@@ -1,0 +1,20 @@
+#pragma once
+// Errors at load/configure time (DESIGN.md §7) and the CHECK for internal invariants.
+
+#include <stdexcept>
+#include <string>
+
+namespace rg {
+
+// A bad input a user can fix: the message names the file/key and the fix. The CLI prints it as
+// one line and exits with code 2.
+class ConfigError : public std::runtime_error {
+ public:
+  explicit ConfigError(const std::string& what) : std::runtime_error(what) {}
+};
+
+[[noreturn]] void check_failed(const char* expr, const char* file, int line, const char* msg);
+
+}  // namespace rg
+
+#define RG_CHECK(cond, msg) ((cond) ? (void)0 : ::rg::check_failed(#cond, __FILE__, __LINE__, msg))

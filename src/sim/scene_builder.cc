@@ -1,0 +1,170 @@
+#include "sim/scene_builder.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include "core/error.h"
+#include "sim/data_paths.h"
+
+namespace rg {
+namespace {
+
+void on_mujoco_warning(const char*) {}  // counted in mjData::warning; reported per trial
+void on_mujoco_error(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
+
+// MuJoCo 2.2.2 resolves every <include> relative to the root file's directory, and looks a
+// file up in the VFS by its name without directories. So the composed root document and every
+// file it may include (models/*.xml, models/objects/*.xml and the scene) go into one VFS by
+// base name, and relative include paths resolve however deep the including file sits.
+ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path) {
+  namespace fs = std::filesystem;
+  install_mujoco_handlers();
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  // (mj_addFileVFS of 2.2.2 ignores its directory argument, so files are copied in by hand)
+  auto add_text = [&](const std::string& name, const std::string& text, const std::string& from) {
+    const int r = mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size()));
+    if (r == 2) {
+      throw ConfigError(from + ": another model file has the same name '" + name +
+                        "'; model file names must be unique");
+    }
+    RG_CHECK(r == 0, "the MuJoCo VFS is full");
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
+  };
+  auto add_file = [&](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw ConfigError(file.string() + ": cannot read model file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    add_text(file.filename().string(), text.str(), file.string());
+  };
+  const fs::path models = fs::path(data_root()) / "models";
+  for (const fs::path dir : {models, models / "objects"}) {
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() == ".xml") add_file(entry.path());
+    }
+  }
+  if (mj_findFileVFS(vfs.get(), fs::path(scene_path).filename().c_str()) < 0) {
+    add_file(scene_path);
+  }
+  const char* name = "reflexgrasp_scene.xml";
+  add_text(name, top_xml, scene_path);
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw ConfigError(scene_path + ": MuJoCo cannot load the model: " + error);
+  return ModelPtr(m);
+}
+
+void scale_object(mjModel* m, int body, const ObjectSpec& spec) {
+  const double s = spec.scale;
+  double mass_ratio = s * s * s;
+  if (spec.mass > 0) mass_ratio = spec.mass / m->body_mass[body];
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body) continue;
+    for (int i = 0; i < 3; ++i) {
+      m->geom_size[3 * g + i] *= s;
+      m->geom_pos[3 * g + i] *= s;
+    }
+    m->geom_rbound[g] *= s;
+    if (spec.friction > 0) m->geom_friction[3 * g] = spec.friction;
+  }
+  for (int i = 0; i < 3; ++i) {
+    m->body_ipos[3 * body + i] *= s;
+    // inertia scales with mass times length squared
+    m->body_inertia[3 * body + i] *= mass_ratio * s * s;
+  }
+  m->body_mass[body] *= mass_ratio;
+}
+
+}  // namespace
+
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = on_mujoco_warning;
+    mju_user_error = on_mujoco_error;
+  });
+}
+
+ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
+                     double timestep) {
+  const std::string scene = resolve_data_path(scene_path, "model.scene");
+  std::ostringstream xml;
+  namespace fs = std::filesystem;
+  xml << "<mujoco model=\"reflexgrasp\">\n  <include file=\"" << fs::path(scene).filename().string()
+      << "\"/>\n";
+  xml << "  <option timestep=\"" << timestep << "\"/>\n  <worldbody>\n";
+  for (const auto& o : objects) {
+    resolve_data_path("models/objects/" + o.kind + ".xml", "object.kind");  // exists?
+    xml << "    <body name=\"" << o.name << "\">\n      <freejoint name=\"" << o.name
+        << "_free\"/>\n      <include file=\"" << o.kind << ".xml\"/>\n    </body>\n";
+  }
+  xml << "  </worldbody>\n</mujoco>\n";
+  ModelPtr m = load_from_vfs(xml.str(), scene);
+  for (const auto& o : objects) {
+    const int body = mj_name2id(m.get(), mjOBJ_BODY, o.name.c_str());
+    RG_CHECK(body >= 0, "object body missing after compile");
+    scale_object(m.get(), body, o);
+  }
+  // ToF and fingertip sensing is synthesized by the backend at the sensor rate; MuJoCo's own
+  // sensors (kept in the MJCF for the viewer) would cost a ray cast per step.
+  m->opt.disableflags |= mjDSBL_SENSOR;
+  // recompute the constants that depend on masses (invweight, dof_M0) after the edits
+  DataPtr d(mj_makeData(m.get()));
+  mj_setConst(m.get(), d.get());
+  return m;
+}
+
+ModelPtr build_model(const Scenario& s) {
+  ObjectSpec object{"object", s.object.kind, s.object.scale, s.object.mass, s.object.friction};
+  return build_model(s.model.scene, {object}, s.model.timestep);
+}
+
+double object_bottom_depth(const mjModel* m, int body_id) {
+  double depth = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body_id) continue;
+    const mjtNum* size = m->geom_size + 3 * g;
+    double half_z = m->geom_rbound[g];  // conservative for rotated shapes
+    switch (m->geom_type[g]) {
+      case mjGEOM_SPHERE:
+        half_z = size[0];
+        break;
+      case mjGEOM_CAPSULE:
+        half_z = size[1] + size[0];
+        break;
+      case mjGEOM_CYLINDER:
+        half_z = size[1];
+        break;
+      case mjGEOM_ELLIPSOID:
+      case mjGEOM_BOX: {
+        // the z extent of the oriented box/ellipsoid: sum of |R_zj| * half size j
+        mjtNum mat[9];
+        mju_quat2Mat(mat, m->geom_quat + 4 * g);
+        half_z = 0;
+        for (int j = 0; j < 3; ++j) half_z += std::abs(mat[6 + j]) * size[j];
+        break;
+      }
+      default:
+        break;
+    }
+    depth = std::max(depth, half_z - m->geom_pos[3 * g + 2]);
+  }
+  return depth;
+}
+
+ModelPtr load_model_file(const std::string& path) {
+  install_mujoco_handlers();
+  const std::string file = resolve_data_path(path, "--model");
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
+  if (!m) throw ConfigError(file + ": MuJoCo cannot load the model: " + error);
+  return ModelPtr(m);
+}
+
+}  // namespace rg

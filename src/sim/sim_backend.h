@@ -1,0 +1,85 @@
+#pragma once
+// The MuJoCo backend: the platform behind the Backend boundary, multi-rate and deterministic.
+//
+// One write() latches the controller's command and advances the simulation by one controller
+// period. Within it, physics steps at model.timestep; on the steps their schedules fall on, the
+// arm PD (eq. 1, default 1 kHz) and finger PD (500 Hz, mapped to motor torques through the cable
+// coupling) are evaluated, and the ToF and fingertip sensors are sampled (200 Hz) into a
+// SensorPipeline (noise, latency, sample-and-hold). ctrl is written between mj_step1 and
+// mj_step2, so sensors and PD see the state at the step's start. Any MuJoCo warning during a run
+// is a simulation fault: write() returns kError and fault() names it.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/backend.h"
+#include "scenario/scenario.h"
+#include "sim/platform_map.h"
+#include "sim/rate_schedule.h"
+#include "sim/scene_builder.h"
+#include "sim/sensor_pipeline.h"
+
+namespace rg {
+
+struct Pose3 {
+  std::array<double, 3> pos{};
+  std::array<double, 4> quat{1, 0, 0, 0};  // w, x, y, z
+};
+
+class SimBackend final : public Backend {
+ public:
+  // `model` is shared and must outlive the backend; the backend owns its mjData.
+  SimBackend(const mjModel* model, const Scenario& scenario, std::uint64_t seed);
+
+  void configure() override;
+  void activate() override;
+  void deactivate() override;
+  Status read(RobotState& state, SensorFrame& sensors) override;
+  Status write(const JointCommand& command) override;
+  double now() const override;
+
+  // --- simulation only: initial conditions, ground truth, observation ---
+  // Resets to time 0 with the given joint positions at rest; the object stays where it was put.
+  void reset(const std::array<double, kArmJoints>& arm_q,
+             const std::array<double, kFingerJoints>& finger_q);
+  // Puts body `name`'s free joint at world (x, y) resting on `surface_z`, turned by yaw.
+  void place_object(const std::string& name, double x, double y, double yaw, double surface_z);
+  Pose3 body_pose(const std::string& name) const;
+  const std::string& fault() const { return fault_; }
+  double peak_tip_force() const { return peak_tip_force_; }
+  const PlatformMap& map() const { return map_; }
+  const mjModel* model() const { return m_; }
+  const mjData* data() const { return d_.get(); }
+  // Called at `hz` of simulated time with the current state (rendering, logging). Does not
+  // change the simulation.
+  void set_observer(double hz, std::function<void(const mjModel*, const mjData*)> observer);
+
+ private:
+  void apply_arm_pd();
+  void apply_finger_pd();
+  void sample_sensors(double time);  // `time`: when the data in mjData was valid
+  bool check_warnings();
+
+  const mjModel* m_;
+  DataPtr d_;
+  Scenario scenario_;
+  PlatformMap map_;
+  SensorPipeline pipeline_;
+  std::uint64_t seed_;
+  RateSchedule controller_, arm_pd_, finger_pd_, sensors_, observer_schedule_;
+  std::function<void(const mjModel*, const mjData*)> observer_;
+  std::int64_t step_ = 0;
+  JointCommand command_{};
+  bool active_ = false;
+  std::array<int, mjNWARNING> warnings_at_reset_{};
+  std::string fault_;
+  double peak_tip_force_ = 0.0;
+  SensorFrame ideal_{};
+  std::array<double, kFingerJoints> motor_tau_{};
+};
+
+}  // namespace rg

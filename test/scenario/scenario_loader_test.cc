@@ -1,0 +1,103 @@
+#include "scenario/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "scenario/scenario_schema.h"
+
+namespace rg {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "x.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, EmptyDocumentGivesDefaults) {
+  const Scenario s = parse_scenario("", "empty.yaml");
+  EXPECT_EQ(s.rates.controller_hz, 300.0);
+  EXPECT_EQ(s.object.kind, "cup");
+}
+
+TEST(ScenarioLoader, ParsesNestedKeys) {
+  const Scenario s = parse_scenario(
+      "seed: 7\nrates:\n  controller_hz: 1000\nobject:\n  kind: can\n  xy: [0.5, -0.1]\n",
+      "x.yaml");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.rates.controller_hz, 1000.0);
+  EXPECT_EQ(s.object.kind, "can");
+  EXPECT_DOUBLE_EQ(s.object.xy[1], -0.1);
+}
+
+TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKey) {
+  EXPECT_EQ(
+      error_of("rates:\n  controler_hz: 3\n"),
+      "x.yaml:2: rates.controler_hz: unknown key (see `reflexgrasp keys` for the valid ones)");
+}
+
+TEST(ScenarioLoader, WrongTypeAndRangeAreErrors) {
+  EXPECT_NE(error_of("rates:\n  controller_hz: fast\n")
+                .find("x.yaml:2: rates.controller_hz: "
+                      "expected a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("model:\n  timestep: 0.5\n").find("out of range"), std::string::npos);
+  EXPECT_NE(error_of("object:\n  kind: ful\n").find("unknown value 'ful' (expected cup|"),
+            std::string::npos);
+  EXPECT_NE(error_of("object:\n  xy: [1]\n").find("expected a list of 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of("rates: 3\n").find("expected a map"), std::string::npos);
+  EXPECT_NE(error_of("seed: 1.5\n").find("expected an integer"), std::string::npos);
+  EXPECT_NE(error_of("sensors:\n  tof_noise_std: .nan\n").find("finite"), std::string::npos);
+}
+
+TEST(ScenarioLoader, MalformedYamlGivesLine) {
+  EXPECT_NE(error_of("rates:\n  controller_hz: [1, 2\n").find("x.yaml:"), std::string::npos);
+  EXPECT_NE(error_of("rates:\n  controller_hz: [1, 2\n").find("malformed YAML"), std::string::npos);
+}
+
+TEST(ScenarioLoader, OverridesAnyKey) {
+  Scenario s;
+  apply_override(s, "rates.controller_hz=30");
+  apply_override(s, "object.xy=[0.6, 0.05]");
+  apply_override(s, "object.kind=apple");
+  EXPECT_EQ(s.rates.controller_hz, 30.0);
+  EXPECT_DOUBLE_EQ(s.object.xy[0], 0.6);
+  EXPECT_EQ(s.object.kind, "apple");
+  EXPECT_THROW(apply_override(s, "rates.nope=1"), ConfigError);
+  EXPECT_THROW(apply_override(s, "rates.controller_hz"), ConfigError);
+  EXPECT_THROW(apply_override(s, "rates.controller_hz=-5"), ConfigError);
+}
+
+TEST(ScenarioLoader, RateFasterThanPhysicsIsRejected) {
+  Scenario s;
+  s.rates.controller_hz = 2000;
+  EXPECT_THROW(validate_scenario(s, "x.yaml"), ConfigError);
+}
+
+TEST(ScenarioLoader, EffectiveScenarioRoundTrips) {
+  Scenario s;
+  apply_override(s, "rates.controller_hz=1000");
+  apply_override(s, "object.xy=[0.6, 0.05]");
+  apply_override(s, "seed=42");
+  const std::string yaml = scenario_to_yaml(s);
+  const Scenario back = parse_scenario(yaml, "effective.yaml");
+  EXPECT_EQ(scenario_to_yaml(back), yaml);
+  EXPECT_EQ(back.seed, 42u);
+  EXPECT_EQ(back.rates.controller_hz, 1000.0);
+}
+
+TEST(ScenarioLoader, MissingFileIsAClearError) {
+  try {
+    load_scenario("/nonexistent/s.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/s.yaml: cannot open"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace rg
