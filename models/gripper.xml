@@ -38,9 +38,9 @@
           <geom name="l_tip" class="fingertip" pos="0.0325 0 0"/>
           <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = -y_link, y_f = +z_link -->
           <site name="l_tip_site" pos="0.0325 0 0" xyaxes="1 0 0 0 0 1"/>
-          <site name="tof_l_out" class="tof" pos="0.0325 0 0" zaxis="0 1 0"/>
-          <site name="tof_l_fwd" class="tof" pos="0.0325 0 0" zaxis="1 0 0"/>
-          <site name="tof_l_in"  class="tof" pos="0.0325 0 0" zaxis="0 -1 0"/>
+          <site name="tof_l_out" class="tof" pos="0.0325 0.010 0" zaxis="0 1 0"/>
+          <site name="tof_l_fwd" class="tof" pos="0.0425 0 0" zaxis="1 0 0"/>
+          <site name="tof_l_in"  class="tof" pos="0.0325 -0.010 0" zaxis="0 -1 0"/>
         </body>
       </body>
     </body>
@@ -66,9 +66,9 @@
           <geom name="r_tip" class="fingertip" pos="0.0325 0 0"/>
           <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = +y_link, y_f = -z_link -->
           <site name="r_tip_site" pos="0.0325 0 0" xyaxes="1 0 0 0 0 -1"/>
-          <site name="tof_r_out" class="tof" pos="0.0325 0 0" zaxis="0 -1 0"/>
-          <site name="tof_r_fwd" class="tof" pos="0.0325 0 0" zaxis="1 0 0"/>
-          <site name="tof_r_in"  class="tof" pos="0.0325 0 0" zaxis="0 1 0"/>
+          <site name="tof_r_out" class="tof" pos="0.0325 -0.010 0" zaxis="0 -1 0"/>
+          <site name="tof_r_fwd" class="tof" pos="0.0425 0 0" zaxis="1 0 0"/>
+          <site name="tof_r_in"  class="tof" pos="0.0325 0.010 0" zaxis="0 1 0"/>
         </body>
       </body>
     </body>

@@ -1,7 +1,5 @@
 #include "control/arm_tracker.h"
 
-#include <Eigen/Dense>
-
 #include "control/gravity_compensation.h"
 
 namespace rg {
@@ -14,12 +12,10 @@ bool ArmTracker::track(const CartesianSample& palm, const std::array<double, kAr
   if (ik.success) {
     last_q_ = ik.q;
     has_last_ = true;
-    // joint velocity of the palm twist (v, yaw rate about z) by least squares on the Jacobian
-    const ArmJacobian jac = palm_jacobian(arm_, ik.q);
-    Eigen::Matrix<double, 6, 1> twist;
-    twist << palm.v, 0.0, 0.0, palm.yaw_rate;
-    qd_des = jac.transpose() * (jac * jac.transpose()).ldlt().solve(twist);
-    if (!qd_des.allFinite()) qd_des.setZero();
+    // the time derivative of the IK solution (swivel held at zero), so qd_des agrees with q_des
+    if (!solve_arm_ik_velocity(arm_, ik.q, palm.v, Eigen::Vector3d(0, 0, palm.yaw_rate), qd_des)) {
+      qd_des.setZero();  // near a straight elbow: position tracking only
+    }
   } else if (!has_last_) {
     last_q_ = to_arm_vector(q);
     has_last_ = true;

@@ -43,7 +43,7 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
     add_text(file.filename().string(), text.str(), file.string());
   };
   const fs::path models = fs::path(data_root()) / "models";
-  for (const fs::path dir : {models, models / "objects"}) {
+  for (const fs::path& dir : {models, models / "objects"}) {
     for (const auto& entry : fs::directory_iterator(dir)) {
       if (entry.path().extension() == ".xml") add_file(entry.path());
     }
@@ -92,7 +92,7 @@ void install_mujoco_handlers() {
 }
 
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
-                     double timestep) {
+                     double timestep, const std::string& extra_worldbody) {
   const std::string scene = resolve_data_path(scene_path, "model.scene");
   std::ostringstream xml;
   namespace fs = std::filesystem;
@@ -104,7 +104,7 @@ ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec
     xml << "    <body name=\"" << o.name << "\">\n      <freejoint name=\"" << o.name
         << "_free\"/>\n      <include file=\"" << o.kind << ".xml\"/>\n    </body>\n";
   }
-  xml << "  </worldbody>\n</mujoco>\n";
+  xml << extra_worldbody << "  </worldbody>\n</mujoco>\n";
   ModelPtr m = load_from_vfs(xml.str(), scene);
   for (const auto& o : objects) {
     const int body = mj_name2id(m.get(), mjOBJ_BODY, o.name.c_str());

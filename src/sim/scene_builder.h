@@ -34,8 +34,9 @@ struct ObjectSpec {
 };
 
 // Compiles the scene with `objects` added; throws ConfigError naming the file and the fix.
+// `extra_worldbody` is MJCF inserted into <worldbody> (fixtures for tests, props).
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
-                     double timestep);
+                     double timestep, const std::string& extra_worldbody = "");
 // The scenario's scene with its one object (body "object").
 ModelPtr build_model(const Scenario& scenario);
 

@@ -54,6 +54,8 @@ class SimBackend final : public Backend {
   const PlatformMap& map() const { return map_; }
   const mjModel* model() const { return m_; }
   const mjData* data() const { return d_.get(); }
+  // For fault injection in tests: changes made here are simulated from the next write().
+  mjData* mutable_data() { return d_.get(); }
   // Called at `hz` of simulated time with the current state (rendering, logging). Does not
   // change the simulation.
   void set_observer(double hz, std::function<void(const mjModel*, const mjData*)> observer);

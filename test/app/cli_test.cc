@@ -1,0 +1,96 @@
+// The CLI's contract for bad input: one line on stderr naming the problem, exit code 2.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run_cli(const std::string& args) {
+  // ctest runs tests in parallel processes: each test gets its own capture files
+  const std::string base = ::testing::TempDir() + "/cli_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out = base + ".out", err = base + ".err";
+  const std::string cmd = std::string(RG_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string write_scenario(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+void expect_one_line_error(const Result& r, const std::string& needle) {
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+TEST(Cli, MalformedScenario) {
+  const std::string p = write_scenario("bad.yaml", "rates:\n  controller_hz: [1, 2\n");
+  expect_one_line_error(run_cli("run --scenario " + p), "bad.yaml:");
+}
+
+TEST(Cli, UnknownKey) {
+  const std::string p = write_scenario("unknown.yaml", "object:\n  knid: cup\n");
+  expect_one_line_error(run_cli("run --scenario " + p), "unknown.yaml:2: object.knid: unknown key");
+}
+
+TEST(Cli, MissingModel) {
+  const std::string p = write_scenario("nomodel.yaml", "model:\n  scene: models/scenes/x.xml\n");
+  expect_one_line_error(run_cli("run --scenario " + p), "model.scene: file not found");
+}
+
+TEST(Cli, MissingScenarioFile) {
+  expect_one_line_error(run_cli("run --scenario /nonexistent.yaml"), "/nonexistent.yaml");
+}
+
+TEST(Cli, UnknownOverride) {
+  const std::string p = write_scenario("ok.yaml", "seed: 3\n");
+  expect_one_line_error(run_cli("run --scenario " + p + " --set rates.fast=1"), "rates.fast");
+}
+
+TEST(Cli, InfoListsTheBoundary) {
+  const Result r = run_cli("info");
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const char* name : {"arm_j7", "r_dip", "l_cable_pip", "tof_palm", "controller 300 Hz"}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  }
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"info", "keys", "run"}) {
+    const Result r = run_cli(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace
