@@ -1,7 +1,9 @@
 #pragma once
-// The CLI's subcommands (DESIGN.md §9). Each returns the process exit code; ConfigError escapes
-// to main(), which prints it as one line and exits with 2.
+// The CLI's subcommands (DESIGN.md §9). Each add_*_command registers one subcommand on the app;
+// its callback stores the process exit code in `exit_code`. A ConfigError escapes to main(),
+// which prints it as one line and exits with 2.
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -12,8 +14,11 @@ struct ScenarioArgs {
   std::vector<std::string> overrides;  // --set k=v
 };
 
-int run_info(const std::string& model_path, const ScenarioArgs& args);
-int run_keys();
-int run_single(const ScenarioArgs& args, const std::string& backend);
+// --scenario FILE and --set k=v..., shared by every subcommand that runs a scenario.
+void add_scenario_options(CLI::App* cmd, ScenarioArgs& args, bool required);
+
+void add_info_command(CLI::App& app, int& exit_code);
+void add_keys_command(CLI::App& app, int& exit_code);
+void add_run_command(CLI::App& app, int& exit_code);
 
 }  // namespace rg::app

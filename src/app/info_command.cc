@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <memory>
 
 #include "app/commands.h"
 #include "scenario/scenario_loader.h"
@@ -27,8 +28,6 @@ const char* name_of(const mjModel* m, int type, int id) {
   const char* n = mj_id2name(m, type, id);
   return n ? n : "(unnamed)";
 }
-
-}  // namespace
 
 int run_info(const std::string& model_path, const ScenarioArgs& args) {
   Scenario s;
@@ -84,6 +83,25 @@ int run_info(const std::string& model_path, const ScenarioArgs& args) {
 int run_keys() {
   for (const auto& k : scenario_keys()) std::printf("%-28s %s\n", k.name.c_str(), k.doc.c_str());
   return 0;
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string model;
+    ScenarioArgs scenario;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("info", "joints, actuators, cables, sensors and rates of a model");
+  cmd->add_option("--model", args->model, "MJCF file (default: the scenario's scene)");
+  add_scenario_options(cmd, args->scenario, false);
+  cmd->callback([args, &exit_code] { exit_code = run_info(args->model, args->scenario); });
+}
+
+void add_keys_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("keys", "every scenario key with its meaning, unit and range");
+  cmd->callback([&exit_code] { exit_code = run_keys(); });
 }
 
 }  // namespace rg::app

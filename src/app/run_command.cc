@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <memory>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -6,6 +7,8 @@
 #include "scenario/scenario_loader.h"
 
 namespace rg::app {
+
+namespace {
 
 int run_single(const ScenarioArgs& args, const std::string& backend) {
   const Scenario s = load_scenario(args.scenario, args.overrides);
@@ -20,6 +23,20 @@ int run_single(const ScenarioArgs& args, const std::string& backend) {
       r.palm_error * 1e3, r.peak_tip_force, r.left_contact ? "yes" : "no",
       r.right_contact ? "yes" : "no", r.fault.empty() ? "healthy" : r.fault.c_str());
   return r.fault.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    ScenarioArgs scenario;
+    std::string backend = "sim";
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("run", "one run of a scenario, printed as it goes");
+  add_scenario_options(cmd, args->scenario, true);
+  cmd->add_option("--backend", args->backend, "sim | can")->check(CLI::IsMember({"sim", "can"}));
+  cmd->callback([args, &exit_code] { exit_code = run_single(args->scenario, args->backend); });
 }
 
 }  // namespace rg::app
