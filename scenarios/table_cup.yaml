@@ -17,7 +17,7 @@ scene:
   surface_z: 0.70
 object:
   kind: cup
-  xy: [0.55, 0.0]
+  offset: [0.0, 0.0]
   mass: 0.12
   friction: 0.8
 run:

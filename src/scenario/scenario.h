@@ -32,7 +32,9 @@ struct SensorConfig {
 
 struct ObjectConfig {
   std::string kind = "cup";                // models/objects/<kind>.xml
-  std::array<double, 2> xy = {0.55, 0.0};  // [m] world x/y of the object centre
+  // [m] world x/y displacement of the object centre from the nominal grasp location
+  // (task.target_xy); the grid study sets it per cell
+  std::array<double, 2> offset = {0.0, 0.0};
   double yaw = 0.0;                        // [rad] about world z
   double mass = 0.0;                       // [kg]; 0 keeps the model file's mass
   double friction = 0.0;                   // sliding friction; 0 keeps the model file's
@@ -47,7 +49,7 @@ struct ArmConfig {
   std::array<double, 7> kp = {300, 300, 150, 150, 30, 30, 20};  // [N m/rad]
   std::array<double, 7> kd = {12, 12, 6, 6, 1.0, 1.0, 0.6};     // [N m s/rad]
   bool gravity_compensation = true;
-  std::array<double, 3> home_palm = {0.40, 0.0, 0.85};  // [m] palm position at start, world
+  std::array<double, 3> home_palm = {0.30, 0.0, 0.85};  // [m] palm position at start, world
 };
 
 struct FingerConfig {
@@ -56,10 +58,71 @@ struct FingerConfig {
   double kd = 0.05;      // [N m s/rad]
 };
 
+// The scripted demo of `reflexgrasp run` before the controller existed (kept for rendering).
 struct RunConfig {
   std::array<double, 3> pregrasp = {0.42, 0.0, 0.76};  // [m] palm target of the demo run
   double duration = 4.0;                               // [s] simulated
   double move_time = 1.5;                              // [s] home -> pre-grasp
+};
+
+struct ControllerConfig {
+  std::string kind = "full";  // baseline | partial | full
+};
+
+// Table I and the thresholds the paper leaves open (control/reflex_params.h).
+struct ReflexConfig {
+  double d_out_thresh = 0.09, d_fwd_thresh = 0.09, d_in_thresh = 0.09, d_in_des = 0.06;
+  double k_out = 20.0, k_fwd = 30.0, k_in = 12.0;
+  double d_near = 0.05, d_far = 0.09, d_occlude = 0.04;
+  double theta_close_deg = 80.0;
+  double gamma_a_deg = 20.0, r_power = 0.03;
+  double gamma_v = 0.2, gamma_f = 0.5, t_fail = 3.0;
+  double field_kp_scale = 0.05, tip_damping = 1.0;
+};
+
+struct GraspConfig {
+  double squeeze_force = 4.0;        // [N] per fingertip
+  double hold_stiffness = 200.0;     // [N/m] keeps a closing tip on its line
+  double min_close_time = 0.25;      // [s]
+  double baseline_close_time = 0.8;  // [s]
+  int max_regrasps = 3;
+  double regrasp_move_time = 0.35;   // [s]
+  double regrasp_clearance = 0.008;  // [m]
+  double pull_depth = 0.08;          // [m]
+  double power_wrap_deg = 50.0;
+};
+
+// The two nominal hand poses of Fig. 3: the baseline's gap is the object's width plus a
+// clearance; the reflex controllers open wider.
+struct PoseConfig {
+  double baseline_object_width = 0.065;  // [m] the width the planner hands the baseline
+  double baseline_clearance = 0.010;     // [m] added to it
+  double reflex_gap = 0.16;              // [m] fingertip surface gap of the wide pose
+  double tip_x = 0.12;                   // [m] fingertip centres ahead of the palm
+};
+
+struct TaskConfig {
+  std::array<double, 2> target_xy = {0.55, 0.0};  // [m] nominal grasp location, world
+  std::array<double, 2> place_xy = {0.45, -0.25};  // [m] where the object is set down
+  double approach_yaw = 0.0;                       // [rad]
+  double grasp_depth = 0.115;                      // [m] palm -> object centre at the target
+  double approach_distance = 0.15;                 // [m]
+  double approach_speed = 0.25;                    // [m/s]
+  double speed = 0.5;                              // [m/s] peak palm speed elsewhere
+  double acceleration = 2.0;                       // [m/s^2]
+  double lift_height = 0.10;                       // [m]
+  double release_time = 0.4;                       // [s]
+  double retract_distance = 0.08;                  // [m]
+  double place_tolerance = 0.03;                   // [m] success: left within this of place_xy
+  double upright_tolerance_deg = 20.0;             // success: left standing within this tilt
+  double time_limit = 15.0;                        // [s] simulated, per trial
+};
+
+struct GridConfig {
+  double step = 0.0125;         // [m] cell size
+  double half_extent_x = 0.10;  // [m] the grid spans +-this around the nominal location
+  double half_extent_y = 0.10;
+  std::string controllers = "baseline,partial,full";
 };
 
 struct Scenario {
@@ -71,6 +134,12 @@ struct Scenario {
   ObjectConfig object;
   ArmConfig arm;
   FingerConfig finger;
+  ControllerConfig controller;
+  ReflexConfig reflex;
+  GraspConfig grasp;
+  PoseConfig pose;
+  TaskConfig task;
+  GridConfig grid;
   RunConfig run;
 };
 

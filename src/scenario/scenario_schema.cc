@@ -150,7 +150,8 @@ Keys make_keys() {
 
   add_string(k, "object.kind", RG_FIELD(object.kind), {"cup", "apple", "can", "bowl", "coffee"},
              "object model, models/objects/<kind>.xml");
-  add_vector(k, "object.xy", RG_FIELD(object.xy), {-5, 5}, "object centre, world x/y [m]");
+  add_vector(k, "object.offset", RG_FIELD(object.offset), {-1, 1},
+             "object displacement from task.target_xy, world x/y [m]");
   add_number(k, "object.yaw", RG_FIELD(object.yaw), {-10, 10}, "object yaw about world z [rad]");
   add_number(k, "object.mass", RG_FIELD(object.mass), {0, 20},
              "object mass [kg]; 0 keeps the model file's");
@@ -172,11 +173,107 @@ Keys make_keys() {
              "flexion stiffness [N m/rad]");
   add_number(k, "finger.kd", RG_FIELD(finger.kd), {0, 10}, "finger damping [N m s/rad]");
 
+  add_string(k, "controller.kind", RG_FIELD(controller.kind), {"baseline", "partial", "full"},
+             "which controller `run` uses");
+
+  add_number(k, "reflex.d_out_thresh", RG_FIELD(reflex.d_out_thresh), {0, 1},
+             "Table I: outward field activation = nominal distance [m]");
+  add_number(k, "reflex.d_fwd_thresh", RG_FIELD(reflex.d_fwd_thresh), {0, 1},
+             "Table I: forward field activation = nominal distance [m]");
+  add_number(k, "reflex.d_in_thresh", RG_FIELD(reflex.d_in_thresh), {0, 1},
+             "Table I: inward field activation distance [m]");
+  add_number(k, "reflex.d_in_des", RG_FIELD(reflex.d_in_des), {0, 1},
+             "Table I: inward field nominal distance [m]");
+  add_number(k, "reflex.k_out", RG_FIELD(reflex.k_out), {0, 1e4}, "Table I: K_out [N/m]");
+  add_number(k, "reflex.k_fwd", RG_FIELD(reflex.k_fwd), {0, 1e4}, "Table I: K_forward [N/m]");
+  add_number(k, "reflex.k_in", RG_FIELD(reflex.k_in), {0, 1e4}, "Table I: K_in [N/m]");
+  add_number(k, "reflex.d_near", RG_FIELD(reflex.d_near), {0, 1}, "Table I: d_near [m]");
+  add_number(k, "reflex.d_far", RG_FIELD(reflex.d_far), {0, 1}, "Table I: d_far [m]");
+  add_number(k, "reflex.d_occlude", RG_FIELD(reflex.d_occlude), {0, 1}, "Table I: d_occlude [m]");
+  add_number(k, "reflex.theta_close_deg", RG_FIELD(reflex.theta_close_deg), {0, 180},
+             "eq. (6): fingertip angle below which a finger has wrapped [deg] (90 = straight)");
+  add_number(k, "reflex.gamma_a_deg", RG_FIELD(reflex.gamma_a_deg), {0, 90},
+             "Table I: antipodal angle threshold [deg]");
+  add_number(k, "reflex.r_power", RG_FIELD(reflex.r_power), {0, 1},
+             "Table I: re-grasping radius threshold [m]");
+  add_number(k, "reflex.gamma_v", RG_FIELD(reflex.gamma_v), {0, 10},
+             "Table I: grasp success fingertip speed [m/s]");
+  add_number(k, "reflex.gamma_f", RG_FIELD(reflex.gamma_f), {0, 100},
+             "Table I: grasp success normal force [N]");
+  add_number(k, "reflex.t_fail", RG_FIELD(reflex.t_fail), {0, 60},
+             "Table I: grasp termination time [s]");
+  add_number(k, "reflex.field_kp_scale", RG_FIELD(reflex.field_kp_scale), {0, 1},
+             "flexion stiffness multiplier while a field acts");
+  add_number(k, "reflex.tip_damping", RG_FIELD(reflex.tip_damping), {0, 100},
+             "Cartesian fingertip damping while a field acts [N s/m]");
+
+  add_number(k, "grasp.squeeze_force", RG_FIELD(grasp.squeeze_force), {0, 50},
+             "closing force per fingertip [N]");
+  add_number(k, "grasp.hold_stiffness", RG_FIELD(grasp.hold_stiffness), {0, 1e4},
+             "Cartesian stiffness keeping a closing tip on its line [N/m]");
+  add_number(k, "grasp.min_close_time", RG_FIELD(grasp.min_close_time), {0, 10},
+             "closing time before a re-grasp may be planned [s]");
+  add_number(k, "grasp.baseline_close_time", RG_FIELD(grasp.baseline_close_time), {0, 10},
+             "the baseline's closing time before it lifts [s]");
+  add_count(k, "grasp.max_regrasps", RG_FIELD(grasp.max_regrasps), {0, 8},
+            "re-grasps per attempt");
+  add_number(k, "grasp.regrasp_move_time", RG_FIELD(grasp.regrasp_move_time), {0.01, 10},
+             "duration of one re-grasp finger motion [s]");
+  add_number(k, "grasp.regrasp_clearance", RG_FIELD(grasp.regrasp_clearance), {0, 0.1},
+             "gap left between tip and object before re-squeezing [m]");
+  add_number(k, "grasp.pull_depth", RG_FIELD(grasp.pull_depth), {0, 0.2},
+             "object depth in the hand a pull re-grasp draws it to [m]");
+  add_number(k, "grasp.power_wrap_deg", RG_FIELD(grasp.power_wrap_deg), {0, 90},
+             "how far past the widest point a power grasp wraps [deg]");
+
+  add_number(k, "pose.baseline_object_width", RG_FIELD(pose.baseline_object_width), {0, 0.3},
+             "object width the baseline is given [m]");
+  add_number(k, "pose.baseline_clearance", RG_FIELD(pose.baseline_clearance), {0, 0.2},
+             "added to the baseline's fingertip gap [m]");
+  add_number(k, "pose.reflex_gap", RG_FIELD(pose.reflex_gap), {0, 0.3},
+             "fingertip surface gap of the reflex controllers' wide pose [m]");
+  add_number(k, "pose.tip_x", RG_FIELD(pose.tip_x), {0.05, 0.2},
+             "fingertip centres ahead of the palm in the nominal poses [m]");
+
+  add_vector(k, "task.target_xy", RG_FIELD(task.target_xy), {-5, 5},
+             "nominal grasp location (object centre), world [m]");
+  add_vector(k, "task.place_xy", RG_FIELD(task.place_xy), {-5, 5},
+             "place location (object centre), world [m]");
+  add_number(k, "task.approach_yaw", RG_FIELD(task.approach_yaw), {-3.2, 3.2},
+             "approach heading about world z [rad]");
+  add_number(k, "task.grasp_depth", RG_FIELD(task.grasp_depth), {0, 0.3},
+             "palm -> object centre at the grasp target [m]");
+  add_number(k, "task.approach_distance", RG_FIELD(task.approach_distance), {0, 1},
+             "length of the straight final approach [m]");
+  add_number(k, "task.approach_speed", RG_FIELD(task.approach_speed), {0.01, 5},
+             "peak palm speed on the final approach [m/s]");
+  add_number(k, "task.speed", RG_FIELD(task.speed), {0.01, 5}, "peak palm speed elsewhere [m/s]");
+  add_number(k, "task.acceleration", RG_FIELD(task.acceleration), {0.01, 50},
+             "peak palm acceleration [m/s^2]");
+  add_number(k, "task.lift_height", RG_FIELD(task.lift_height), {0, 1}, "lift height [m]");
+  add_number(k, "task.release_time", RG_FIELD(task.release_time), {0, 10},
+             "hand opening time at the place location [s]");
+  add_number(k, "task.retract_distance", RG_FIELD(task.retract_distance), {0, 1},
+             "withdrawal after release [m]");
+  add_number(k, "task.place_tolerance", RG_FIELD(task.place_tolerance), {0, 1},
+             "success: object left within this of place_xy [m]");
+  add_number(k, "task.upright_tolerance_deg", RG_FIELD(task.upright_tolerance_deg), {0, 90},
+             "success: object left standing within this tilt [deg]");
+  add_number(k, "task.time_limit", RG_FIELD(task.time_limit), {0.1, 600},
+             "simulated time limit per trial [s]");
+
+  add_number(k, "grid.step", RG_FIELD(grid.step), {0.001, 0.2}, "grid cell size [m]");
+  add_number(k, "grid.half_extent_x", RG_FIELD(grid.half_extent_x), {0, 1},
+             "grid half-width along world x [m]");
+  add_number(k, "grid.half_extent_y", RG_FIELD(grid.half_extent_y), {0, 1},
+             "grid half-width along world y [m]");
+  add_string(k, "grid.controllers", RG_FIELD(grid.controllers), {},
+             "comma-separated controllers of the study (baseline,partial,full)");
   add_vector(k, "run.pregrasp", RG_FIELD(run.pregrasp), {-5, 5},
-             "palm target of the single demo run, world [m]");
-  add_number(k, "run.duration", RG_FIELD(run.duration), {0.01, 600}, "simulated time [s]");
+             "palm target of the scripted demo, world [m]");
+  add_number(k, "run.duration", RG_FIELD(run.duration), {0.01, 600}, "demo simulated time [s]");
   add_number(k, "run.move_time", RG_FIELD(run.move_time), {0.05, 60},
-             "home -> pre-grasp duration [s]");
+             "demo home -> pre-grasp duration [s]");
   return k;
 }
 

@@ -25,12 +25,12 @@ TEST(ScenarioLoader, EmptyDocumentGivesDefaults) {
 
 TEST(ScenarioLoader, ParsesNestedKeys) {
   const Scenario s = parse_scenario(
-      "seed: 7\nrates:\n  controller_hz: 1000\nobject:\n  kind: can\n  xy: [0.5, -0.1]\n",
+      "seed: 7\nrates:\n  controller_hz: 1000\nobject:\n  kind: can\n  offset: [0.05, -0.1]\n",
       "x.yaml");
   EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.rates.controller_hz, 1000.0);
   EXPECT_EQ(s.object.kind, "can");
-  EXPECT_DOUBLE_EQ(s.object.xy[1], -0.1);
+  EXPECT_DOUBLE_EQ(s.object.offset[1], -0.1);
 }
 
 TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKey) {
@@ -47,7 +47,7 @@ TEST(ScenarioLoader, WrongTypeAndRangeAreErrors) {
   EXPECT_NE(error_of("model:\n  timestep: 0.5\n").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("object:\n  kind: ful\n").find("unknown value 'ful' (expected cup|"),
             std::string::npos);
-  EXPECT_NE(error_of("object:\n  xy: [1]\n").find("expected a list of 2 numbers"),
+  EXPECT_NE(error_of("object:\n  offset: [1]\n").find("expected a list of 2 numbers"),
             std::string::npos);
   EXPECT_NE(error_of("rates: 3\n").find("expected a map"), std::string::npos);
   EXPECT_NE(error_of("seed: 1.5\n").find("expected an integer"), std::string::npos);
@@ -62,10 +62,10 @@ TEST(ScenarioLoader, MalformedYamlGivesLine) {
 TEST(ScenarioLoader, OverridesAnyKey) {
   Scenario s;
   apply_override(s, "rates.controller_hz=30");
-  apply_override(s, "object.xy=[0.6, 0.05]");
+  apply_override(s, "object.offset=[0.06, 0.05]");
   apply_override(s, "object.kind=apple");
   EXPECT_EQ(s.rates.controller_hz, 30.0);
-  EXPECT_DOUBLE_EQ(s.object.xy[0], 0.6);
+  EXPECT_DOUBLE_EQ(s.object.offset[0], 0.06);
   EXPECT_EQ(s.object.kind, "apple");
   EXPECT_THROW(apply_override(s, "rates.nope=1"), ConfigError);
   EXPECT_THROW(apply_override(s, "rates.controller_hz"), ConfigError);
@@ -81,7 +81,7 @@ TEST(ScenarioLoader, RateFasterThanPhysicsIsRejected) {
 TEST(ScenarioLoader, EffectiveScenarioRoundTrips) {
   Scenario s;
   apply_override(s, "rates.controller_hz=1000");
-  apply_override(s, "object.xy=[0.6, 0.05]");
+  apply_override(s, "object.offset=[0.06, 0.05]");
   apply_override(s, "seed=42");
   const std::string yaml = scenario_to_yaml(s);
   const Scenario back = parse_scenario(yaml, "effective.yaml");

@@ -1,0 +1,29 @@
+#pragma once
+// Inverse kinematics of one finger in the grasp plane (abduction held at zero): the joint angles
+// that put the fingertip centre at a point of the gripper's x-y plane with a given heading.
+//
+// The heading h is the distal link's direction measured from the gripper's +x axis, positive
+// towards the other finger (the same for both fingers): h = 0 points the fingertip straight
+// ahead, h > 0 turns it inward. MCP and PIP form a two-link chain to the DIP joint; the branch
+// with PIP >= 0 (flexed inward, as the real finger bends) is taken; DIP sets the heading.
+
+#include "control/finger_kinematics.h"
+
+namespace rg {
+
+struct FingerIkResult {
+  FingerVector q = FingerVector::Zero();
+  bool reachable = false;  // false: the closest reachable point along the same direction
+};
+
+FingerIkResult solve_finger_ik(const FingerGeometry& g, Finger finger, double tip_x, double tip_y,
+                               double heading);
+// As solve_finger_ik, with the heading closest to `preferred` (scanned in 0.01 rad steps up to
+// 1 rad either way) whose solution keeps every joint inside the finger's limits; the preferred
+// heading's solution when none does.
+FingerIkResult solve_finger_ik_within_limits(const FingerGeometry& g, Finger finger, double tip_x,
+                                             double tip_y, double preferred);
+// The heading h of a finger's distal link for joint angles q (inverse of the above's h).
+double finger_heading(const FingerVector& q);
+
+}  // namespace rg

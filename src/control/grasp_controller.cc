@@ -1,0 +1,386 @@
+#include "control/grasp_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/finger_ik.h"
+#include "control/grasp_evaluator.h"
+#include "control/potential_field.h"
+
+namespace rg {
+
+const char* to_string(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::kBaseline: return "baseline";
+    case ControllerKind::kPartial: return "partial";
+    case ControllerKind::kFull: break;
+  }
+  return "full";
+}
+
+ReflexSwitches reflexes_of(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::kBaseline: return {};
+    case ControllerKind::kPartial: return {true, true, true, true, false};
+    case ControllerKind::kFull: break;
+  }
+  return {true, true, true, true, true};
+}
+
+const char* to_string(GraspPhase phase) {
+  switch (phase) {
+    case GraspPhase::kApproach: return "approach";
+    case GraspPhase::kClosing: return "closing";
+    case GraspPhase::kRegrasp: return "regrasp";
+    case GraspPhase::kLift: return "lift";
+    case GraspPhase::kTransport: return "transport";
+    case GraspPhase::kPlace: return "place";
+    case GraspPhase::kRelease: return "release";
+    case GraspPhase::kRetract: return "retract";
+    case GraspPhase::kDone: return "done";
+    case GraspPhase::kFailed: break;
+  }
+  return "failed";
+}
+
+namespace {
+
+Eigen::Vector3d yaw_axis(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
+
+double min_jerk(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
+}  // namespace
+
+GraspController::GraspController(const PlatformGeometry& geometry,
+                                 const GraspControllerConfig& config)
+    : geometry_(geometry), config_(config), tracker_(geometry.arm, config.arm) {
+  for (Finger f : {kLeft, kRight}) {
+    const TipTarget& t = config_.nominal_tip;
+    const double y = finger_side(f) * t.y;
+    nominal_q_[f] = solve_finger_ik_within_limits(geometry_.finger, f, t.x, y, t.heading).q;
+  }
+}
+
+void GraspController::start(const RobotState& state, const Goal& goal) {
+  started_ = true;
+  goal_id_ = goal.id;
+  goal_ = goal;
+  status_ = GraspStatus{};
+  tracker_.reset();
+  have_object_ = false;
+  retract_failed_ = false;
+  // approach: from where the palm is, to a point behind the grasp pose, then straight in
+  const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
+  const double yaw0 = std::atan2(palm.R(1, 0), palm.R(0, 0));
+  const Eigen::Vector3d axis = yaw_axis(goal.approach_yaw);
+  const Eigen::Vector3d target(goal.target.data());
+  palm_grasp_ = target - config_.task.grasp_depth * axis;
+  const Eigen::Vector3d pre = palm_grasp_ - config_.task.approach_distance * axis;
+  trajectory_.reset({palm.p, yaw0});
+  trajectory_.add({pre, goal.approach_yaw}, 0.0, config_.task.transport);
+  const double approach_time = min_jerk_duration(
+      config_.task.approach_distance, config_.task.approach_speed, config_.task.transport.a_max);
+  trajectory_.add({palm_grasp_, goal.approach_yaw}, approach_time);
+  trajectory_t0_ = state.time;
+  finger_mode_ = FingerMode::kOpenWithFields;
+  enter(GraspPhase::kApproach, state.time);
+}
+
+void GraspController::enter(GraspPhase phase, double time) {
+  status_.phase = phase;
+  phase_start_ = time;
+}
+
+void GraspController::hold_arm(double time) {
+  trajectory_.reset({arm_sample_.p, arm_sample_.yaw});
+  trajectory_t0_ = time;
+}
+
+JointCommand GraspController::update(const RobotState& state, const SensorFrame& sensors,
+                                     const Goal& goal) {
+  if (!started_ || goal.id != goal_id_) start(state, goal);
+  for (Finger f : {kLeft, kRight}) {
+    q_[f] = finger_joints(state.finger_q, f);
+    qd_[f] = finger_joints(state.finger_qd, f);
+    frames_[f] = finger_forward_kinematics(geometry_.finger, f, q_[f]);
+    jac_[f] = fingertip_jacobian(frames_[f]);
+    tip_speed_[f] = (jac_[f] * qd_[f]).norm();
+    q_tip_[f] = fingertip_angle(geometry_.finger, f, frames_[f]);
+  }
+  step_phase(state, sensors);
+
+  JointCommand cmd;
+  arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
+  tracker_.track(arm_sample_, state.arm_q, {}, cmd);
+  fingers(state, sensors, cmd);
+  return cmd;
+}
+
+void GraspController::trigger(TriggerCause cause, double time) {
+  status_.trigger = cause;
+  status_.trigger_time = time;
+  hold_arm(time);
+  start_squeeze();
+  enter(GraspPhase::kClosing, time);
+}
+
+void GraspController::start_squeeze() {
+  for (Finger f : {kLeft, kRight}) {
+    squeeze_heading_[f] = finger_heading(q_[f]);
+    squeeze_hold_[f] = frames_[f].tip;
+  }
+  finger_mode_ = FingerMode::kSqueeze;
+}
+
+void GraspController::step_phase(const RobotState& state, const SensorFrame& sensors) {
+  const double t = state.time;
+  const ReflexParams& p = config_.reflex;
+  const ReflexSwitches& on = config_.reflexes;
+  const double elapsed = t - phase_start_;
+  switch (status_.phase) {
+    case GraspPhase::kApproach: {
+      if (on.triggering) {
+        const TriggerCause cause = trigger_cause(trigger_conditions(sensors, q_tip_, p));
+        if (cause != TriggerCause::kNone) {
+          trigger(cause, t);
+          break;
+        }
+      }
+      if (t - trajectory_t0_ >= trajectory_.duration()) trigger(TriggerCause::kTarget, t);
+      break;
+    }
+    case GraspPhase::kClosing: {
+      if (!on.evaluation) {
+        // the baseline: no feedback, lift after a fixed closing time
+        if (elapsed >= config_.grasp.baseline_close_time) {
+          status_.grasp_time = t;
+          begin_transport(t);
+        }
+        break;
+      }
+      const GraspEvaluation eval = evaluate_grasp(sensors, tip_speed_, p);
+      if (eval.success() && elapsed >= config_.grasp.min_close_time) {
+        status_.grasp_time = t;
+        begin_transport(t);
+      } else if (t - status_.trigger_time > p.t_fail) {
+        begin_retract(t, true);
+      } else if (elapsed >= config_.grasp.min_close_time && eval.tips_still) {
+        const bool touching = sensors.tip[0].in_contact || sensors.tip[1].in_contact;
+        const bool closed = q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
+        if (!touching && closed) {
+          status_.failed_empty = true;
+          begin_retract(t, true);
+        } else if (on.regrasp && status_.regrasps < config_.grasp.max_regrasps) {
+          begin_regrasp(sensors, t);
+        }
+      }
+      break;
+    }
+    case GraspPhase::kRegrasp: {
+      if (t - status_.trigger_time > p.t_fail) {
+        begin_retract(t, true);
+      } else if (t - move_t0_ >= config_.grasp.regrasp_move_time) {
+        if (++plan_waypoint_ < plan_.waypoints) {
+          start_move(plan_waypoint_, t);
+        } else {
+          object_.centre = plan_.squeeze_centre;
+          have_object_ = true;
+          start_squeeze();
+          enter(GraspPhase::kClosing, t);
+        }
+      }
+      break;
+    }
+    case GraspPhase::kLift:
+    case GraspPhase::kTransport:
+    case GraspPhase::kPlace: {
+      const double tt = t - trajectory_t0_;
+      if (tt >= trajectory_.duration()) {
+        finger_mode_ = FingerMode::kOpen;
+        enter(GraspPhase::kRelease, t);
+      } else if (tt >= trajectory_.segment_start_time(2)) {
+        status_.phase = GraspPhase::kPlace;
+      } else if (tt >= trajectory_.segment_start_time(1)) {
+        status_.phase = GraspPhase::kTransport;
+      }
+      break;
+    }
+    case GraspPhase::kRelease:
+      if (elapsed >= config_.task.release_time) begin_retract(t, false);
+      break;
+    case GraspPhase::kRetract:
+      if (t - trajectory_t0_ >= trajectory_.duration()) {
+        status_.phase = retract_failed_ ? GraspPhase::kFailed : GraspPhase::kDone;
+      }
+      break;
+    case GraspPhase::kDone:
+    case GraspPhase::kFailed:
+      break;
+  }
+  if (status_.phase != GraspPhase::kApproach) status_.field_active = {};
+}
+
+void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
+  const ReflexParams& p = config_.reflex;
+  std::array<ContactGeometry, 2> contacts, seen;
+  for (Finger f : {kLeft, kRight}) {
+    contacts[f] = contact_geometry(geometry_.finger, frames_[f], sensors.tip[f]);
+    // what the inward ray sees: a surface point straight across from the tip
+    const double d_in = f == kLeft ? sensors.proximity[kInL] : sensors.proximity[kInR];
+    if (d_in < p.d_in_thresh) {
+      const Eigen::Vector3d e_in = frames_[f].sensor_rotation.col(2);
+      seen[f].in_contact = true;
+      seen[f].point = frames_[f].tip + (geometry_.finger.tip_radius + d_in) * e_in;
+      seen[f].normal = e_in;
+    }
+  }
+  object_ = estimate_object(contacts, seen);
+  if (!object_.valid) return;
+  // antipodal contacts that the palm sees: the grasp is geometrically fine, keep squeezing
+  const bool antipodal = object_.two_contacts && object_.antipodal_error[0] < p.gamma_a &&
+                         object_.antipodal_error[1] < p.gamma_a;
+  if (antipodal && sensors.proximity[kPalm] < p.d_far) return;
+  plan_ = plan_regrasp(object_, {frames_[kLeft].tip, frames_[kRight].tip}, p,
+                       config_.regrasp_geometry);
+  if (plan_.kind == RegraspKind::kNone) return;
+  status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = plan_.kind;
+  ++status_.regrasps;
+  plan_waypoint_ = 0;
+  start_move(0, time);
+  enter(GraspPhase::kRegrasp, time);
+}
+
+void GraspController::start_move(int waypoint, double time) {
+  for (Finger f : {kLeft, kRight}) {
+    const TipTarget& target = plan_.target[waypoint][f];
+    move_from_[f] = q_[f];
+    move_to_[f] =
+        solve_finger_ik_within_limits(geometry_.finger, f, target.x, target.y, target.heading).q;
+  }
+  move_t0_ = time;
+  squeeze_while_moving_ = waypoint == 0 && plan_.squeeze_during_first;
+  have_object_ = true;
+  object_.centre = plan_.squeeze_centre;
+  finger_mode_ = FingerMode::kMove;
+}
+
+void GraspController::begin_transport(double time) {
+  const TaskMotion& task = config_.task;
+  const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
+  const Eigen::Vector3d side(-axis.y(), axis.x(), 0.0);
+  // where the object sits in the hand: the reflex controllers know it from their contacts,
+  // the baseline assumes the commanded grasp depth
+  double depth = task.grasp_depth, lateral = 0.0;
+  if (config_.reflexes.evaluation && have_object_) {
+    depth = object_.centre.x();
+    lateral = object_.centre.y();
+  }
+  const Eigen::Vector3d place(goal_.place.data());
+  Eigen::Vector3d palm_place = place - depth * axis - lateral * side;
+  palm_place.z() = place.z() + task.place_clearance;
+  const Eigen::Vector3d lifted = arm_sample_.p + Eigen::Vector3d(0, 0, task.lift_height);
+  const Eigen::Vector3d above = palm_place + Eigen::Vector3d(0, 0, task.lift_height);
+  hold_arm(time);
+  trajectory_.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
+  trajectory_.add({above, goal_.approach_yaw}, 0.0, task.transport);
+  trajectory_.add({palm_place, goal_.approach_yaw}, 0.0, task.transport);
+  enter(GraspPhase::kLift, time);
+}
+
+void GraspController::begin_retract(double time, bool failed) {
+  retract_failed_ = failed;
+  finger_mode_ = FingerMode::kOpen;
+  const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
+  const Eigen::Vector3d back = arm_sample_.p - config_.task.retract_distance * axis +
+                               Eigen::Vector3d(0, 0, 0.5 * config_.task.lift_height);
+  hold_arm(time);
+  trajectory_.add({back, goal_.approach_yaw}, 0.0, config_.task.transport);
+  enter(GraspPhase::kRetract, time);
+}
+
+Eigen::Vector3d GraspController::squeeze_direction(int f) const {
+  if (have_object_) {
+    Eigen::Vector3d d = object_.centre - frames_[f].tip;
+    d.z() = 0.0;
+    if (d.norm() > 1e-6) return d.normalized();
+  }
+  return {0.0, f == kLeft ? -1.0 : 1.0, 0.0};
+}
+
+void GraspController::finger_pose(int f, const FingerVector& q_des, double kp_scale,
+                                  JointCommand& cmd) const {
+  const FingerGains& g = config_.finger;
+  for (int j = 0; j < kFingerJointsPerFinger; ++j) {
+    const double kp = j == kAbd ? g.kp_abd : g.kp_flex * (j == kDip ? 1.0 : kp_scale);
+    cmd.finger[f * kFingerJointsPerFinger + j] = {q_des[j], 0.0, kp, g.kd, 0.0};
+  }
+}
+
+void GraspController::add_force(int f, const Eigen::Vector3d& force, JointCommand& cmd) const {
+  // J^T F on MCP and PIP; the abduction holds its pose and DIP the fingertip's heading
+  for (int j : {static_cast<int>(kMcp), static_cast<int>(kPip)}) {
+    cmd.finger[f * kFingerJointsPerFinger + j].tau_ff += jac_[f].col(j).dot(force);
+  }
+}
+
+void GraspController::fingers(const RobotState& state, const SensorFrame& sensors,
+                              JointCommand& cmd) {
+  const ReflexSwitches& on = config_.reflexes;
+  for (Finger f : {kLeft, kRight}) {
+    FingerVector q_des = nominal_q_[f];
+    switch (finger_mode_) {
+      case FingerMode::kOpenWithFields: {
+        const FingertipField field = potential_field(
+            finger_proximity(sensors, f),
+            {-frames_[f].sensor_rotation.col(2), frames_[f].sensor_rotation.col(0),
+             frames_[f].sensor_rotation.col(2)},
+            config_.reflex, on.collision_avoidance, on.contour_following);
+        status_.field_active[f] = field.active;
+        if (!field.any()) {
+          finger_pose(f, q_des, 1.0, cmd);
+          break;
+        }
+        // compliant fingers that the field pushes around; DIP keeps the nominal heading
+        q_des[kDip] = finger_heading(nominal_q_[f]) - q_[f][kMcp] - q_[f][kPip];
+        finger_pose(f, q_des, config_.compliance.kp_scale, cmd);
+        const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
+        add_force(f, field.force - config_.compliance.tip_damping * v_tip, cmd);
+        break;
+      }
+      case FingerMode::kOpen:
+        finger_pose(f, q_des, 1.0, cmd);
+        break;
+      case FingerMode::kSqueeze: {
+        // force-controlled closing: no flexion stiffness on MCP/PIP; the tip pushes along the
+        // squeeze direction and is held by a Cartesian spring across it, so it closes on a
+        // straight line (an antipodal pinch when the object sits on that line); DIP holds the
+        // heading
+        q_des = q_[f];
+        q_des[kAbd] = 0.0;
+        q_des[kDip] = squeeze_heading_[f] - q_[f][kMcp] - q_[f][kPip];
+        finger_pose(f, q_des, 0.0, cmd);
+        const Eigen::Vector3d dir = squeeze_direction(f);
+        const Eigen::Vector3d across(-dir.y(), dir.x(), 0.0);
+        const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
+        const double hold = config_.grasp.hold_stiffness * (squeeze_hold_[f] - frames_[f].tip).dot(across) -
+                            config_.grasp.hold_damping * v_tip.dot(across);
+        add_force(f, config_.grasp.squeeze_force * dir + hold * across, cmd);
+        break;
+      }
+      case FingerMode::kMove: {
+        const double s = min_jerk((state.time - move_t0_) / config_.grasp.regrasp_move_time);
+        q_des = move_from_[f] + s * (move_to_[f] - move_from_[f]);
+        finger_pose(f, q_des, 1.0, cmd);
+        if (squeeze_while_moving_) {
+          add_force(f, config_.grasp.squeeze_force * squeeze_direction(f), cmd);
+        }
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace rg

@@ -1,0 +1,86 @@
+#pragma once
+// The reflexive grasping controller of Sec. IV and Fig. 4, and the naive baseline, as one state
+// machine whose reflexes are switched by the configuration:
+//
+//   approach --(trigger, eq. 6 | target reached)--> closing --(eq. 10)--> lift -> transport
+//     -> place -> release -> retract -> done
+//   closing --(settled, not successful)--> re-grasp (eqs. 7-9) --> closing ...
+//   closing --(t_fail | empty hand)--> release -> retract -> failed
+//
+// The baseline runs the same machine with every reflex off: it approaches in its nominal pose,
+// closes when it reaches the target, waits a fixed time and lifts.
+//
+// Pure: update() reads only its arguments, never allocates and never blocks; the only clock is
+// RobotState::time. A new Goal (a different id) restarts the machine.
+
+#include "control/finger_kinematics.h"
+#include "control/grasp_controller_config.h"
+#include "control/grasp_phase.h"
+#include "core/controller.h"
+
+namespace rg {
+
+class GraspController final : public Controller {
+ public:
+  GraspController(const PlatformGeometry& geometry, const GraspControllerConfig& config);
+
+  JointCommand update(const RobotState& state, const SensorFrame& sensors,
+                      const Goal& goal) override;
+  const GraspStatus& status() const { return status_; }
+  const GraspControllerConfig& config() const { return config_; }
+
+ private:
+  enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove };
+
+  void start(const RobotState& state, const Goal& goal);
+  void enter(GraspPhase phase, double time);
+  void step_phase(const RobotState& state, const SensorFrame& sensors);
+  void trigger(TriggerCause cause, double time);
+  void begin_regrasp(const SensorFrame& sensors, double time);
+  void start_move(int waypoint, double time);
+  void start_squeeze();
+  void begin_transport(double time);
+  void begin_retract(double time, bool failed);
+  void hold_arm(double time);
+  void fingers(const RobotState& state, const SensorFrame& sensors, JointCommand& cmd);
+  void finger_pose(int f, const FingerVector& q_des, double kp_scale, JointCommand& cmd) const;
+  void add_force(int f, const Eigen::Vector3d& force, JointCommand& cmd) const;
+  Eigen::Vector3d squeeze_direction(int f) const;
+
+  PlatformGeometry geometry_;
+  GraspControllerConfig config_;
+  ArmTracker tracker_;
+  GraspStatus status_;
+
+  // per-tick kinematics of the measured fingers (gripper frame)
+  std::array<FingerFrames, 2> frames_{};
+  std::array<FingerVector, 2> q_{}, qd_{};
+  std::array<FingerJacobian, 2> jac_{};
+  std::array<double, 2> tip_speed_{}, q_tip_{};
+
+  int goal_id_ = -1;
+  bool started_ = false;
+  Goal goal_{};
+  double phase_start_ = 0.0;
+  CartesianTrajectory trajectory_;
+  double trajectory_t0_ = 0.0;
+  CartesianSample arm_sample_{};
+  Eigen::Vector3d palm_grasp_ = Eigen::Vector3d::Zero();  // palm at the grasp target, world
+  int transport_segments_ = 0;  // lift, transport, lower: which segment ends which phase
+
+  FingerMode finger_mode_ = FingerMode::kOpenWithFields;
+  std::array<FingerVector, 2> nominal_q_{};
+  // re-grasp execution
+  RegraspPlan plan_{};
+  int plan_waypoint_ = 0;
+  std::array<FingerVector, 2> move_from_{}, move_to_{};
+  double move_t0_ = 0.0;
+  bool squeeze_while_moving_ = false;
+  bool retract_failed_ = false;
+  std::array<double, 2> squeeze_heading_{};  // DIP holds this fingertip heading while squeezing
+  std::array<Eigen::Vector3d, 2> squeeze_hold_{};  // tip position the squeeze line runs through
+  bool have_object_ = false;  // an object estimate from the contacts
+  ObjectEstimate object_{};
+};
+
+}  // namespace rg

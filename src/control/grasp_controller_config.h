@@ -1,0 +1,68 @@
+#pragma once
+// Everything that configures a GraspController. The three controllers of Sec. V-A share it and
+// differ only in `reflexes` and the nominal hand pose (make_controller_config in
+// src/experiment builds them from the scenario).
+
+#include "control/arm_tracker.h"
+#include "control/cartesian_trajectory.h"
+#include "control/reflex_params.h"
+#include "control/regrasp_planner.h"
+
+namespace rg {
+
+enum class ControllerKind { kBaseline, kPartial, kFull };
+const char* to_string(ControllerKind kind);
+
+struct ReflexSwitches {
+  bool collision_avoidance = false;  // out and forward potential fields
+  bool contour_following = false;    // inward potential field
+  bool triggering = false;           // early grasp triggers (eq. 6)
+  bool evaluation = false;           // grasp evaluation (eq. 10) and t_fail
+  bool regrasp = false;              // re-grasp planning (eqs. 7-9)
+};
+
+struct FingerGains {
+  double kp_abd = 8.0;   // [N m/rad]
+  double kp_flex = 2.5;  // [N m/rad]
+  double kd = 0.05;      // [N m s/rad]
+};
+
+// Motion of the task around the grasp (not in the paper's Table I; scenario keys task.*).
+struct TaskMotion {
+  double grasp_depth = 0.10;        // [m] palm -> target object centre along the approach
+  double approach_distance = 0.15;  // [m] the approach's straight final segment
+  double approach_speed = 0.25;     // [m/s] peak speed on it
+  CartesianLimits transport{0.5, 2.0, 2.0, 8.0, 0.2};  // everything else
+  double lift_height = 0.10;        // [m]
+  double place_clearance = 0.005;   // [m] palm height above the grasp height when releasing
+  double release_time = 0.4;        // [s] fingers opening before the hand withdraws
+  double retract_distance = 0.08;   // [m] back along -approach after release
+};
+
+struct GraspParams {
+  double squeeze_force = 4.0;       // [N] closing force per fingertip (force-controlled close)
+  double hold_stiffness = 200.0;    // [N/m] holds the tip on its closing line
+  double hold_damping = 2.0;        // [N s/m]
+  double min_close_time = 0.25;     // [s] closing before a re-grasp may be planned
+  double baseline_close_time = 0.8; // [s] the baseline's closing time before it lifts
+  int max_regrasps = 3;
+  double regrasp_move_time = 0.35;  // [s] per re-grasp waypoint
+  double empty_q_tip = 0.35;        // [rad] tips this far closed with no contact: empty hand
+};
+
+struct GraspControllerConfig {
+  ControllerKind kind = ControllerKind::kFull;
+  ReflexSwitches reflexes;
+  ReflexParams reflex;
+  FieldCompliance compliance;
+  RegraspGeometry regrasp_geometry;
+  GraspParams grasp;
+  TaskMotion task;
+  ArmGains arm;
+  FingerGains finger;
+  TipTarget nominal_tip{0.13, 0.08, 0.0};  // left tip; the right one is mirrored in y
+};
+
+ReflexSwitches reflexes_of(ControllerKind kind);
+
+}  // namespace rg

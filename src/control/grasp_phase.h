@@ -1,0 +1,38 @@
+#pragma once
+// The states of Fig. 4 and what a GraspController reports about itself (for logs, results and
+// video overlays).
+
+#include <array>
+
+#include "control/grasp_trigger.h"
+#include "control/regrasp_planner.h"
+
+namespace rg {
+
+enum class GraspPhase {
+  kApproach,   // arm to the target, fingers in the open-hand pose with the fields active
+  kClosing,    // grasp attempt: force-controlled close, evaluated by eq. (10)
+  kRegrasp,    // executing a re-grasp plan
+  kLift,
+  kTransport,
+  kPlace,      // lowering to the place height
+  kRelease,    // opening the hand
+  kRetract,
+  kDone,       // released at the place location
+  kFailed,     // gave up (t_fail, empty hand, unreachable target); the hand opened and withdrew
+};
+const char* to_string(GraspPhase phase);
+
+struct GraspStatus {
+  GraspPhase phase = GraspPhase::kApproach;
+  TriggerCause trigger = TriggerCause::kNone;
+  double trigger_time = -1.0;  // [s] RobotState time of the trigger
+  double grasp_time = -1.0;    // [s] when the grasp was declared (or the baseline lifted)
+  int regrasps = 0;
+  std::array<RegraspKind, 8> regrasp_kinds{};
+  std::array<std::array<bool, 3>, 2> field_active{};  // per finger: out, forward, in
+  bool failed_empty = false;  // gave up because the hand closed on nothing
+  bool finished() const { return phase == GraspPhase::kDone || phase == GraspPhase::kFailed; }
+};
+
+}  // namespace rg

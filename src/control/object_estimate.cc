@@ -1,0 +1,58 @@
+#include "control/object_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rg {
+
+ContactGeometry contact_geometry(const FingerGeometry& g, const FingerFrames& frames,
+                                 const FingertipContact& tip) {
+  ContactGeometry c;
+  c.in_contact = tip.in_contact;
+  if (!tip.in_contact) return c;
+  c.point = contact_point(g, frames, tip.theta, tip.phi);
+  c.normal = frames.sensor_rotation * contact_direction(tip.theta, tip.phi);
+  return c;
+}
+
+namespace {
+
+Eigen::Vector3d planar(Eigen::Vector3d v) {
+  v.z() = 0.0;
+  return v;
+}
+
+}  // namespace
+
+ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
+                               const std::array<ContactGeometry, 2>& in_surface) {
+  ObjectEstimate e;
+  std::array<ContactGeometry, 2> c = contacts;
+  const int n_contacts = (c[0].in_contact ? 1 : 0) + (c[1].in_contact ? 1 : 0);
+  if (n_contacts == 0) return e;
+  // a missing contact is replaced by what the other finger's inward ray sees
+  for (int f = 0; f < 2; ++f) {
+    if (!c[f].in_contact) {
+      if (!in_surface[f].in_contact) return e;
+      c[f] = in_surface[f];
+    }
+  }
+  e.two_contacts = n_contacts == 2;
+  const Eigen::Vector3d pl = planar(c[0].point), pr = planar(c[1].point);
+  const Eigen::Vector3d nl = planar(c[0].normal).normalized();
+  const Eigen::Vector3d nr = planar(c[1].normal).normalized();
+  // p_l - p_r = r (n_r - n_l): least squares for r
+  const Eigen::Vector3d dn = nr - nl;
+  const double dn2 = dn.squaredNorm();
+  if (dn2 < 1e-6) return e;  // parallel normals: no circle
+  e.radius = std::max(0.0, (pl - pr).dot(dn) / dn2);
+  e.centre = 0.5 * (pl + e.radius * nl + pr + e.radius * nr);
+  e.centre.z() = 0.5 * (c[0].point.z() + c[1].point.z());
+  const Eigen::Vector3d chord = (pr - pl).normalized();
+  e.antipodal_error = {std::acos(std::clamp(nl.dot(chord), -1.0, 1.0)),
+                       std::acos(std::clamp(nr.dot(-chord), -1.0, 1.0))};
+  e.valid = true;
+  return e;
+}
+
+}  // namespace rg

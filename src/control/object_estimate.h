@@ -1,0 +1,40 @@
+#pragma once
+// The object as the contacts see it: a circle in the gripper's x-y plane fitted to the two
+// fingertip contacts (points and normals), as Sec. IV-C estimates r_obj and (x_obj, y_obj, z_obj).
+//
+// Each contact lies on the circle and its normal (into the object) points at the centre, so
+// c = p_l + r n_l = p_r + r n_r; r is the least-squares solution, c the mean of the two. With one
+// contact the inward ToF reading of the other finger supplies a second surface point.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "control/finger_kinematics.h"
+#include "core/sensor_frame.h"
+
+namespace rg {
+
+struct ObjectEstimate {
+  bool valid = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // [m], gripper frame
+  double radius = 0.0;                                // [m]
+  bool two_contacts = false;
+  // angle between each contact normal and the line joining the contacts (0 = antipodal) [rad]
+  std::array<double, 2> antipodal_error{};
+};
+
+struct ContactGeometry {
+  bool in_contact = false;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // on the tip surface, gripper frame
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, from the tip into the object
+};
+
+// A fingertip's contact in the gripper frame from its sensor reading and finger kinematics.
+ContactGeometry contact_geometry(const FingerGeometry& g, const FingerFrames& frames,
+                                 const FingertipContact& tip);
+
+// `in_surface`: per finger, a surface point seen by the inward ToF ray (or not valid).
+ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
+                               const std::array<ContactGeometry, 2>& in_surface);
+
+}  // namespace rg

@@ -1,0 +1,146 @@
+#include "experiment/grasp_trial.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/arm_ik.h"
+#include "control/finger_ik.h"
+#include "core/error.h"
+#include "experiment/controller_factory.h"
+
+namespace rg {
+namespace {
+
+constexpr double kLiftedHeight = 0.03;    // [m] above its start: the object was carried
+constexpr double kFallenTilt = 60.0 * kDeg;  // the object lies on its side
+constexpr double kSettleTime = 0.5;       // [s] simulated after the controller finishes
+
+double tilt_of(const Pose3& p) {
+  // angle between the body's z axis and world up: from the quaternion (w, x, y, z)
+  const auto& q = p.quat;
+  const double up_z = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+  return std::acos(std::clamp(up_z, -1.0, 1.0));
+}
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+std::uint64_t trial_seed(std::uint64_t seed, ControllerKind kind, int cell) {
+  return splitmix64(splitmix64(seed) ^ splitmix64((static_cast<std::uint64_t>(kind) << 32) |
+                                                  static_cast<std::uint32_t>(cell)));
+}
+
+GraspTrialRunner::GraspTrialRunner(const mjModel* model, const Scenario& s)
+    : model_(model), scenario_(s) {
+  const int body = mj_name2id(model, mjOBJ_BODY, "object");
+  RG_CHECK(body >= 0, "the trial's model has no body 'object'");
+  const double centre_z = s.scene.surface_z + object_bottom_depth(model, body);
+  goal_.target = {s.task.target_xy[0], s.task.target_xy[1], centre_z};
+  goal_.place = {s.task.place_xy[0], s.task.place_xy[1], centre_z};
+  goal_.approach_yaw = s.task.approach_yaw;
+  goal_.id = 1;
+  const ArmIkResult home = solve_arm_ik_horizontal(
+      PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.task.approach_yaw);
+  if (!home.success) {
+    throw ConfigError(std::string("arm.home_palm: no IK solution (") + to_string(home.status) +
+                      "); choose a palm position inside the workspace");
+  }
+  for (int i = 0; i < kArmJoints; ++i) home_q_[i] = home.q[i];
+}
+
+TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 2>& offset,
+                                  std::uint64_t seed, const TrialObserver& observer,
+                                  const std::function<void(SimBackend&)>& on_backend) const {
+  const Scenario& s = scenario_;
+  const PlatformGeometry geometry;
+  const GraspControllerConfig config = make_controller_config(s, kind);
+  GraspController controller(geometry, config);
+
+  SimBackend backend(model_, s, seed);
+  backend.place_object("object", goal_.target[0] + offset[0], goal_.target[1] + offset[1],
+                       s.object.yaw, s.scene.surface_z);
+  // start in the home pose with the hand already open in the controller's nominal pose
+  std::array<double, kFingerJoints> finger_q{};
+  for (Finger f : {kLeft, kRight}) {
+    const TipTarget& t = config.nominal_tip;
+    const FingerVector q =
+        solve_finger_ik_within_limits(geometry.finger, f, t.x, finger_side(f) * t.y, t.heading).q;
+    for (int j = 0; j < kFingerJointsPerFinger; ++j) finger_q[f * kFingerJointsPerFinger + j] = q[j];
+  }
+  backend.reset(home_q_, finger_q);
+  backend.configure();
+  backend.activate();
+  if (on_backend) on_backend(backend);
+  const Pose3 start = backend.body_pose("object");
+
+  TrialResult result;
+  TrialRecord& rec = result.record;
+  rec.controller = to_string(kind);
+  rec.dx_mm = offset[0] * 1e3;
+  rec.dy_mm = offset[1] * 1e3;
+  bool lifted = false, fell_before_lift = false;
+  double finished_at = -1.0;
+  RobotState state;
+  SensorFrame sensors;
+  Status status = backend.read(state, sensors);
+  while (status == Status::kOk && state.time < s.task.time_limit) {
+    const JointCommand cmd = controller.update(state, sensors, goal_);
+    if (observer) observer({state, sensors, controller.status(), backend});
+    status = backend.write(cmd);
+    if (status != Status::kOk) break;
+    status = backend.read(state, sensors);
+    const Pose3 object = backend.body_pose("object");
+    if (object.pos[2] > start.pos[2] + kLiftedHeight) lifted = true;
+    if (!lifted && tilt_of(object) > kFallenTilt) {
+      fell_before_lift = true;
+      break;  // nothing can bring it back: save the rest of the trial's time
+    }
+    if (controller.status().finished()) {
+      if (finished_at < 0) finished_at = state.time;
+      if (state.time - finished_at >= kSettleTime) break;
+    }
+  }
+  result.status = controller.status();
+  result.simulated = state.time;
+  rec.trial_time = state.time;
+  rec.time_to_grasp = result.status.grasp_time;
+  rec.trigger = to_string(result.status.trigger);
+  rec.regrasps = result.status.regrasps;
+  for (int i = 0; i < std::min<int>(result.status.regrasps, result.status.regrasp_kinds.size());
+       ++i) {
+    if (i) rec.regrasp_kinds += "+";
+    rec.regrasp_kinds += to_string(result.status.regrasp_kinds[i]);
+  }
+  rec.peak_force = backend.peak_tip_force();
+
+  const Pose3 end = backend.body_pose("object");
+  const double place_error =
+      std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]);
+  const bool resting = std::abs(end.pos[2] - start.pos[2]) < 0.01;
+  const bool upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
+  if (!backend.fault().empty()) {
+    rec.outcome = TrialOutcome::kSimFault;
+    rec.fault = backend.fault();
+  } else if (fell_before_lift) {
+    rec.outcome = TrialOutcome::kKnockedOver;
+  } else if (result.status.phase == GraspPhase::kDone && lifted && resting && upright &&
+             place_error <= s.task.place_tolerance) {
+    rec.outcome = TrialOutcome::kSuccess;
+  } else if (lifted) {
+    rec.outcome = TrialOutcome::kDropped;
+  } else if (!result.status.finished()) {
+    rec.outcome = TrialOutcome::kTimeout;
+  } else {
+    rec.outcome = upright ? TrialOutcome::kMissed : TrialOutcome::kKnockedOver;
+  }
+  rec.success = rec.outcome == TrialOutcome::kSuccess;
+  return result;
+}
+
+}  // namespace rg

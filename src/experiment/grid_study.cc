@@ -1,0 +1,194 @@
+#include "experiment/grid_study.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "core/error.h"
+#include "experiment/controller_factory.h"
+#include "experiment/grasp_trial.h"
+#include "experiment/grid_figure.h"
+#include "experiment/progress_bar.h"
+#include "experiment/trial_csv.h"
+#include "scenario/scenario_loader.h"
+#include "sim/scene_builder.h"
+
+namespace rg {
+namespace {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+int half_cells(double half_extent, double step) {
+  return static_cast<int>(std::floor(half_extent / step + 1e-9));
+}
+
+// A DIR holds one study: the effective scenario of the first run must match every resume.
+void claim_directory(const std::string& dir, const std::string& effective) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  const fs::path path = fs::path(dir) / "scenario.yaml";
+  if (fs::exists(path)) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str() != effective) {
+      throw ConfigError(path.string() +
+                        ": this directory holds a study of a different scenario; use another "
+                        "--out or delete the directory to start over");
+    }
+    return;
+  }
+  write_file_atomically(path.string(), effective);
+}
+
+struct Task {
+  ControllerKind kind;
+  std::string controller;
+  GridCellSpec cell;
+};
+
+}  // namespace
+
+std::vector<GridCellSpec> grid_cells(const GridConfig& g) {
+  const int nx = half_cells(g.half_extent_x, g.step), ny = half_cells(g.half_extent_y, g.step);
+  std::vector<GridCellSpec> cells;
+  for (int iy = -ny; iy <= ny; ++iy) {
+    for (int ix = -nx; ix <= nx; ++ix) {
+      cells.push_back({static_cast<int>(cells.size()), ix, iy, ix * g.step, iy * g.step});
+    }
+  }
+  return cells;
+}
+
+StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
+                          const std::vector<std::string>& controllers) {
+  StudyInfo info;
+  info.scenario = scenario_name;
+  info.seed = s.seed;
+  info.step_mm = s.grid.step * 1e3;
+  info.ix_max = half_cells(s.grid.half_extent_x, s.grid.step);
+  info.iy_max = half_cells(s.grid.half_extent_y, s.grid.step);
+  info.ix_min = -info.ix_max;
+  info.iy_min = -info.iy_max;
+  info.nominal_x_m = s.task.target_xy[0];
+  info.nominal_y_m = s.task.target_xy[1];
+  info.controllers = controllers;
+  return info;
+}
+
+GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
+  const std::vector<std::string> controllers =
+      o.controllers.empty() ? split_list(s.grid.controllers) : o.controllers;
+  if (controllers.empty()) throw ConfigError("grid.controllers: no controller to run");
+  std::vector<ControllerKind> kinds;
+  for (const auto& c : controllers) kinds.push_back(controller_kind(c));
+  const std::vector<GridCellSpec> cells = grid_cells(s.grid);
+
+  claim_directory(o.out_dir, scenario_to_yaml(s));
+  const std::string csv = (std::filesystem::path(o.out_dir) / "trials.csv").string();
+  truncate_torn_tail(csv);
+  std::set<std::pair<std::string, int>> finished;
+  for (const TrialRecord& r : read_trials_csv(csv)) finished.insert({r.controller, r.cell});
+
+  std::vector<Task> tasks;
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    for (const GridCellSpec& c : cells) {
+      if (!finished.count({controllers[k], c.cell})) tasks.push_back({kinds[k], controllers[k], c});
+    }
+  }
+
+  GridStudyReport report;
+  report.trials_resumed = static_cast<int>(finished.size());
+  const ModelPtr model = build_model(s);
+  const GraspTrialRunner runner(model.get(), s);
+  TrialCsvWriter writer(o.out_dir);
+  ProgressBar progress(tasks.size() + finished.size(), "grid", finished.size(), stderr,
+                       o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
+
+  // workers take tasks in order; finished rows wait in `pending` until every earlier task is
+  // written, so trials.csv has the same order for any number of jobs
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::map<std::size_t, TrialRecord> pending;
+  std::size_t next_to_write = 0;
+  double simulated = 0.0;
+  std::exception_ptr failure;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+      const Task& t = tasks[i];
+      TrialResult result;
+      try {
+        result = runner.run(t.kind, {t.cell.dx, t.cell.dy}, trial_seed(s.seed, t.kind, t.cell.cell));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = tasks.size();
+        return;
+      }
+      result.record.cell = t.cell.cell;
+      result.record.ix = t.cell.ix;
+      result.record.iy = t.cell.iy;
+      std::lock_guard<std::mutex> lock(mutex);
+      simulated += result.simulated;
+      pending.emplace(i, result.record);
+      while (!pending.empty() && pending.begin()->first == next_to_write) {
+        writer.append(pending.begin()->second);
+        pending.erase(pending.begin());
+        ++next_to_write;
+      }
+      progress.advance(1, t.controller);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
+  for (auto& th : threads) th.join();
+  progress.finish();
+  if (failure) std::rethrow_exception(failure);
+
+  report.trials_run = static_cast<int>(tasks.size());
+  report.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.simulated_s = simulated;
+
+  const StudyInfo info = grid_study_info(s, o.scenario_name, controllers);
+  report.summary = summarize_study(read_trials_csv(csv), info);
+  write_summary_json(report.summary, o.out_dir);
+  GridFigureOptions figure;
+  const double depth_mm = s.task.grasp_depth * 1e3;
+  const double base_mm = PlatformGeometry{}.finger.base_half_spacing * 1e3;
+  figure.finger_bases_mm = {{-depth_mm, base_mm}, {-depth_mm, -base_mm}};
+  write_grid_figure(report.summary, figure, o.out_dir);
+  return report;
+}
+
+void print_speed_report(std::FILE* out, const GridStudyReport& r, int jobs) {
+  if (r.trials_run == 0 || r.wall_s <= 0) {
+    std::fprintf(out, "speed: no trial run now (%d resumed from trials.csv)\n", r.trials_resumed);
+    return;
+  }
+  const double sim_rate = r.simulated_s / r.wall_s;
+  std::fprintf(out,
+               "speed: %d trials in %.1f s wall (%d resumed): %.2f trials/s, %.1f simulated s "
+               "per wall s (%.1f per core, %d jobs)\n",
+               r.trials_run, r.wall_s, r.trials_resumed, r.trials_run / r.wall_s, sim_rate,
+               sim_rate / std::max(1, jobs), std::max(1, jobs));
+}
+
+}  // namespace rg

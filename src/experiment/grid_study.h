@@ -1,0 +1,49 @@
+#pragma once
+// The 12.5 mm grid study of Sec. V-A and Fig. 6: every trial commands the same nominal grasp
+// location while the object is displaced on a grid in world x/y; each controller runs every cell.
+//
+// Trials run on `jobs` threads (one mjData each, one shared mjModel). Rows reach DIR/trials.csv in
+// the study's fixed order (controller, then cell) as soon as they and every earlier trial are
+// done, so the file is the same for any --jobs and a killed study resumes where it stopped: rows
+// already in the file are not run again. DIR/scenario.yaml records the effective scenario; a
+// resume against a different one is refused.
+
+#include <string>
+#include <vector>
+
+#include "experiment/study_summary.h"
+#include "scenario/scenario.h"
+
+namespace rg {
+
+struct GridStudyOptions {
+  std::string scenario_name;             // for the summary (the file the user gave)
+  std::vector<std::string> controllers;  // empty: the scenario's grid.controllers
+  int jobs = 1;
+  std::string out_dir;
+  bool progress = true;  // a progress line on stderr
+};
+
+struct GridCellSpec {
+  int cell = 0;
+  int ix = 0, iy = 0;
+  double dx = 0.0, dy = 0.0;  // [m]
+};
+
+struct GridStudyReport {
+  StudySummary summary;
+  int trials_run = 0;      // in this invocation (a resumed study skips finished ones)
+  int trials_resumed = 0;  // found finished in trials.csv
+  double wall_s = 0.0;
+  double simulated_s = 0.0;  // of the trials run now
+};
+
+std::vector<GridCellSpec> grid_cells(const GridConfig& grid);
+StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
+                          const std::vector<std::string>& controllers);
+// Throws ConfigError for bad input (an unknown controller, a DIR holding another study).
+GridStudyReport run_grid_study(const Scenario& scenario, const GridStudyOptions& options);
+// The study's speed, for the terminal (never in summary.json: results stay byte-identical).
+void print_speed_report(std::FILE* out, const GridStudyReport& report, int jobs);
+
+}  // namespace rg
