@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   rg::app::add_info_command(app, exit_code);
   rg::app::add_keys_command(app, exit_code);
   rg::app::add_run_command(app, exit_code);
+  rg::app::add_grid_command(app, exit_code);
+  rg::app::add_emulate_command(app, exit_code);
+  rg::app::add_render_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

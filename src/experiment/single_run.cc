@@ -51,11 +51,13 @@ void print_frame(std::FILE* log, const RobotState& state, const SensorFrame& sen
 
 }  // namespace
 
-SingleRunReport run_single_demo(const Scenario& s, std::FILE* log) {
+SingleRunReport run_single_demo(const Scenario& s, std::FILE* log,
+                                const std::function<void(SimBackend&)>& attach) {
   const PlatformGeometry geometry;
   ModelPtr model = build_model(s);
   SimBackend backend(model.get(), s, s.seed);
-  backend.place_object("object", s.object.xy[0], s.object.xy[1], s.object.yaw, s.scene.surface_z);
+  backend.place_object("object", s.task.target_xy[0] + s.object.offset[0],
+                       s.task.target_xy[1] + s.object.offset[1], s.object.yaw, s.scene.surface_z);
   const ArmIkResult home =
       solve_arm_ik_horizontal(geometry.arm, Eigen::Vector3d(s.arm.home_palm.data()), 0.0);
   if (!home.success) {
@@ -65,15 +67,30 @@ SingleRunReport run_single_demo(const Scenario& s, std::FILE* log) {
   std::array<double, kArmJoints> arm_q{};
   for (int i = 0; i < kArmJoints; ++i) arm_q[i] = home.q[i];
   backend.reset(arm_q, {});
+  if (attach) attach(backend);
+  const DemoLoopResult loop = run_demo_loop(backend, s, log);
+  SingleRunReport report;
+  report.fault = backend.fault();
+  const mjData* d = backend.data();
+  const double* p = d->site_xpos + 3 * backend.map().palm_site;
+  report.palm_error = (Eigen::Vector3d(p) - Eigen::Vector3d(s.run.pregrasp.data())).norm();
+  report.peak_tip_force = backend.peak_tip_force();
+  report.left_contact = loop.sensors.tip[0].in_contact;
+  report.right_contact = loop.sensors.tip[1].in_contact;
+  return report;
+}
+
+DemoLoopResult run_demo_loop(Backend& backend, const Scenario& s, std::FILE* log) {
+  const PlatformGeometry geometry;
   backend.configure();
   backend.activate();
 
   DemoController controller(s, geometry);
   std::fprintf(log, "proximity order: out_l fwd_l in_l palm in_r fwd_r out_r\n");
-  RobotState state;
-  SensorFrame sensors;
+  DemoLoopResult r;
+  RobotState& state = r.state;
+  SensorFrame& sensors = r.sensors;
   double next_print = 0.0;
-  SingleRunReport report;
   while (backend.read(state, sensors) == Status::kOk && state.time < s.run.duration) {
     if (state.time >= next_print - 1e-9) {
       print_frame(log, state, sensors);
@@ -82,14 +99,7 @@ SingleRunReport run_single_demo(const Scenario& s, std::FILE* log) {
     if (backend.write(controller.update(state, sensors, Goal{})) != Status::kOk) break;
   }
   backend.deactivate();
-  report.fault = backend.fault();
-  const mjData* d = backend.data();
-  const double* p = d->site_xpos + 3 * backend.map().palm_site;
-  report.palm_error = (Eigen::Vector3d(p) - Eigen::Vector3d(s.run.pregrasp.data())).norm();
-  report.peak_tip_force = backend.peak_tip_force();
-  report.left_contact = sensors.tip[0].in_contact;
-  report.right_contact = sensors.tip[1].in_contact;
-  return report;
+  return r;
 }
 
 }  // namespace rg

@@ -1,0 +1,336 @@
+#include "hw/can_backend.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/error.h"
+#include "hw/socket_io.h"
+#include "hw/stop_signal.h"
+
+namespace rg::hw {
+namespace {
+
+std::string ms(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f ms", seconds * 1e3);
+  return buf;
+}
+
+}  // namespace
+
+CanBackend::CanBackend(std::unique_ptr<Transport> transport, const CanConfig& config,
+                       const PlatformGeometry& geometry)
+    : transport_(std::move(transport)),
+      config_(config),
+      geometry_(geometry),
+      limiter_(geometry, config),
+      watchdog_(config.watchdog_timeout),
+      stats_(1.0 / config.loop_hz),
+      period_(1.0 / config.loop_hz) {
+  RG_CHECK(transport_ != nullptr, "CanBackend needs a transport");
+  last_reply_.fill(-1.0);
+  epoch_ = monotonic_now();
+}
+
+CanBackend::~CanBackend() { deactivate(); }
+
+double CanBackend::now() const { return monotonic_now() - epoch_; }
+
+bool CanBackend::drain() {
+  RxFrame rx;
+  for (;;) {
+    switch (transport_->receive(rx)) {
+      case RxResult::kFrame:
+        handle(rx);
+        break;
+      case RxResult::kEmpty:
+        return true;
+      case RxResult::kError:
+        return false;
+    }
+  }
+}
+
+void CanBackend::handle(const RxFrame& rx) {
+  const CanFrame& f = rx.frame;
+  if (f.id == config_.master_id) {
+    const int id = motor_reply_id(f);
+    int motor = -1;
+    for (int i = 0; i < kArmJoints; ++i) {
+      if (static_cast<int>(config_.motors[i].id) == id) motor = i;
+    }
+    const MotorConfig& m = config_.motors[motor < 0 ? 0 : motor];
+    MotorReply reply;
+    if (decode_motor_reply(f, config_.master_id, motor < 0 ? -1 : id, m.ranges, reply, decode_) !=
+        DecodeResult::kOk) {
+      return;
+    }
+    arm_[motor] = reply_to_joint(reply, m);
+    last_reply_[motor] = rx.stamp;
+    watchdog_.feed(motor, rx.stamp);
+  } else if (f.id == config_.gripper.state_id) {
+    GripperState s;
+    if (decode_gripper_state(f, config_.gripper.state_id, config_.gripper.ranges, s, decode_) !=
+        DecodeResult::kOk) {
+      return;
+    }
+    gripper_ = s;
+    gripper_stamp_ = rx.stamp;
+    last_reply_[kArmJoints] = rx.stamp;
+    watchdog_.feed(kArmJoints, rx.stamp);
+  } else {
+    decode_.record(DecodeResult::kWrongId);
+  }
+}
+
+bool CanBackend::await_reply(int device, double since, bool enabled) {
+  const double deadline = since + config_.answer_timeout;
+  for (;;) {
+    if (!drain()) {
+      throw ConfigError(transport_->error() + "; check the bus (hw/README.md)");
+    }
+    const bool answered =
+        last_reply_[device] >= since && (device < kArmJoints || !enabled || gripper_.enabled);
+    if (answered) return true;
+    const double left = deadline - monotonic_now();
+    if (left <= 0) return false;
+    transport_->wait(left);
+  }
+}
+
+void CanBackend::send_config(const CanFrame& f, int device) {
+  if (transport_->send(f) != Status::kOk) {
+    throw ConfigError(transport_->error() + " (sending to " + device_name(config_, device) +
+                      "); check the bus (hw/README.md)");
+  }
+}
+
+void CanBackend::configure() {
+  if (phase_ != Phase::kIdle) return;
+  transport_->set_filter({config_.master_id, config_.gripper.state_id});
+  const std::string fix =
+      "; check its power, wiring and CAN id (hw/README.md), or that `reflexgrasp emulate` "
+      "serves this bus";
+  for (int i = 0; i <= kArmJoints; ++i) {
+    const double since = monotonic_now();
+    send_config(i < kArmJoints ? encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit)
+                               : encode_gripper_special(config_.gripper.command_id,
+                                                        GripperFrameKind::kDisable),
+                i);
+    if (!await_reply(i, since)) {
+      throw ConfigError(transport_->name() + ": " + device_name(config_, i) +
+                        " did not answer within " + ms(config_.answer_timeout) + fix);
+    }
+  }
+  phase_ = Phase::kConfigured;
+}
+
+void CanBackend::fail_activation(const std::string& why) {
+  send_exit();
+  phase_ = Phase::kConfigured;
+  throw ConfigError(transport_->name() + ": " + why);
+}
+
+void CanBackend::activate() {
+  if (phase_ == Phase::kIdle) configure();
+  if (phase_ == Phase::kActive) return;
+  fault_.clear();
+  stop_reason_.clear();
+  // motor mode one drive at a time, in order, each confirmed before the next
+  for (int i = 0; i < kArmJoints; ++i) {
+    const double since = monotonic_now();
+    send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kEnter), i);
+    if (!await_reply(i, since)) {
+      fail_activation(device_name(config_, i) + " did not confirm motor mode within " +
+                      ms(config_.answer_timeout) + "; every drive was sent exit-motor-mode");
+    }
+    const double q = arm_[i].q, margin = config_.activation_margin;
+    if (q < geometry_.arm.q_min[i] - margin || q > geometry_.arm.q_max[i] + margin) {
+      char buf[200];
+      std::snprintf(buf, sizeof(buf),
+                    "%s reports q = %.3f rad, outside the joint's limits [%.3f, %.3f]; check its "
+                    "zero offset (hw/README.md) before powering the arm",
+                    device_name(config_, i).c_str(), q, geometry_.arm.q_min[i],
+                    geometry_.arm.q_max[i]);
+      fail_activation(buf);
+    }
+  }
+  const double since = monotonic_now();
+  send_config(encode_gripper_special(config_.gripper.command_id, GripperFrameKind::kEnable),
+              kArmJoints);
+  if (!await_reply(kArmJoints, since, true)) {
+    fail_activation(device_name(config_, kArmJoints) + " did not confirm torque on within " +
+                    ms(config_.answer_timeout));
+  }
+  StopSignal::install();
+  signal_installed_ = true;
+  epoch_ = monotonic_now();
+  watchdog_.arm(epoch_);
+  stats_.reset();
+  first_read_ = true;
+  unconfirmed_exits_ = 0;
+  phase_ = Phase::kActive;
+}
+
+void CanBackend::deactivate() {
+  if (phase_ == Phase::kActive) safe_stop("deactivated", false);
+  if (signal_installed_) {
+    StopSignal::uninstall();
+    signal_installed_ = false;
+  }
+}
+
+Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
+  if (phase_ != Phase::kActive) return stopped();
+  double t = monotonic_now();
+  if (first_read_) {
+    first_read_ = false;
+    next_deadline_ = t + period_;
+  } else {
+    sleep_until(next_deadline_);
+    t = monotonic_now();
+    next_deadline_ += period_;
+    // after a stall, start a fresh schedule instead of a burst of catch-up cycles
+    if (next_deadline_ < t) next_deadline_ = t + period_;
+  }
+  stats_.tick(t);
+  if (!drain()) {
+    safe_stop(transport_->error(), true);
+    return Status::kError;
+  }
+  if (StopSignal::requested()) {
+    safe_stop("stop requested (Ctrl-C)", false);
+    return Status::kStop;
+  }
+  const int silent = watchdog_.expired(t);
+  if (silent >= 0) {
+    safe_stop("watchdog: " + device_name(config_, silent) + " sent no reply for " +
+                  ms(watchdog_.silence(silent, t)) + " (timeout " + ms(watchdog_.timeout()) + ")",
+              true);
+    return Status::kError;
+  }
+  if (!gripper_.enabled) {
+    safe_stop(device_name(config_, kArmJoints) + " reports torque off", true);
+    return Status::kError;
+  }
+  state.time = t - epoch_;
+  for (int i = 0; i < kArmJoints; ++i) {
+    state.arm_q[i] = arm_[i].q;
+    state.arm_qd[i] = arm_[i].qd;
+    state.arm_tau[i] = arm_[i].tau;
+  }
+  state.finger_q = gripper_.q;
+  state.finger_qd = gripper_.qd;
+  state.finger_tau = gripper_.tau;
+  sensors.timestamp = gripper_stamp_ - epoch_;
+  sensors.proximity = gripper_.proximity;
+  sensors.proximity_valid = gripper_.proximity_valid;
+  sensors.tip = gripper_.tip;
+  sensors.tip_valid = gripper_.tip_valid;
+  return Status::kOk;
+}
+
+Status CanBackend::write(const JointCommand& command) {
+  if (phase_ != Phase::kActive) return stopped();
+  JointCommand c = command;
+  const LimitResult limited = limiter_.apply(c);
+  if (limited.non_finite >= 0) {
+    safe_stop(std::string("non-finite command for ") + command_joint_name(limited.non_finite) +
+                  " rejected",
+              true);
+    return Status::kError;
+  }
+  clamped_ += static_cast<std::uint64_t>(limited.clamped);
+  for (int i = 0; i < kCommandJoints; ++i) clamped_by_joint_[i] += limited.clamped_by_joint[i];
+  for (int i = 0; i < kArmJoints; ++i) {
+    const MotorConfig& m = config_.motors[i];
+    if (transport_->send(encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges)) !=
+        Status::kOk) {
+      safe_stop(transport_->error() + " (sending to " + device_name(config_, i) + ")", true);
+      return Status::kError;
+    }
+  }
+  GripperCommand g;
+  for (int i = 0; i < kFingerJoints; ++i) g[i] = c.finger[i];
+  if (transport_->send(encode_gripper_command(config_.gripper.command_id, g,
+                                              config_.gripper.ranges)) != Status::kOk) {
+    safe_stop(transport_->error() + " (sending to " + device_name(config_, kArmJoints) + ")", true);
+    return Status::kError;
+  }
+  return Status::kOk;
+}
+
+void CanBackend::send_damping() {
+  for (int i = 0; i < kArmJoints; ++i) {
+    const MotorConfig& m = config_.motors[i];
+    const JointTarget damp{arm_[i].q, 0.0, 0.0, config_.arm_damping_kd, 0.0};
+    transport_->send(encode_motor_command(m.id, joint_to_motor(damp, m), m.ranges));
+  }
+  GripperCommand g;
+  for (int i = 0; i < kFingerJoints; ++i)
+    g[i] = {gripper_.q[i], 0.0, 0.0, config_.finger_damping_kd, 0.0};
+  transport_->send(encode_gripper_command(config_.gripper.command_id, g, config_.gripper.ranges));
+}
+
+void CanBackend::send_exit() {
+  for (int i = 0; i < kArmJoints; ++i) {
+    transport_->send(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit));
+  }
+  transport_->send(encode_gripper_special(config_.gripper.command_id, GripperFrameKind::kDisable));
+}
+
+void CanBackend::safe_stop(const std::string& reason, bool fault) {
+  if (phase_ != Phase::kActive) return;
+  phase_ = Phase::kStopped;
+  stop_reason_ = reason;
+  if (fault) fault_ = reason;
+  // damping at the loop rate (best effort: on a dead bus the sends fail and we move on), so the
+  // arm settles instead of dropping, then motor mode off
+  const double end = monotonic_now() + config_.damping_time;
+  do {
+    send_damping();
+    drain();
+    sleep_until(std::min(end, monotonic_now() + period_));
+  } while (monotonic_now() < end);
+  const double since = monotonic_now();
+  send_exit();
+  unconfirmed_exits_ = 0;
+  for (int i = 0; i < kDevices; ++i) {
+    bool ok = false;
+    try {
+      ok = await_reply(i, since);
+    } catch (const ConfigError&) {
+      ok = false;  // the bus is gone; the drives' own timeouts take over
+    }
+    if (!ok) ++unconfirmed_exits_;
+  }
+}
+
+std::string CanBackend::report() const {
+  const TransportStats& t = transport_->stats();
+  auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "%s\nbus %s: sent %llu, received %llu, corrupt %llu, bus errors %llu, send errors "
+                "%llu\nframes: %llu accepted, %llu rejected (wrong id %llu, wrong length %llu, out "
+                "of range %llu)\nclamped command fields: %llu",
+                stats_.summary().c_str(), transport_->name().c_str(), u(t.sent), u(t.received),
+                u(t.rejected), u(t.bus_errors), u(t.send_errors), u(decode_.accepted),
+                u(decode_.rejected()), u(decode_.wrong_id), u(decode_.wrong_length),
+                u(decode_.out_of_range), u(clamped_));
+  std::string out = buf;
+  const char* sep = " (";
+  for (int i = 0; i < kCommandJoints; ++i) {
+    if (clamped_by_joint_[i] == 0) continue;
+    out += sep + std::string(command_joint_name(i)) + " " + std::to_string(clamped_by_joint_[i]);
+    sep = ", ";
+  }
+  if (*sep == ',') out += ")";
+  out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
+  if (unconfirmed_exits_ > 0) {
+    out += "; " + std::to_string(unconfirmed_exits_) + " device(s) did not confirm exit-motor-mode";
+  }
+  return out;
+}
+
+}  // namespace rg::hw

@@ -1,0 +1,92 @@
+#pragma once
+// The real robot behind rg::Backend: seven MIT drives (arm) and the gripper board on CAN, through
+// any Transport (SocketCAN or UDP to the emulator).
+//
+//   configure()  opens the bus and checks that every device answers (an exit-motor-mode frame is
+//                a harmless ping: the drive stays off and replies).
+//   activate()   enters motor mode on j1..j7 in order, each verified by its reply and by a
+//                position inside the joint's limits, then enables the gripper board.
+//   read()       waits for the next period (absolute deadlines), drains the replies, runs the
+//                watchdog and builds RobotState / SensorFrame.
+//   write()      rejects non-finite commands, clamps to the limits, sends one frame per device.
+//   deactivate() damping (kp = 0, kd > 0) for config.damping_time, then exit motor mode.
+//
+// The same safe stop runs on Ctrl-C (kStop), on a watchdog trip, a bus-off, a send error or a
+// non-finite command (kError, fault() says which device or joint). Loop calls never throw.
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "control/platform_geometry.h"
+#include "core/backend.h"
+#include "hw/can_config.h"
+#include "hw/command_limiter.h"
+#include "hw/decode_stats.h"
+#include "hw/loop_stats.h"
+#include "hw/transport.h"
+#include "hw/watchdog.h"
+
+namespace rg::hw {
+
+class CanBackend final : public Backend {
+ public:
+  CanBackend(std::unique_ptr<Transport> transport, const CanConfig& config,
+             const PlatformGeometry& geometry = {});
+  ~CanBackend() override;  // deactivates
+  CanBackend(const CanBackend&) = delete;
+  CanBackend& operator=(const CanBackend&) = delete;
+
+  void configure() override;
+  void activate() override;
+  void deactivate() override;
+  Status read(RobotState& state, SensorFrame& sensors) override;
+  Status write(const JointCommand& command) override;
+  double now() const override;  // [s] monotonic, zero at activation
+
+  bool active() const { return phase_ == Phase::kActive; }
+  const std::string& fault() const { return fault_; }  // empty unless a fault stopped the robot
+  const std::string& stop_reason() const { return stop_reason_; }
+  const LoopStats& loop_stats() const { return stats_; }
+  const DecodeStats& decode_stats() const { return decode_; }
+  const Transport& transport() const { return *transport_; }
+  std::uint64_t clamped_fields() const { return clamped_; }
+  // The end-of-run report: loop period and jitter, bus and frame counts, why the robot stopped.
+  std::string report() const;
+
+ private:
+  enum class Phase { kIdle, kConfigured, kActive, kStopped };
+
+  bool drain();  // false on a transport failure
+  void handle(const RxFrame& rx);
+  // Drains until `device` has replied after `since` (and, for the gripper, reports `enabled`).
+  bool await_reply(int device, double since, bool enabled = false);
+  void send_config(const CanFrame& f, int device);
+  void send_damping();
+  void send_exit();
+  void safe_stop(const std::string& reason, bool fault);
+  Status stopped() const { return fault_.empty() ? Status::kStop : Status::kError; }
+  [[noreturn]] void fail_activation(const std::string& why);
+
+  std::unique_ptr<Transport> transport_;
+  CanConfig config_;
+  PlatformGeometry geometry_;
+  CommandLimiter limiter_;
+  Watchdog watchdog_;
+  LoopStats stats_;
+  DecodeStats decode_;
+  Phase phase_ = Phase::kIdle;
+  double epoch_ = 0.0, period_ = 0.0, next_deadline_ = 0.0;
+  bool first_read_ = true;
+  bool signal_installed_ = false;
+  std::array<JointReading, kArmJoints> arm_{};
+  std::array<double, kDevices> last_reply_{};  // [s] monotonic
+  GripperState gripper_{};
+  double gripper_stamp_ = 0.0;
+  std::string fault_, stop_reason_;
+  std::uint64_t clamped_ = 0;
+  std::array<std::uint64_t, kCommandJoints> clamped_by_joint_{};
+  int unconfirmed_exits_ = 0;
+};
+
+}  // namespace rg::hw

@@ -1,0 +1,65 @@
+#pragma once
+// What the CAN backend and the emulator need to know about the real robot's buses: ids, wire
+// ranges, the arm drives' torque constants and transmissions, and the safety timings. Defaults
+// match hw/README.md; the emulator must use the same config as the controller it talks to.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "control/platform_geometry.h"
+#include "core/joint_command.h"
+#include "hw/gripper_codec.h"
+#include "hw/mit_motor_codec.h"
+#include "scenario/scenario.h"
+
+namespace rg::hw {
+
+// One arm joint's MIT drive. Motor angle = direction * transmission * (q - offset), so the joint
+// sees torque direction * transmission * motor torque.
+struct MotorConfig {
+  std::uint32_t id = 1;  // CAN id of the driver (byte 0 of its replies)
+  MotorRanges ranges;
+  double kt = 0.091;          // [N m/A] rotor torque constant
+  double gear_ratio = 6.0;    // actuator gearbox: output torque = i * kt * gear_ratio
+  double transmission = 1.0;  // output shaft turns per joint turn (belt or linkage)
+  double direction = 1.0;     // +1 or -1, the mounting sign
+  double offset = 0.0;        // [rad] joint angle at the driver's zero
+};
+
+struct GripperConfig {
+  std::uint32_t command_id = 0x20;
+  std::uint32_t state_id = 0x21;
+  GripperRanges ranges;
+};
+
+struct CanConfig {
+  std::array<MotorConfig, kArmJoints> motors;  // j1..j7, default ids 1..7
+  std::uint32_t master_id = 0;                 // the id the drivers reply on
+  GripperConfig gripper;
+
+  double loop_hz = 300.0;           // read -> update -> write rate (the controller's)
+  double watchdog_timeout = 0.010;  // [s] a device silent this long stops the robot
+  double answer_timeout = 0.100;    // [s] per device during configure/activate/exit
+  double arm_damping_kd = 2.0;      // [N m s/rad] joint damping of the safe stop
+  double finger_damping_kd = 0.05;  // [N m s/rad]
+  double damping_time = 0.5;        // [s] damping before exiting motor mode
+  double activation_margin = 0.05;  // [rad] how far outside its limits a joint may start
+};
+
+// Defaults with loop_hz = the scenario's controller rate.
+CanConfig default_can_config(const Scenario& scenario);
+
+// "motor j3 (CAN id 3)" / "gripper board (CAN id 0x21)"; device kArmJoints is the gripper.
+std::string device_name(const CanConfig& config, int device);
+
+// Joint-space target of eq. (1) -> the driver's command, and the driver's reply -> joint space.
+MotorCommand joint_to_motor(const JointTarget& t, const MotorConfig& m);
+JointTarget motor_to_joint(const MotorCommand& c, const MotorConfig& m);
+struct JointReading {
+  double q = 0.0, qd = 0.0, tau = 0.0;  // [rad], [rad/s], [N m]
+};
+JointReading reply_to_joint(const MotorReply& r, const MotorConfig& m);
+MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m);
+
+}  // namespace rg::hw

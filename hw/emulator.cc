@@ -1,0 +1,230 @@
+#include "hw/emulator.h"
+
+#include <cstdio>
+#include <vector>
+
+#include "control/arm_ik.h"
+#include "core/error.h"
+#include "hw/socket_io.h"
+
+namespace rg::hw {
+
+Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport)
+    : config_(config), transport_(transport), model_(build_model(scenario)) {
+  // one write() of the sim backend = one physics step: the emulator is paced by wall time
+  Scenario s = scenario;
+  s.rates.controller_hz = 1.0 / model_->opt.timestep;
+  sim_ = std::make_unique<SimBackend>(model_.get(), s, s.seed);
+  // where the simulated run puts it (experiment/single_run.cc)
+  sim_->place_object("object", s.task.target_xy[0] + s.object.offset[0],
+                     s.task.target_xy[1] + s.object.offset[1], s.object.yaw, s.scene.surface_z);
+  const PlatformGeometry geometry;
+  const ArmIkResult home =
+      solve_arm_ik_horizontal(geometry.arm, Eigen::Vector3d(s.arm.home_palm.data()), 0.0);
+  if (!home.success) {
+    throw ConfigError(std::string("arm.home_palm: no IK solution (") + to_string(home.status) +
+                      "); choose a palm position inside the workspace");
+  }
+  std::array<double, kArmJoints> arm_q{};
+  for (int i = 0; i < kArmJoints; ++i) arm_q[i] = home.q[i];
+  sim_->reset(arm_q, {});
+  sim_->configure();
+  sim_->activate();
+  sim_->read(state_, sensors_);
+  std::vector<std::uint32_t> ids;
+  for (const MotorConfig& m : config_.motors) ids.push_back(m.id);
+  ids.push_back(config_.gripper.command_id);
+  transport_.set_filter(ids);
+}
+
+bool Emulator::any_enabled() const {
+  for (const auto& d : drives_) {
+    if (d.enabled) return true;
+  }
+  return board_.enabled;
+}
+
+void Emulator::handle(const CanFrame& f) {
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (f.id == config_.motors[i].id) return handle_drive(i, f);
+  }
+  if (f.id == config_.gripper.command_id) return handle_board(f);
+  decode_.record(DecodeResult::kWrongId);  // not addressed to the robot (or a reply echo)
+}
+
+void Emulator::handle_drive(int i, const CanFrame& f) {
+  EmulatedDrive& d = drives_[i];
+  const MotorConfig& m = config_.motors[i];
+  MotorFrameKind kind;
+  MotorCommand c;
+  // the firmware ignores what it cannot parse, and does not answer it
+  if (decode_motor_frame(f, m.id, m.ranges, kind, c, decode_) != DecodeResult::kOk) return;
+  switch (kind) {
+    case MotorFrameKind::kEnter:
+      if (!d.enabled) ++d.enters;
+      d.enabled = true;
+      d.command = MotorCommand{};
+      break;
+    case MotorFrameKind::kExit:
+      if (d.enabled) {
+        ++d.exits;
+        d.damped_before_exit = d.command.kp == 0.0 && d.command.kd > 0.0;
+      }
+      d.enabled = false;
+      break;
+    case MotorFrameKind::kZero: {
+      const double n = m.direction * m.transmission;
+      zero_offset_[i] = n * (state_.arm_q[i] - m.offset);
+      break;
+    }
+    case MotorFrameKind::kCommand:
+      if (d.enabled) {
+        d.command = c;
+        ++d.commands;
+      }
+      break;
+  }
+  reply_drive(i);
+}
+
+void Emulator::handle_board(const CanFrame& f) {
+  GripperFrameKind kind;
+  GripperCommand c;
+  if (decode_gripper_frame(f, config_.gripper.command_id, config_.gripper.ranges, kind, c,
+                           decode_) != DecodeResult::kOk) {
+    return;
+  }
+  switch (kind) {
+    case GripperFrameKind::kEnable:
+      if (!board_.enabled) ++board_.enables;
+      board_.enabled = true;
+      board_.command = GripperCommand{};
+      break;
+    case GripperFrameKind::kDisable:
+      if (board_.enabled) {
+        ++board_.disables;
+        bool damped = true;
+        for (const JointTarget& t : board_.command) damped = damped && t.kp == 0.0 && t.kd > 0.0;
+        board_.damped_before_disable = damped;
+      }
+      board_.enabled = false;
+      break;
+    case GripperFrameKind::kCommand:
+      if (board_.enabled) {
+        board_.command = c;
+        ++board_.commands;
+      }
+      break;
+  }
+  reply_board();
+}
+
+void Emulator::reply_drive(int i) {
+  if (muted_[i].load()) return;
+  const MotorConfig& m = config_.motors[i];
+  EmulatedDrive& d = drives_[i];
+  d.replied = {state_.arm_q[i], state_.arm_qd[i], state_.arm_tau[i]};
+  MotorReply r = joint_to_reply(d.replied, m);
+  r.p -= zero_offset_[i];
+  if (transport_.send(encode_motor_reply(config_.master_id, r, m.ranges)) == Status::kOk) {
+    ++replies_;
+  } else {
+    ++send_errors_;
+  }
+}
+
+void Emulator::reply_board() {
+  if (muted_[kArmJoints].load()) return;
+  GripperState& s = board_.replied;
+  s.sequence = sequence_++;
+  s.enabled = board_.enabled;
+  s.q = state_.finger_q;
+  s.qd = state_.finger_qd;
+  s.tau = state_.finger_tau;
+  s.tip = sensors_.tip;
+  s.tip_valid = sensors_.tip_valid;
+  s.proximity = sensors_.proximity;
+  s.proximity_valid = sensors_.proximity_valid;
+  if (transport_.send(encode_gripper_state(config_.gripper.state_id, s, config_.gripper.ranges)) ==
+      Status::kOk) {
+    ++replies_;
+  } else {
+    ++send_errors_;
+  }
+}
+
+bool Emulator::step() {
+  JointCommand cmd;
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (!drives_[i].enabled) continue;  // an off drive applies no torque
+    MotorCommand c = drives_[i].command;
+    c.p += zero_offset_[i];
+    cmd.arm[i] = motor_to_joint(c, config_.motors[i]);
+  }
+  if (board_.enabled) {
+    for (int i = 0; i < kFingerJoints; ++i) cmd.finger[i] = board_.command[i];
+  }
+  if (sim_->write(cmd) != Status::kOk || sim_->read(state_, sensors_) != Status::kOk) {
+    fault_ = "simulation fault: " + sim_->fault();
+    return false;
+  }
+  ++steps_;
+  return true;
+}
+
+Status Emulator::serve(const std::function<bool()>& should_stop, double duration) {
+  const double dt = model_->opt.timestep;
+  double wall0 = monotonic_now(), sim0 = sim_->now();
+  const double end = wall0 + duration;
+  RxFrame rx;
+  auto drain = [&] {
+    while (transport_.receive(rx) == RxResult::kFrame) handle(rx.frame);
+  };
+  while (fault_.empty() && !should_stop() && monotonic_now() < end) {
+    drain();
+    const double now = monotonic_now();
+    if (!any_enabled()) {
+      // paused: keep the time base fresh so that power-on does not replay the pause
+      wall0 = now;
+      sim0 = sim_->now();
+      transport_.wait(0.005);
+      continue;
+    }
+    const double target = sim0 + (now - wall0);
+    int burst = 0;
+    while (sim_->now() + 0.5 * dt <= target) {
+      if (!step()) break;
+      // more than 50 steps behind: the host is too slow, drop the backlog instead of racing
+      if (++burst > 50) {
+        wall0 = monotonic_now();
+        sim0 = sim_->now();
+        ++resyncs_;
+        break;
+      }
+    }
+    const double next = wall0 + (sim_->now() + dt - sim0);
+    transport_.wait(next - monotonic_now());
+  }
+  drain();
+  return fault_.empty() ? Status::kOk : Status::kError;
+}
+
+std::string Emulator::summary() const {
+  char buf[400];
+  int enabled = 0;
+  for (const auto& d : drives_) enabled += d.enabled;
+  std::snprintf(buf, sizeof(buf),
+                "emulator: %.3f s simulated (%llu steps, %llu resyncs), %llu replies, %llu send "
+                "errors; frames %llu accepted, %llu rejected; drives in motor mode %d/7, gripper "
+                "%s%s%s",
+                sim_->now(), static_cast<unsigned long long>(steps_),
+                static_cast<unsigned long long>(resyncs_),
+                static_cast<unsigned long long>(replies_),
+                static_cast<unsigned long long>(send_errors_),
+                static_cast<unsigned long long>(decode_.accepted),
+                static_cast<unsigned long long>(decode_.rejected()), enabled,
+                board_.enabled ? "on" : "off", fault_.empty() ? "" : "; ", fault_.c_str());
+  return buf;
+}
+
+}  // namespace rg::hw

@@ -1,0 +1,97 @@
+#pragma once
+// The robot's side of both protocols, backed by the MuJoCo simulation: it answers as the seven
+// MIT drives and the gripper board would (same frames, same quantization, a reply to every
+// frame), so `reflexgrasp run --backend=can` can be run hardware-in-the-loop style.
+//
+// Physics runs in real time (one physics step per model timestep of wall time, the drives' PD at
+// the scenario's arm/finger rates) while any device is in motor mode, and pauses while all are
+// off, as the real arm rests on its stops before power-on. A drive that is off applies no torque;
+// entering motor mode starts it limp (a zero command) until its first command, as the firmware
+// does. A simulation fault (a MuJoCo warning) ends serving, so the controller's watchdog trips.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "core/robot_state.h"
+#include "core/sensor_frame.h"
+#include "hw/can_config.h"
+#include "hw/transport.h"
+#include "hw/watchdog.h"
+#include "sim/scene_builder.h"
+#include "sim/sim_backend.h"
+
+namespace rg::hw {
+
+inline constexpr double kServeForever = std::numeric_limits<double>::infinity();
+
+// What one emulated drive went through (for tests and the summary).
+struct EmulatedDrive {
+  bool enabled = false;
+  MotorCommand command;             // the latched command [motor units]
+  bool damped_before_exit = false;  // the command before the last exit had kp = 0 and kd > 0
+  int enters = 0, exits = 0, commands = 0;
+  JointReading replied;  // the exact joint state behind the last reply
+};
+
+struct EmulatedBoard {
+  bool enabled = false;
+  GripperCommand command{};
+  bool damped_before_disable = false;  // every joint kp = 0, kd > 0 before the last disable
+  int enables = 0, disables = 0, commands = 0;
+  GripperState replied;  // the exact state behind the last state frame
+};
+
+class Emulator {
+ public:
+  // Builds the scenario's scene with the arm at its home pose and the object placed. The config
+  // must be the controller's (ids, ranges, transmissions). `transport` must outlive the emulator.
+  Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport);
+
+  // Serves in real time until `should_stop()` or `duration` [s] of wall time, then answers the
+  // frames still pending. kError on a simulation fault (fault()). May be called again.
+  Status serve(const std::function<bool()>& should_stop, double duration = kServeForever);
+
+  // A muted device (0..6 drives, 7 the gripper board) still obeys frames but never answers.
+  // Thread-safe.
+  void set_muted(int device, bool muted) { muted_[device].store(muted); }
+
+  // Inspection, while serve() is not running.
+  const EmulatedDrive& drive(int i) const { return drives_[i]; }
+  const EmulatedBoard& board() const { return board_; }
+  const SimBackend& sim() const { return *sim_; }
+  const RobotState& state() const { return state_; }
+  const DecodeStats& decode_stats() const { return decode_; }
+  const std::string& fault() const { return fault_; }
+  std::string summary() const;
+
+ private:
+  void handle(const CanFrame& f);
+  void handle_drive(int i, const CanFrame& f);
+  void handle_board(const CanFrame& f);
+  bool step();
+  void reply_drive(int i);
+  void reply_board();
+  bool any_enabled() const;
+
+  CanConfig config_;
+  Transport& transport_;
+  ModelPtr model_;
+  std::unique_ptr<SimBackend> sim_;
+  RobotState state_;
+  SensorFrame sensors_;
+  std::array<EmulatedDrive, kArmJoints> drives_;
+  std::array<double, kArmJoints> zero_offset_{};  // [motor rad] set by the zero frame
+  EmulatedBoard board_;
+  std::array<std::atomic<bool>, kDevices> muted_{};
+  DecodeStats decode_;
+  std::uint8_t sequence_ = 0;
+  std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0;
+  std::string fault_;
+};
+
+}  // namespace rg::hw

@@ -1,0 +1,33 @@
+#pragma once
+// What both socket transports share: the monotonic clock, waiting on a descriptor, and receiving
+// with the kernel's receive timestamp (SO_TIMESTAMPNS, CLOCK_REALTIME, mapped to CLOCK_MONOTONIC).
+
+#include <sys/types.h>
+
+#include <cstddef>
+#include <string>
+
+namespace rg::hw {
+
+// [s] CLOCK_MONOTONIC.
+double monotonic_now();
+
+// Sleeps until monotonic time `t` [s] (absolute, so a late wake-up does not shift the schedule).
+void sleep_until(double t);
+
+// poll() for readability; true when readable (or on an error the next receive will report).
+bool wait_readable(int fd, double timeout);
+
+// Turns on kernel receive timestamps; false when the socket does not support them.
+bool enable_rx_timestamps(int fd);
+
+// recvmsg() into `buf`; `stamp` [s, monotonic] is the kernel's receive time, or now without one;
+// the sender's address goes to `from` (`from_size` bytes) when given. Returns recvmsg's result
+// (-1 with errno set, EAGAIN when nothing is pending).
+ssize_t receive_stamped(int fd, void* buf, std::size_t size, double& stamp, void* from = nullptr,
+                        std::size_t from_size = 0);
+
+// "what: strerror(errno)".
+std::string errno_text(const std::string& what);
+
+}  // namespace rg::hw

@@ -1,0 +1,21 @@
+#pragma once
+// Turns the command line's bus choice into a transport: `--iface can0` (SocketCAN) or
+// `--transport udp:HOST:PORT` (also `--transport can:IFACE`). Throws rg::ConfigError naming the
+// option and the fix.
+
+#include <memory>
+#include <string>
+
+#include "hw/transport.h"
+
+namespace rg::hw {
+
+enum class BusSide {
+  kController,  // reflexgrasp run --backend=can: connects to the robot
+  kRobot,       // reflexgrasp emulate: plays the motor drivers and the gripper board
+};
+
+std::unique_ptr<Transport> open_transport(const std::string& transport, const std::string& iface,
+                                          BusSide side);
+
+}  // namespace rg::hw

@@ -1,0 +1,343 @@
+#include "experiment/grid_figure.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+
+namespace rg {
+
+namespace {
+
+// page margins of one panel: title above, tick labels left and below, the legend at the bottom.
+constexpr double kTop = 62.0, kBottom = 92.0, kLeft = 62.0, kRight = 18.0;
+constexpr double kViewMarginMm = 8.0;  // room around finger bases outside the grid
+constexpr const char* kFont = "sans-serif";
+
+void set_colour(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
+
+double text_width(cairo_t* cr, const std::string& s) {
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, s.c_str(), &ext);
+  return ext.x_advance;
+}
+
+void font(cairo_t* cr, double size, bool bold) {
+  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+void text_at(cairo_t* cr, double x, double y, const std::string& s, double align) {
+  cairo_move_to(cr, x - align * text_width(cr, s), y);
+  cairo_show_text(cr, s.c_str());
+}
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+const AreaIncrease* find_increase(const StudySummary& s, const std::string& num,
+                                  const std::string& den) {
+  for (const AreaIncrease& a : s.increases) {
+    if (a.num == num && a.den == den && a.valid) return &a;
+  }
+  return nullptr;
+}
+
+struct PanelSets {
+  std::set<GridCell> success, tried;
+};
+
+void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay, int p,
+                const std::vector<PanelSets>& sets, const GridFigureOptions& options) {
+  const StudyInfo& info = s.info;
+  const double step = info.step_mm;
+  const std::string& name = lay.panels()[p];
+  const ControllerSummary* c = s.find(name);
+  const double cx = lay.panel_left(p) + 0.5 * lay.panel_width();
+
+  // title: the area and its increase over the baseline, as in the paper's caption.
+  std::string title = name + ": " + fmt("%.0f", c->area_mm2) + " mm\u00b2";
+  if (const AreaIncrease* a = find_increase(s, name, "baseline")) {
+    title += " (" + fmt("%+.1f%%", a->pct) + ")";
+  }
+  set_colour(cr, {0, 0, 0});
+  font(cr, 18, true);
+  text_at(cr, cx, 26, title, 0.5);
+  std::string sub = std::to_string(c->successes) + " of " + std::to_string(c->trials) + " trials";
+  for (const AreaIncrease& a : s.increases) {
+    if (a.valid && a.num == name && a.den != "baseline") {
+      sub += ", " + fmt("%+.1f%%", a.pct) + " vs " + a.den;
+    }
+  }
+  if (!c->bounded) sub += " \u2014 successes on the border: widen the grid";
+  font(cr, 12.5, false);
+  if (!c->bounded) set_colour(cr, kFingerBaseColour);
+  text_at(cr, cx, 45, sub, 0.5);
+
+  // cells: the colour of the first panel (left to right) that also succeeds here.
+  const int nx = info.ix_max - info.ix_min + 1, ny = info.iy_max - info.iy_min + 1;
+  for (int ix = info.ix_min; ix <= info.ix_max; ++ix) {
+    for (int iy = info.iy_min; iy <= info.iy_max; ++iy) {
+      const auto tl = lay.to_page(p, (ix + 0.5) * step, (iy + 0.5) * step);
+      const auto br = lay.to_page(p, (ix - 0.5) * step, (iy - 0.5) * step);
+      const GridCell cell{ix, iy};
+      Rgb colour = kFailureColour;
+      if (sets[p].success.count(cell) > 0) {
+        for (int j = 0; j <= p; ++j) {
+          if (sets[j].success.count(cell) > 0) {
+            colour = controller_colour(lay.panels()[j]);
+            break;
+          }
+        }
+        if (ix == 0 && iy == 0) colour = kNominalColour;
+      }
+      set_colour(cr, colour);
+      cairo_rectangle(cr, tl[0], tl[1], br[0] - tl[0], br[1] - tl[1]);
+      cairo_fill(cr);
+      if (sets[p].tried.count(cell) == 0) {
+        // not run (an interrupted study): a diagonal hatch, so it is not read as a failure.
+        cairo_set_source_rgb(cr, 0.65, 0.65, 0.65);
+        cairo_set_line_width(cr, 0.8);
+        cairo_move_to(cr, tl[0], br[1]);
+        cairo_line_to(cr, br[0], tl[1]);
+        cairo_stroke(cr);
+      } else if (ix == 0 && iy == 0 && sets[p].success.count(cell) == 0) {
+        set_colour(cr, kNominalColour);
+        cairo_set_line_width(cr, 2.0);
+        cairo_rectangle(cr, tl[0] + 1, tl[1] + 1, br[0] - tl[0] - 2, br[1] - tl[1] - 2);
+        cairo_stroke(cr);
+      }
+    }
+  }
+
+  // thin grid lines, then the grid's outline.
+  const auto g_tl = lay.to_page(p, (info.ix_max + 0.5) * step, (info.iy_max + 0.5) * step);
+  const auto g_br = lay.to_page(p, (info.ix_min - 0.5) * step, (info.iy_min - 0.5) * step);
+  const double cell_px = step * lay.mm_to_page();
+  cairo_set_source_rgb(cr, 0.72, 0.72, 0.72);
+  cairo_set_line_width(cr, 0.5);
+  for (int i = 1; i < nx; ++i) {
+    cairo_move_to(cr, g_tl[0], g_tl[1] + i * cell_px);
+    cairo_line_to(cr, g_br[0], g_tl[1] + i * cell_px);
+  }
+  for (int i = 1; i < ny; ++i) {
+    cairo_move_to(cr, g_tl[0] + i * cell_px, g_tl[1]);
+    cairo_line_to(cr, g_tl[0] + i * cell_px, g_br[1]);
+  }
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, g_tl[0], g_tl[1], g_br[0] - g_tl[0], g_br[1] - g_tl[1]);
+  cairo_stroke(cr);
+
+  // ticks every 50 mm (25 mm on a small grid) on the left (x) and below (y).
+  const double span = std::max(nx, ny) * step;
+  const double tick = span > 200.0 ? 50.0 : 25.0;
+  font(cr, 11, false);
+  cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+  for (double v = std::ceil((info.ix_min - 0.5) * step / tick) * tick;
+       v <= (info.ix_max + 0.5) * step; v += tick) {
+    const auto q = lay.to_page(p, v, (info.iy_max + 0.5) * step);
+    cairo_move_to(cr, q[0] - 4, q[1]);
+    cairo_line_to(cr, q[0], q[1]);
+    cairo_stroke(cr);
+    text_at(cr, q[0] - 6, q[1] + 4, fmt("%.0f", v), 1.0);
+  }
+  for (double v = std::ceil((info.iy_min - 0.5) * step / tick) * tick;
+       v <= (info.iy_max + 0.5) * step; v += tick) {
+    const auto q = lay.to_page(p, (info.ix_min - 0.5) * step, v);
+    cairo_move_to(cr, q[0], q[1]);
+    cairo_line_to(cr, q[0], q[1] + 4);
+    cairo_stroke(cr);
+    text_at(cr, q[0], q[1] + 16, fmt("%.0f", v), 0.5);
+  }
+  text_at(cr, 0.5 * (g_tl[0] + g_br[0]), g_br[1] + 32, "y [mm] (+y to the left)", 0.5);
+  cairo_save(cr);
+  cairo_move_to(cr, lay.panel_left(p) + 16, 0.5 * (g_tl[1] + g_br[1]));
+  cairo_rotate(cr, -std::numbers::pi / 2);
+  cairo_rel_move_to(cr, -0.5 * text_width(cr, "x [mm] (forward)"), 0);
+  cairo_show_text(cr, "x [mm] (forward)");
+  cairo_restore(cr);
+
+  // the finger bases: only on the left-most panel, as in the paper.
+  if (p == 0) {
+    set_colour(cr, kFingerBaseColour);
+    for (const auto& f : options.finger_bases_mm) {
+      const auto q = lay.to_page(p, f[0], f[1]);
+      cairo_arc(cr, q[0], q[1], std::max(4.0, 0.3 * cell_px), 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+    }
+  }
+}
+
+void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
+                 const GridFigureOptions& options, bool any_not_run) {
+  struct Item {
+    Rgb colour;
+    std::string label;
+    int kind;  // 0 swatch, 1 dot, 2 hatched
+  };
+  std::vector<Item> items;
+  for (std::size_t j = 0; j < lay.panels().size(); ++j) {
+    const std::string& n = lay.panels()[j];
+    items.push_back({controller_colour(n), j == 0 ? n + " set" : "added by " + n, 0});
+  }
+  items.push_back({kNominalColour, "nominal location", 0});
+  items.push_back({kFailureColour, "failure", 0});
+  if (any_not_run) items.push_back({kFailureColour, "not run", 2});
+  if (!options.finger_bases_mm.empty()) items.push_back({kFingerBaseColour, "finger base", 1});
+  const std::string note = fmt("%.1f mm grid", s.info.step_mm) + " \u00b7 " + s.info.scenario;
+
+  font(cr, 13, false);
+  constexpr double kBox = 14.0, kGap = 8.0, kSpace = 26.0;
+  double total = text_width(cr, note);
+  for (const Item& it : items) total += kBox + kGap + text_width(cr, it.label) + kSpace;
+  const double page_w = lay.panel_width() * static_cast<double>(lay.panels().size());
+  double x = std::max(10.0, 0.5 * (page_w - total));
+  const double y = options.height_px - 22.0;
+  for (const Item& it : items) {
+    if (it.kind == 1) {
+      set_colour(cr, it.colour);
+      cairo_arc(cr, x + 0.5 * kBox, y - 0.5 * kBox + 4, 5, 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+    } else {
+      set_colour(cr, it.colour);
+      cairo_rectangle(cr, x, y - kBox + 4, kBox, kBox);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+      cairo_set_line_width(cr, 0.8);
+      cairo_stroke(cr);
+      if (it.kind == 2) {
+        cairo_move_to(cr, x, y + 4);
+        cairo_line_to(cr, x + kBox, y - kBox + 4);
+        cairo_stroke(cr);
+      }
+    }
+    set_colour(cr, {0, 0, 0});
+    text_at(cr, x + kBox + kGap, y + 2, it.label, 0.0);
+    x += kBox + kGap + text_width(cr, it.label) + kSpace;
+  }
+  cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+  text_at(cr, x, y + 2, note, 0.0);
+}
+
+void draw_figure(cairo_t* cr, const StudySummary& s, const GridFigureOptions& options) {
+  const GridFigureLayout lay(s, options);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  std::vector<PanelSets> sets;
+  bool any_not_run = false;
+  for (const std::string& n : lay.panels()) {
+    const ControllerSummary* c = s.find(n);
+    PanelSets ps;
+    ps.success.insert(c->success_cells.begin(), c->success_cells.end());
+    ps.tried.insert(c->tried_cells.begin(), c->tried_cells.end());
+    any_not_run = any_not_run || !c->complete;
+    sets.push_back(std::move(ps));
+  }
+  for (int p = 0; p < static_cast<int>(lay.panels().size()); ++p) {
+    draw_panel(cr, s, lay, p, sets, options);
+  }
+  draw_legend(cr, s, lay, options, any_not_run);
+}
+
+void check(cairo_status_t status, const std::string& what) {
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(what + ": " + cairo_status_to_string(status));
+  }
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": rename from " + tmp + " failed: " + ec.message());
+}
+
+}  // namespace
+
+Rgb controller_colour(const std::string& controller) {
+  if (controller == "baseline") return kBaselineSetColour;
+  if (controller == "partial") return kPartialExtraColour;
+  if (controller == "full") return kFullExtraColour;
+  return {0.99, 0.70, 0.38};
+}
+
+GridFigureLayout::GridFigureLayout(const StudySummary& s, const GridFigureOptions& options)
+    : step_mm_(s.info.step_mm) {
+  for (const ControllerSummary& c : s.controllers) panels_.push_back(c.name);
+  std::stable_sort(panels_.begin(), panels_.end(), controller_order_less);
+  const StudyInfo& info = s.info;
+  // view in (u, v) = (-dy, dx) [mm]: the grid, widened to show the finger bases.
+  double u_min = -(info.iy_max + 0.5) * step_mm_, u_max = -(info.iy_min - 0.5) * step_mm_;
+  double v_min = (info.ix_min - 0.5) * step_mm_, v_max = (info.ix_max + 0.5) * step_mm_;
+  for (const auto& f : options.finger_bases_mm) {
+    u_min = std::min(u_min, -f[1] - kViewMarginMm);
+    u_max = std::max(u_max, -f[1] + kViewMarginMm);
+    v_min = std::min(v_min, f[0] - kViewMarginMm);
+    v_max = std::max(v_max, f[0] + kViewMarginMm);
+  }
+  const int n = std::max<int>(1, static_cast<int>(panels_.size()));
+  panel_width_ = static_cast<double>(options.width_px) / n;
+  const double inner_w = panel_width_ - kLeft - kRight;
+  const double inner_h = options.height_px - kTop - kBottom;
+  scale_ = std::min(inner_w / (u_max - u_min), inner_h / (v_max - v_min));
+  u_min_ = u_min;
+  v_max_ = v_max;
+  origin_x_ = kLeft + 0.5 * (inner_w - (u_max - u_min) * scale_);
+  origin_y_ = kTop + 0.5 * (inner_h - (v_max - v_min) * scale_);
+}
+
+std::array<double, 2> GridFigureLayout::to_page(int panel, double dx_mm, double dy_mm) const {
+  return {panel * panel_width_ + origin_x_ + (-dy_mm - u_min_) * scale_,
+          origin_y_ + (v_max_ - dx_mm) * scale_};
+}
+
+std::array<double, 2> GridFigureLayout::cell_center(int panel, int ix, int iy) const {
+  return to_page(panel, ix * step_mm_, iy * step_mm_);
+}
+
+void write_grid_figure(const StudySummary& summary, const GridFigureOptions& options,
+                       const std::string& dir) {
+  const std::filesystem::path out(dir);
+  std::filesystem::create_directories(out);
+  const std::string png = (out / "grid.png").string(), svg = (out / "grid.svg").string();
+  {
+    cairo_surface_t* surface =
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, options.width_px, options.height_px);
+    cairo_t* cr = cairo_create(surface);
+    draw_figure(cr, summary, options);
+    const cairo_status_t drawn = cairo_status(cr);
+    cairo_destroy(cr);
+    const cairo_status_t written = drawn == CAIRO_STATUS_SUCCESS
+                                       ? cairo_surface_write_to_png(surface, (png + ".tmp").c_str())
+                                       : drawn;
+    cairo_surface_destroy(surface);
+    check(written, png + ".tmp");
+    rename_into_place(png + ".tmp", png);
+  }
+  {
+    cairo_surface_t* surface =
+        cairo_svg_surface_create((svg + ".tmp").c_str(), options.width_px, options.height_px);
+    cairo_t* cr = cairo_create(surface);
+    draw_figure(cr, summary, options);
+    const cairo_status_t drawn = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(surface);
+    const cairo_status_t written = cairo_surface_status(surface);
+    cairo_surface_destroy(surface);
+    check(drawn != CAIRO_STATUS_SUCCESS ? drawn : written, svg + ".tmp");
+    rename_into_place(svg + ".tmp", svg);
+  }
+}
+
+}  // namespace rg

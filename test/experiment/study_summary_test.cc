@@ -1,0 +1,192 @@
+#include "experiment/study_summary.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+
+#include "core/error.h"
+
+namespace rg {
+namespace {
+
+namespace fs = std::filesystem;
+
+StudyInfo grid_info() {
+  StudyInfo info;
+  info.scenario = "scenarios/grid_cup.yaml";
+  info.seed = 7;
+  info.step_mm = 12.5;
+  info.ix_min = info.iy_min = -10;
+  info.ix_max = info.iy_max = 10;
+  info.nominal_x_m = 0.55;
+  info.controllers = {"baseline", "partial", "full"};
+  return info;
+}
+
+// every cell for each controller; the n cells nearest the nominal location succeed, so the sets
+// are nested discs well inside the 21 x 21 grid.
+std::vector<TrialRecord> nested_rows(const StudyInfo& info, int n_base, int n_partial, int n_full) {
+  std::vector<std::pair<int, int>> order;
+  for (int ix = info.ix_min; ix <= info.ix_max; ++ix) {
+    for (int iy = info.iy_min; iy <= info.iy_max; ++iy) order.emplace_back(ix, iy);
+  }
+  std::stable_sort(order.begin(), order.end(), [](auto a, auto b) {
+    return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
+  });
+  std::vector<TrialRecord> rows;
+  const std::pair<const char*, int> sets[] = {
+      {"baseline", n_base}, {"partial", n_partial}, {"full", n_full}};
+  for (const auto& [name, n] : sets) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      TrialRecord r;
+      r.controller = name;
+      r.ix = order[k].first;
+      r.iy = order[k].second;
+      r.cell = (r.ix - info.ix_min) * (info.iy_max - info.iy_min + 1) + (r.iy - info.iy_min);
+      r.dx_mm = r.ix * info.step_mm;
+      r.dy_mm = r.iy * info.step_mm;
+      r.success = static_cast<int>(k) < n;
+      r.outcome = r.success ? TrialOutcome::kSuccess : TrialOutcome::kMissed;
+      if (!r.success && k % 3 == 0) r.outcome = TrialOutcome::kKnockedOver;
+      r.time_to_grasp = r.success ? 1.0 + 0.001 * static_cast<double>(k) : -1.0;
+      r.trial_time = 5.0;
+      r.regrasps = static_cast<int>(k % 3);
+      r.peak_force = 1.0 + 0.1 * static_cast<double>(k % 17);
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("rg_summary_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(StudySummary, AreasAndIncreasesMatchTheHandCount) {
+  const StudyInfo info = grid_info();
+  const StudySummary s = summarize_study(nested_rows(info, 72, 93, 112), info);
+  ASSERT_EQ(s.controllers.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.cell_area_mm2, 156.25);
+  EXPECT_DOUBLE_EQ(s.find("baseline")->area_mm2, 11250.0);
+  EXPECT_DOUBLE_EQ(s.find("partial")->area_mm2, 14531.25);
+  EXPECT_DOUBLE_EQ(s.find("full")->area_mm2, 17500.0);
+  EXPECT_EQ(s.find("full")->successes, 112);
+  EXPECT_EQ(s.find("full")->trials, 441);
+  ASSERT_EQ(s.increases.size(), 3u);
+  EXPECT_EQ(s.increases[0].key, "partial_over_baseline");
+  EXPECT_NEAR(s.increases[0].pct, 29.1667, 1e-3);
+  EXPECT_NEAR(s.increases[1].pct, 55.5556, 1e-3);
+  EXPECT_NEAR(s.increases[2].pct, 20.4301, 1e-3);
+  for (const ControllerSummary& c : s.controllers) {
+    EXPECT_TRUE(c.bounded) << c.name;
+    EXPECT_TRUE(c.complete) << c.name;
+    int outcomes = 0;
+    for (int n : c.outcome_counts) outcomes += n;
+    EXPECT_EQ(outcomes, c.trials);
+    EXPECT_EQ(c.outcome_counts[static_cast<int>(TrialOutcome::kSuccess)], c.successes);
+  }
+  // successes are k = 0..71 with time 1 + 0.001 k
+  EXPECT_NEAR(s.find("baseline")->mean_time_to_grasp_s, 1.0355, 1e-9);
+
+  const auto j = summary_to_json(s);
+  EXPECT_EQ(j["controllers"]["partial"]["area_mm2"].get<double>(), 14531.25);
+  EXPECT_EQ(j["controllers"]["partial"]["successes"].get<int>(), 93);
+  EXPECT_EQ(j["controllers"]["partial"]["trials"].get<int>(), 441);
+  EXPECT_EQ(j["increase_pct"]["partial_over_baseline"].get<double>(), 29.17);
+  EXPECT_EQ(j["increase_pct"]["full_over_baseline"].get<double>(), 55.56);
+  EXPECT_EQ(j["increase_pct"]["full_over_partial"].get<double>(), 20.43);
+  EXPECT_EQ(j["paper"]["area_mm2"]["partial"].get<double>(), 14530.0);
+  EXPECT_EQ(j["paper"]["increase_pct"]["full_over_partial"].get<double>(), 20.4);
+}
+
+TEST(StudySummary, BorderSuccessMeansNotBounded) {
+  const StudyInfo info = grid_info();
+  std::vector<TrialRecord> rows = nested_rows(info, 72, 93, 112);
+  for (TrialRecord& r : rows) {
+    if (r.controller == "full" && r.ix == info.ix_max && r.iy == 0) {
+      r.success = true;
+      r.outcome = TrialOutcome::kSuccess;
+    }
+  }
+  const StudySummary s = summarize_study(rows, info);
+  EXPECT_TRUE(s.find("partial")->bounded);
+  EXPECT_FALSE(s.find("full")->bounded);
+  EXPECT_EQ(s.find("full")->border_successes, 1);
+  EXPECT_FALSE(summary_to_json(s)["controllers"]["full"]["bounded"].get<bool>());
+}
+
+TEST(StudySummary, IncreasesNeedBothControllers) {
+  StudyInfo info = grid_info();
+  info.controllers = {"baseline", "full"};
+  std::vector<TrialRecord> rows = nested_rows(info, 72, 93, 112);
+  std::erase_if(rows, [](const TrialRecord& r) { return r.controller == "partial"; });
+  const StudySummary s = summarize_study(rows, info);
+  EXPECT_FALSE(s.increases[0].valid);
+  EXPECT_TRUE(s.increases[1].valid);
+  EXPECT_FALSE(s.increases[2].valid);
+  EXPECT_TRUE(summary_to_json(s)["increase_pct"]["partial_over_baseline"].is_null());
+
+  // a baseline with no success gives no ratio either
+  rows = nested_rows(info, 0, 93, 112);
+  EXPECT_FALSE(summarize_study(rows, grid_info()).increases[1].valid);
+}
+
+TEST(StudySummary, RepeatedOrForeignCellIsAConfigError) {
+  const StudyInfo info = grid_info();
+  std::vector<TrialRecord> rows = nested_rows(info, 72, 93, 112);
+  rows.push_back(rows[5]);
+  EXPECT_THROW(summarize_study(rows, info), ConfigError);
+  rows.pop_back();
+  rows[5].ix = 11;
+  EXPECT_THROW(summarize_study(rows, info), ConfigError);
+}
+
+TEST(StudySummary, JsonIsByteIdenticalForAnyRowOrder) {
+  const StudyInfo info = grid_info();
+  std::vector<TrialRecord> rows = nested_rows(info, 72, 93, 112);
+  const fs::path a = fresh_dir("a"), b = fresh_dir("b");
+  write_summary_json(summarize_study(rows, info), a.string());
+  std::mt19937 rng(3);
+  std::shuffle(rows.begin(), rows.end(), rng);
+  write_summary_json(summarize_study(rows, info), b.string());
+  const std::string ja = slurp(a / "summary.json");
+  EXPECT_FALSE(ja.empty());
+  EXPECT_EQ(ja, slurp(b / "summary.json"));
+  EXPECT_FALSE(fs::exists(a / "summary.json.tmp"));
+  // fixed key order: the DESIGN.md §9 keys come first in each controller
+  EXPECT_LT(ja.find("\"area_mm2\""), ja.find("\"successes\""));
+  EXPECT_LT(ja.find("\"controllers\""), ja.find("\"increase_pct\""));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(StudySummary, TablePrintsOursBesideThePaper) {
+  const StudyInfo info = grid_info();
+  const StudySummary s = summarize_study(nested_rows(info, 72, 93, 112), info);
+  char* buf = nullptr;
+  std::size_t len = 0;
+  std::FILE* f = open_memstream(&buf, &len);
+  print_summary_table(f, s);
+  std::fclose(f);
+  const std::string text(buf, len);
+  std::free(buf);
+  EXPECT_NE(text.find("14531.25"), std::string::npos) << text;
+  EXPECT_NE(text.find("14530"), std::string::npos) << text;
+  EXPECT_NE(text.find("+55.6%"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace rg
