@@ -43,9 +43,18 @@ add_library(rg_control STATIC ${RG_CORE_SRC})
 target_include_directories(rg_control PUBLIC src)
 target_link_libraries(rg_control PUBLIC Eigen3::Eigen)
 
+# hw/'s pure CAN codecs and config (no I/O, no linux/can.h): below rg_sim, so the simulation's
+# sim.wire_codecs option quantizes with the very code the hardware backend sends
+set(RG_WIRE_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hw/mit_motor_codec.cc
+                ${CMAKE_CURRENT_SOURCE_DIR}/hw/gripper_codec.cc
+                ${CMAKE_CURRENT_SOURCE_DIR}/hw/can_config.cc)
+add_library(rg_wire STATIC ${RG_WIRE_SRC})
+target_include_directories(rg_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rg_wire PUBLIC rg_control)
+
 file(GLOB RG_SIM_SRC CONFIGURE_DEPENDS src/scenario/*.cc src/sim/*.cc src/experiment/*.cc)
 add_library(rg_sim STATIC ${RG_SIM_SRC})
-target_link_libraries(rg_sim PUBLIC rg_control mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(rg_sim PUBLIC rg_control rg_wire mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
                                      PkgConfig::CAIRO Threads::Threads)
 target_compile_definitions(rg_sim PUBLIC RG_SOURCE_DIR="${RG_SOURCE_DIR}")
 
@@ -64,6 +73,7 @@ endif()
 
 # the hardware backend: the only code that includes linux/can.h
 file(GLOB RG_HW_SRC CONFIGURE_DEPENDS hw/*.cc)
+list(REMOVE_ITEM RG_HW_SRC ${RG_WIRE_SRC})
 if(RG_HW_SRC)
   add_library(rg_hw STATIC ${RG_HW_SRC})
   target_include_directories(rg_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -136,6 +136,9 @@ void CanBackend::activate() {
   if (phase_ == Phase::kActive) return;
   fault_.clear();
   stop_reason_.clear();
+  // from here on Ctrl-C only sets the flag: a drive already in motor mode is stopped the safe way
+  if (!signal_installed_) StopSignal::install();
+  signal_installed_ = true;
   // motor mode one drive at a time, in order, each confirmed before the next
   for (int i = 0; i < kArmJoints; ++i) {
     const double since = monotonic_now();
@@ -162,8 +165,6 @@ void CanBackend::activate() {
     fail_activation(device_name(config_, kArmJoints) + " did not confirm torque on within " +
                     ms(config_.answer_timeout));
   }
-  StopSignal::install();
-  signal_installed_ = true;
   epoch_ = monotonic_now();
   watchdog_.arm(epoch_);
   stats_.reset();

@@ -40,7 +40,7 @@ struct CanConfig {
 
   double loop_hz = 300.0;           // read -> update -> write rate (the controller's)
   double watchdog_timeout = 0.010;  // [s] a device silent this long stops the robot
-  double answer_timeout = 0.100;    // [s] per device during configure/activate/exit
+  double answer_timeout = 0.250;    // [s] per device during configure/activate/exit
   double arm_damping_kd = 2.0;      // [N m s/rad] joint damping of the safe stop
   double finger_damping_kd = 0.05;  // [N m s/rad]
   double damping_time = 0.5;        // [s] damping before exiting motor mode

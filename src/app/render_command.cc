@@ -40,8 +40,8 @@ int render(RenderArgs& args) {
   recorder.finish();
   const VideoOptions& v = args.video;
   std::printf("wrote %s: %d frames, %dx%d at %g fps, %gx slow motion, %g s simulated%s%s\n",
-              v.out.c_str(), recorder.frames(), v.width, v.height, v.fps, v.slowmo,
-              s.run.duration, r.fault.empty() ? "" : "; simulation fault: ", r.fault.c_str());
+              v.out.c_str(), recorder.frames(), v.width, v.height, v.fps, v.slowmo, s.run.duration,
+              r.fault.empty() ? "" : "; simulation fault: ", r.fault.c_str());
   return r.fault.empty() ? 0 : 1;
 }
 
@@ -64,15 +64,15 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto* lookat = cmd->add_option("--lookat", args->lookat, "free camera target x,y,z [m]")
                      ->expected(3)
                      ->delimiter(',');
-  auto* distance =
-      cmd->add_option("--distance", v.view.distance, "free camera distance [m]")
-          ->capture_default_str();
+  auto* distance = cmd->add_option("--distance", v.view.distance, "free camera distance [m]")
+                       ->capture_default_str();
   auto* azimuth = cmd->add_option("--azimuth", v.view.azimuth, "free camera azimuth [deg]")
                       ->capture_default_str();
-  auto* elevation = cmd->add_option("--elevation", v.view.elevation,
-                                    "free camera elevation [deg]")
+  auto* elevation = cmd->add_option("--elevation", v.view.elevation, "free camera elevation [deg]")
                         ->capture_default_str();
   camera->excludes(lookat)->excludes(distance)->excludes(azimuth)->excludes(elevation);
+  cmd->add_option("--samples", v.multisamples,
+                  "anti-aliasing samples (default: the model's; 0 renders ~2x faster)");
   cmd->add_option("--gl", v.gl, "OpenGL backend osmesa|egl (default: $MUJOCO_GL, else osmesa)");
   cmd->add_flag("!--no-overlay", v.overlays, "no ToF rays, contact forces or text");
   cmd->callback([args, &exit_code] { exit_code = render(*args); });

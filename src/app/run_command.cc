@@ -55,6 +55,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--iface", args->can.iface, "--backend=can: SocketCAN interface, e.g. can0");
   cmd->add_option("--realtime", args->can.realtime, "--backend=can: mlockall + SCHED_FIFO")
       ->check(CLI::IsMember({"enforce", "ignore"}));
+  cmd->add_option("--watchdog-ms", args->can.watchdog_ms, "--backend=can: reply timeout [ms]");
   cmd->callback([args, &exit_code] {
     exit_code = run_single(args->scenario, args->backend, args->video, args->can);
   });

@@ -41,7 +41,8 @@ FingerIkResult solve_finger_ik_within_limits(const FingerGeometry& g, Finger fin
   };
   for (int k = 0; k <= 100; ++k) {
     for (double sign : {1.0, -1.0}) {
-      const FingerIkResult r = solve_finger_ik(g, finger, tip_x, tip_y, preferred + sign * 0.01 * k);
+      const FingerIkResult r =
+          solve_finger_ik(g, finger, tip_x, tip_y, preferred + sign * 0.01 * k);
       if (within(r)) return r;
     }
   }

@@ -11,34 +11,50 @@ namespace rg {
 
 const char* to_string(ControllerKind kind) {
   switch (kind) {
-    case ControllerKind::kBaseline: return "baseline";
-    case ControllerKind::kPartial: return "partial";
-    case ControllerKind::kFull: break;
+    case ControllerKind::kBaseline:
+      return "baseline";
+    case ControllerKind::kPartial:
+      return "partial";
+    case ControllerKind::kFull:
+      break;
   }
   return "full";
 }
 
 ReflexSwitches reflexes_of(ControllerKind kind) {
   switch (kind) {
-    case ControllerKind::kBaseline: return {};
-    case ControllerKind::kPartial: return {true, true, true, true, false};
-    case ControllerKind::kFull: break;
+    case ControllerKind::kBaseline:
+      return {};
+    case ControllerKind::kPartial:
+      return {true, true, true, true, false};
+    case ControllerKind::kFull:
+      break;
   }
   return {true, true, true, true, true};
 }
 
 const char* to_string(GraspPhase phase) {
   switch (phase) {
-    case GraspPhase::kApproach: return "approach";
-    case GraspPhase::kClosing: return "closing";
-    case GraspPhase::kRegrasp: return "regrasp";
-    case GraspPhase::kLift: return "lift";
-    case GraspPhase::kTransport: return "transport";
-    case GraspPhase::kPlace: return "place";
-    case GraspPhase::kRelease: return "release";
-    case GraspPhase::kRetract: return "retract";
-    case GraspPhase::kDone: return "done";
-    case GraspPhase::kFailed: break;
+    case GraspPhase::kApproach:
+      return "approach";
+    case GraspPhase::kClosing:
+      return "closing";
+    case GraspPhase::kRegrasp:
+      return "regrasp";
+    case GraspPhase::kLift:
+      return "lift";
+    case GraspPhase::kTransport:
+      return "transport";
+    case GraspPhase::kPlace:
+      return "place";
+    case GraspPhase::kRelease:
+      return "release";
+    case GraspPhase::kRetract:
+      return "retract";
+    case GraspPhase::kDone:
+      return "done";
+    case GraspPhase::kFailed:
+      break;
   }
   return "failed";
 }
@@ -72,6 +88,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   tracker_.reset();
   have_object_ = false;
   retract_failed_ = false;
+  plan_ = RegraspPlan{};
   // approach: from where the palm is, to a point behind the grasp pose, then straight in
   const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
   const double yaw0 = std::atan2(palm.R(1, 0), palm.R(0, 0));
@@ -119,18 +136,45 @@ JointCommand GraspController::update(const RobotState& state, const SensorFrame&
   return cmd;
 }
 
-void GraspController::trigger(TriggerCause cause, double time) {
+void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, double time) {
   status_.trigger = cause;
   status_.trigger_time = time;
   hold_arm(time);
-  start_squeeze();
   enter(GraspPhase::kClosing, time);
+  aiming_ = false;
+  if (config_.reflexes.contour_following) {
+    // aim the close at the object the proximity sensors see: its near surface is d_palm ahead
+    // of the palm, its radius is what the inward rays leave of the gap between the tips
+    const ReflexParams& p = config_.reflex;
+    const double d_palm = sensors.proximity[kPalm];
+    if (d_palm < p.d_far) {
+      const double gap =
+          (frames_[kLeft].tip - frames_[kRight].tip).norm() - 2.0 * geometry_.finger.tip_radius;
+      const double d_l = sensors.proximity[kInL], d_r = sensors.proximity[kInR];
+      double radius = config_.grasp.default_radius;
+      if (d_l < p.d_in_thresh && d_r < p.d_in_thresh) {
+        radius = std::clamp(0.5 * (gap - d_l - d_r), 0.01, 0.08);
+      }
+      const double x_aim = d_palm + radius;
+      for (Finger f : {kLeft, kRight}) {
+        move_from_[f] = q_[f];
+        move_to_[f] =
+            solve_finger_ik_within_limits(geometry_.finger, f, x_aim, frames_[f].tip.y(), 0.0).q;
+      }
+      move_t0_ = time;
+      finger_mode_ = FingerMode::kMove;
+      aiming_ = true;
+      return;
+    }
+  }
+  start_squeeze();
 }
 
 void GraspController::start_squeeze() {
   for (Finger f : {kLeft, kRight}) {
     squeeze_heading_[f] = finger_heading(q_[f]);
     squeeze_hold_[f] = frames_[f].tip;
+    squeeze_slide_[f].setZero();
   }
   finger_mode_ = FingerMode::kSqueeze;
 }
@@ -145,14 +189,23 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
       if (on.triggering) {
         const TriggerCause cause = trigger_cause(trigger_conditions(sensors, q_tip_, p));
         if (cause != TriggerCause::kNone) {
-          trigger(cause, t);
+          trigger(cause, sensors, t);
           break;
         }
       }
-      if (t - trajectory_t0_ >= trajectory_.duration()) trigger(TriggerCause::kTarget, t);
+      if (t - trajectory_t0_ >= trajectory_.duration()) trigger(TriggerCause::kTarget, sensors, t);
       break;
     }
     case GraspPhase::kClosing: {
+      if (aiming_) {
+        // the open hand moves its tips to the object's widest line, then closes
+        if (t - move_t0_ >= config_.grasp.regrasp_move_time) {
+          aiming_ = false;
+          start_squeeze();
+          phase_start_ = t;
+        }
+        break;
+      }
       if (!on.evaluation) {
         // the baseline: no feedback, lift after a fixed closing time
         if (elapsed >= config_.grasp.baseline_close_time) {
@@ -162,14 +215,16 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
         break;
       }
       const GraspEvaluation eval = evaluate_grasp(sensors, tip_speed_, p);
-      if (eval.success() && elapsed >= config_.grasp.min_close_time) {
+      const bool accept = eval.success();  // eq. (10), as the paper
+      if (accept && elapsed >= config_.grasp.min_close_time) {
         status_.grasp_time = t;
         begin_transport(t);
       } else if (t - status_.trigger_time > p.t_fail) {
         begin_retract(t, true);
       } else if (elapsed >= config_.grasp.min_close_time && eval.tips_still) {
         const bool touching = sensors.tip[0].in_contact || sensors.tip[1].in_contact;
-        const bool closed = q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
+        const bool closed =
+            q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
         if (!touching && closed) {
           status_.failed_empty = true;
           begin_retract(t, true);
@@ -223,6 +278,16 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   if (status_.phase != GraspPhase::kApproach) status_.field_active = {};
 }
 
+bool GraspController::antipodal_contacts(const SensorFrame& sensors) const {
+  std::array<ContactGeometry, 2> contacts;
+  for (Finger f : {kLeft, kRight}) {
+    contacts[f] = contact_geometry(geometry_.finger, frames_[f], sensors.tip[f]);
+  }
+  const ObjectEstimate o = estimate_object(contacts, {});
+  return o.valid && o.two_contacts && o.antipodal_error[0] < config_.reflex.gamma_a &&
+         o.antipodal_error[1] < config_.reflex.gamma_a;
+}
+
 void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
   const ReflexParams& p = config_.reflex;
   std::array<ContactGeometry, 2> contacts, seen;
@@ -243,8 +308,8 @@ void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
   const bool antipodal = object_.two_contacts && object_.antipodal_error[0] < p.gamma_a &&
                          object_.antipodal_error[1] < p.gamma_a;
   if (antipodal && sensors.proximity[kPalm] < p.d_far) return;
-  plan_ = plan_regrasp(object_, {frames_[kLeft].tip, frames_[kRight].tip}, p,
-                       config_.regrasp_geometry);
+  plan_ =
+      plan_regrasp(object_, {frames_[kLeft].tip, frames_[kRight].tip}, p, config_.regrasp_geometry);
   if (plan_.kind == RegraspKind::kNone) return;
   status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = plan_.kind;
   ++status_.regrasps;
@@ -254,16 +319,24 @@ void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
 }
 
 void GraspController::start_move(int waypoint, double time) {
+  move_t0_ = time;
+  have_object_ = true;
+  object_.centre = plan_.squeeze_centre;
+  if (waypoint == plan_.squeeze_waypoint) {
+    // pull: keep squeezing while the line the tips are held on slides towards the palm
+    start_squeeze();
+    for (Finger f : {kLeft, kRight}) {
+      const TipTarget& target = plan_.target[waypoint][f];
+      squeeze_slide_[f] = Eigen::Vector3d(target.x - frames_[f].tip.x(), 0.0, 0.0);
+    }
+    return;
+  }
   for (Finger f : {kLeft, kRight}) {
     const TipTarget& target = plan_.target[waypoint][f];
     move_from_[f] = q_[f];
     move_to_[f] =
         solve_finger_ik_within_limits(geometry_.finger, f, target.x, target.y, target.heading).q;
   }
-  move_t0_ = time;
-  squeeze_while_moving_ = waypoint == 0 && plan_.squeeze_during_first;
-  have_object_ = true;
-  object_.centre = plan_.squeeze_centre;
   finger_mode_ = FingerMode::kMove;
 }
 
@@ -333,11 +406,11 @@ void GraspController::fingers(const RobotState& state, const SensorFrame& sensor
     FingerVector q_des = nominal_q_[f];
     switch (finger_mode_) {
       case FingerMode::kOpenWithFields: {
-        const FingertipField field = potential_field(
-            finger_proximity(sensors, f),
-            {-frames_[f].sensor_rotation.col(2), frames_[f].sensor_rotation.col(0),
-             frames_[f].sensor_rotation.col(2)},
-            config_.reflex, on.collision_avoidance, on.contour_following);
+        const FingertipField field =
+            potential_field(finger_proximity(sensors, f),
+                            {-frames_[f].sensor_rotation.col(2), frames_[f].sensor_rotation.col(0),
+                             frames_[f].sensor_rotation.col(2)},
+                            config_.reflex, on.collision_avoidance, on.contour_following);
         status_.field_active[f] = field.active;
         if (!field.any()) {
           finger_pose(f, q_des, 1.0, cmd);
@@ -365,8 +438,12 @@ void GraspController::fingers(const RobotState& state, const SensorFrame& sensor
         const Eigen::Vector3d dir = squeeze_direction(f);
         const Eigen::Vector3d across(-dir.y(), dir.x(), 0.0);
         const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
-        const double hold = config_.grasp.hold_stiffness * (squeeze_hold_[f] - frames_[f].tip).dot(across) -
-                            config_.grasp.hold_damping * v_tip.dot(across);
+        // the hold point slides (a pull re-grasp) over the re-grasp move time
+        const double slide = min_jerk((state.time - move_t0_) / config_.grasp.regrasp_move_time);
+        const Eigen::Vector3d hold_point = squeeze_hold_[f] + slide * squeeze_slide_[f];
+        const double hold =
+            config_.grasp.hold_stiffness * (hold_point - frames_[f].tip).dot(across) -
+            config_.grasp.hold_damping * v_tip.dot(across);
         add_force(f, config_.grasp.squeeze_force * dir + hold * across, cmd);
         break;
       }
@@ -374,9 +451,6 @@ void GraspController::fingers(const RobotState& state, const SensorFrame& sensor
         const double s = min_jerk((state.time - move_t0_) / config_.grasp.regrasp_move_time);
         q_des = move_from_[f] + s * (move_to_[f] - move_from_[f]);
         finger_pose(f, q_des, 1.0, cmd);
-        if (squeeze_while_moving_) {
-          add_force(f, config_.grasp.squeeze_force * squeeze_direction(f), cmd);
-        }
         break;
       }
     }

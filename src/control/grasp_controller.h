@@ -35,10 +35,11 @@ class GraspController final : public Controller {
   void start(const RobotState& state, const Goal& goal);
   void enter(GraspPhase phase, double time);
   void step_phase(const RobotState& state, const SensorFrame& sensors);
-  void trigger(TriggerCause cause, double time);
+  void trigger(TriggerCause cause, const SensorFrame& sensors, double time);
   void begin_regrasp(const SensorFrame& sensors, double time);
   void start_move(int waypoint, double time);
   void start_squeeze();
+  bool antipodal_contacts(const SensorFrame& sensors) const;
   void begin_transport(double time);
   void begin_retract(double time, bool failed);
   void hold_arm(double time);
@@ -75,11 +76,12 @@ class GraspController final : public Controller {
   int plan_waypoint_ = 0;
   std::array<FingerVector, 2> move_from_{}, move_to_{};
   double move_t0_ = 0.0;
-  bool squeeze_while_moving_ = false;
   bool retract_failed_ = false;
+  bool aiming_ = false;  // moving the open tips to the seen object before closing
   std::array<double, 2> squeeze_heading_{};  // DIP holds this fingertip heading while squeezing
-  std::array<Eigen::Vector3d, 2> squeeze_hold_{};  // tip position the squeeze line runs through
-  bool have_object_ = false;  // an object estimate from the contacts
+  std::array<Eigen::Vector3d, 2> squeeze_hold_{};   // tip position the squeeze line runs through
+  std::array<Eigen::Vector3d, 2> squeeze_slide_{};  // how far that line slides (pull re-grasp)
+  bool have_object_ = false;                        // an object estimate from the contacts
   ObjectEstimate object_{};
 };
 

@@ -33,21 +33,22 @@ struct TaskMotion {
   double approach_distance = 0.15;  // [m] the approach's straight final segment
   double approach_speed = 0.25;     // [m/s] peak speed on it
   CartesianLimits transport{0.5, 2.0, 2.0, 8.0, 0.2};  // everything else
-  double lift_height = 0.10;        // [m]
-  double place_clearance = 0.005;   // [m] palm height above the grasp height when releasing
-  double release_time = 0.4;        // [s] fingers opening before the hand withdraws
-  double retract_distance = 0.08;   // [m] back along -approach after release
+  double lift_height = 0.10;                           // [m]
+  double place_clearance = 0.005;  // [m] palm height above the grasp height when releasing
+  double release_time = 0.4;       // [s] fingers opening before the hand withdraws
+  double retract_distance = 0.08;  // [m] back along -approach after release
 };
 
 struct GraspParams {
-  double squeeze_force = 4.0;       // [N] closing force per fingertip (force-controlled close)
-  double hold_stiffness = 200.0;    // [N/m] holds the tip on its closing line
-  double hold_damping = 2.0;        // [N s/m]
-  double min_close_time = 0.25;     // [s] closing before a re-grasp may be planned
-  double baseline_close_time = 0.8; // [s] the baseline's closing time before it lifts
+  double squeeze_force = 4.0;        // [N] closing force per fingertip (force-controlled close)
+  double hold_stiffness = 200.0;     // [N/m] holds the tip on its closing line
+  double hold_damping = 2.0;         // [N s/m]
+  double min_close_time = 0.25;      // [s] closing before a re-grasp may be planned
+  double baseline_close_time = 0.8;  // [s] the baseline's closing time before it lifts
   int max_regrasps = 3;
   double regrasp_move_time = 0.35;  // [s] per re-grasp waypoint
   double empty_q_tip = 0.35;        // [rad] tips this far closed with no contact: empty hand
+  double default_radius = 0.03;     // [m] object radius assumed when the inward rays see nothing
 };
 
 struct GraspControllerConfig {

@@ -10,9 +10,9 @@
 namespace rg {
 
 struct GraspEvaluation {
-  bool tips_still = false;    // v_tip < gamma_v for both
-  bool forces_ok = false;     // |F_z| > gamma_F for both
-  bool object_seen = false;   // beta_far
+  bool tips_still = false;   // v_tip < gamma_v for both
+  bool forces_ok = false;    // |F_z| > gamma_F for both
+  bool object_seen = false;  // beta_far
   bool success() const { return tips_still && forces_ok && object_seen; }
 };
 

@@ -10,16 +10,16 @@
 namespace rg {
 
 enum class GraspPhase {
-  kApproach,   // arm to the target, fingers in the open-hand pose with the fields active
-  kClosing,    // grasp attempt: force-controlled close, evaluated by eq. (10)
-  kRegrasp,    // executing a re-grasp plan
+  kApproach,  // arm to the target, fingers in the open-hand pose with the fields active
+  kClosing,   // grasp attempt: force-controlled close, evaluated by eq. (10)
+  kRegrasp,   // executing a re-grasp plan
   kLift,
   kTransport,
-  kPlace,      // lowering to the place height
-  kRelease,    // opening the hand
+  kPlace,    // lowering to the place height
+  kRelease,  // opening the hand
   kRetract,
-  kDone,       // released at the place location
-  kFailed,     // gave up (t_fail, empty hand, unreachable target); the hand opened and withdrew
+  kDone,    // released at the place location
+  kFailed,  // gave up (t_fail, empty hand, unreachable target); the hand opened and withdrew
 };
 const char* to_string(GraspPhase phase);
 
@@ -31,7 +31,7 @@ struct GraspStatus {
   int regrasps = 0;
   std::array<RegraspKind, 8> regrasp_kinds{};
   std::array<std::array<bool, 3>, 2> field_active{};  // per finger: out, forward, in
-  bool failed_empty = false;  // gave up because the hand closed on nothing
+  bool failed_empty = false;                          // gave up because the hand closed on nothing
   bool finished() const { return phase == GraspPhase::kDone || phase == GraspPhase::kFailed; }
 };
 

@@ -4,11 +4,16 @@ namespace rg {
 
 const char* to_string(TriggerCause cause) {
   switch (cause) {
-    case TriggerCause::kNear: return "near";
-    case TriggerCause::kTips: return "tips";
-    case TriggerCause::kOcclude: return "occlude";
-    case TriggerCause::kTarget: return "target";
-    case TriggerCause::kNone: break;
+    case TriggerCause::kNear:
+      return "near";
+    case TriggerCause::kTips:
+      return "tips";
+    case TriggerCause::kOcclude:
+      return "occlude";
+    case TriggerCause::kTarget:
+      return "target";
+    case TriggerCause::kNone:
+      break;
   }
   return "none";
 }

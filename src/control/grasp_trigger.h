@@ -23,8 +23,8 @@ struct TriggerConditions {
 };
 
 // q_tip: fingertip angles [rad] of (left, right), as finger_kinematics.h's fingertip_angle.
-TriggerConditions trigger_conditions(const SensorFrame& sensors,
-                                     const std::array<double, 2>& q_tip, const ReflexParams& p);
+TriggerConditions trigger_conditions(const SensorFrame& sensors, const std::array<double, 2>& q_tip,
+                                     const ReflexParams& p);
 TriggerCause trigger_cause(const TriggerConditions& c);
 
 }  // namespace rg

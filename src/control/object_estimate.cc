@@ -44,9 +44,19 @@ ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
   // p_l - p_r = r (n_r - n_l): least squares for r
   const Eigen::Vector3d dn = nr - nl;
   const double dn2 = dn.squaredNorm();
-  if (dn2 < 1e-6) return e;  // parallel normals: no circle
-  e.radius = std::max(0.0, (pl - pr).dot(dn) / dn2);
-  e.centre = 0.5 * (pl + e.radius * nl + pr + e.radius * nr);
+  if (dn2 > 0.05) {
+    e.radius = std::max(0.0, (pl - pr).dot(dn) / dn2);
+    e.centre = 0.5 * (pl + e.radius * nl + pr + e.radius * nr);
+  } else {
+    // nearly parallel normals (both tips pressing one face): the circle through both contacts
+    // whose centre lies along the mean normal, at least kMinRadius
+    constexpr double kMinRadius = 0.03;
+    const Eigen::Vector3d n = (nl + nr).normalized();
+    const double half_chord = 0.5 * (pl - pr).norm();
+    e.radius = std::max(kMinRadius, half_chord);
+    const double depth = std::sqrt(std::max(0.0, e.radius * e.radius - half_chord * half_chord));
+    e.centre = 0.5 * (pl + pr) + depth * n;
+  }
   e.centre.z() = 0.5 * (c[0].point.z() + c[1].point.z());
   const Eigen::Vector3d chord = (pr - pl).normalized();
   e.antipodal_error = {std::acos(std::clamp(nl.dot(chord), -1.0, 1.0)),

@@ -17,7 +17,7 @@ namespace rg {
 struct ObjectEstimate {
   bool valid = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // [m], gripper frame
-  double radius = 0.0;                                // [m]
+  double radius = 0.0;                               // [m]
   bool two_contacts = false;
   // angle between each contact normal and the line joining the contacts (0 = antipodal) [rad]
   std::array<double, 2> antipodal_error{};

@@ -41,8 +41,8 @@ struct ReflexParams {
 // is damped in Cartesian space, the field force enters MCP and PIP as J^T F, and DIP holds the
 // fingertip's heading.
 struct FieldCompliance {
-  double kp_scale = 0.05;     // flexion kp multiplier while the finger's field is active
-  double tip_damping = 1.0;   // [N s/m] Cartesian damping at the fingertip
+  double kp_scale = 0.05;    // flexion kp multiplier while the finger's field is active
+  double tip_damping = 1.0;  // [N s/m] Cartesian damping at the fingertip
 };
 
 }  // namespace rg

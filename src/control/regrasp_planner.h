@@ -5,7 +5,8 @@
 //   (8) object behind both tips, r_obj <  r_power -> pinch: tips back to an antipodal pinch
 //   (9) behind both and r_obj >= r_power, or the tips straddle x_obj -> power: wrap around it
 // A plan is a short list of fingertip waypoints (position and heading per finger) followed by a
-// squeeze towards the estimated centre.
+// squeeze towards the estimated centre. Every plan first opens the tips sideways clear of the
+// object, so the fingers never drag it while they reposition.
 
 #include <Eigen/Core>
 #include <array>
@@ -19,29 +20,31 @@ enum class RegraspKind { kNone, kPull, kPinch, kPower };
 const char* to_string(RegraspKind kind);
 
 struct TipTarget {
-  double x = 0, y = 0;   // fingertip centre [m], gripper frame
-  double heading = 0;    // [rad], positive towards the other finger (finger_ik.h)
+  double x = 0, y = 0;  // fingertip centre [m], gripper frame
+  double heading = 0;   // [rad], positive towards the other finger (finger_ik.h)
 };
 
 struct RegraspPlan {
+  static constexpr int kMaxWaypoints = 3;
   RegraspKind kind = RegraspKind::kNone;
-  int waypoints = 0;  // 1 or 2
-  std::array<std::array<TipTarget, 2>, 2> target{};  // [waypoint][finger]
-  bool squeeze_during_first = false;  // pull: keep squeezing while drawing the object in
+  int waypoints = 0;
+  std::array<std::array<TipTarget, 2>, kMaxWaypoints> target{};  // [waypoint][finger]
+  // the waypoint (or -1) that is a squeeze whose hold line slides to the target: the pull
+  int squeeze_waypoint = -1;
   Eigen::Vector3d squeeze_centre = Eigen::Vector3d::Zero();  // where the squeeze points
 };
 
 struct RegraspGeometry {
   double tip_radius = 0.010;
-  double clearance = 0.008;     // [m] gap left between tip and object before re-squeezing
-  double pull_depth = 0.08;     // [m] object centre x (gripper) to pull a far object back to
+  double clearance = 0.008;         // [m] gap left between tip and object before re-squeezing
+  double pull_depth = 0.08;         // [m] object centre x (gripper) to pull a far object back to
   double power_wrap = 50.0 * kDeg;  // angle past the object's widest point the tips wrap to
 };
 
 RegraspKind classify_regrasp(const ObjectEstimate& object, const std::array<double, 2>& tip_x,
                              const ReflexParams& p);
 RegraspPlan plan_regrasp(const ObjectEstimate& object,
-                         const std::array<Eigen::Vector3d, 2>& tip_position,
-                         const ReflexParams& p, const RegraspGeometry& g);
+                         const std::array<Eigen::Vector3d, 2>& tip_position, const ReflexParams& p,
+                         const RegraspGeometry& g);
 
 }  // namespace rg

@@ -19,9 +19,22 @@ GraspControllerConfig make_controller_config(const Scenario& s, ControllerKind k
   c.reflexes = reflexes_of(kind);
 
   const ReflexConfig& r = s.reflex;
-  c.reflex = {r.d_out_thresh, r.d_fwd_thresh, r.d_in_thresh, r.d_in_des, r.k_out, r.k_fwd,
-              r.k_in,         r.d_near,       r.d_far,       r.d_occlude, r.theta_close_deg * kDeg,
-              r.gamma_a_deg * kDeg, r.r_power, r.gamma_v, r.gamma_f, r.t_fail};
+  c.reflex = {r.d_out_thresh,
+              r.d_fwd_thresh,
+              r.d_in_thresh,
+              r.d_in_des,
+              r.k_out,
+              r.k_fwd,
+              r.k_in,
+              r.d_near,
+              r.d_far,
+              r.d_occlude,
+              r.theta_close_deg * kDeg,
+              r.gamma_a_deg * kDeg,
+              r.r_power,
+              r.gamma_v,
+              r.gamma_f,
+              r.t_fail};
   c.compliance = {r.field_kp_scale, r.tip_damping};
 
   const GraspConfig& g = s.grasp;

@@ -11,9 +11,9 @@
 namespace rg {
 namespace {
 
-constexpr double kLiftedHeight = 0.03;    // [m] above its start: the object was carried
+constexpr double kLiftedHeight = 0.03;       // [m] above its start: the object was carried
 constexpr double kFallenTilt = 60.0 * kDeg;  // the object lies on its side
-constexpr double kSettleTime = 0.5;       // [s] simulated after the controller finishes
+constexpr double kSettleTime = 0.5;          // [s] simulated after the controller finishes
 
 double tilt_of(const Pose3& p) {
   // angle between the body's z axis and world up: from the quaternion (w, x, y, z)
@@ -71,7 +71,8 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
     const TipTarget& t = config.nominal_tip;
     const FingerVector q =
         solve_finger_ik_within_limits(geometry.finger, f, t.x, finger_side(f) * t.y, t.heading).q;
-    for (int j = 0; j < kFingerJointsPerFinger; ++j) finger_q[f * kFingerJointsPerFinger + j] = q[j];
+    for (int j = 0; j < kFingerJointsPerFinger; ++j)
+      finger_q[f * kFingerJointsPerFinger + j] = q[j];
   }
   backend.reset(home_q_, finger_q);
   backend.configure();
@@ -120,8 +121,7 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   rec.peak_force = backend.peak_tip_force();
 
   const Pose3 end = backend.body_pose("object");
-  const double place_error =
-      std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]);
+  const double place_error = std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]);
   const bool resting = std::abs(end.pos[2] - start.pos[2]) < 0.01;
   const bool upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
   if (!backend.fault().empty()) {
@@ -132,7 +132,8 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   } else if (result.status.phase == GraspPhase::kDone && lifted && resting && upright &&
              place_error <= s.task.place_tolerance) {
     rec.outcome = TrialOutcome::kSuccess;
-  } else if (lifted) {
+  } else if (lifted || result.status.grasp_time >= 0) {
+    // carried, or held and lifting when it slipped out
     rec.outcome = TrialOutcome::kDropped;
   } else if (!result.status.finished()) {
     rec.outcome = TrialOutcome::kTimeout;

@@ -34,9 +34,9 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-int half_cells(double half_extent, double step) {
-  return static_cast<int>(std::floor(half_extent / step + 1e-9));
-}
+// whole cells inside [lo, hi] (an offset of 0, the nominal location, is always a cell)
+int first_cell(double lo, double step) { return static_cast<int>(std::ceil(lo / step - 1e-9)); }
+int last_cell(double hi, double step) { return static_cast<int>(std::floor(hi / step + 1e-9)); }
 
 // A DIR holds one study: the effective scenario of the first run must match every resume.
 void claim_directory(const std::string& dir, const std::string& effective) {
@@ -66,10 +66,9 @@ struct Task {
 }  // namespace
 
 std::vector<GridCellSpec> grid_cells(const GridConfig& g) {
-  const int nx = half_cells(g.half_extent_x, g.step), ny = half_cells(g.half_extent_y, g.step);
   std::vector<GridCellSpec> cells;
-  for (int iy = -ny; iy <= ny; ++iy) {
-    for (int ix = -nx; ix <= nx; ++ix) {
+  for (int iy = first_cell(g.y_range[0], g.step); iy <= last_cell(g.y_range[1], g.step); ++iy) {
+    for (int ix = first_cell(g.x_range[0], g.step); ix <= last_cell(g.x_range[1], g.step); ++ix) {
       cells.push_back({static_cast<int>(cells.size()), ix, iy, ix * g.step, iy * g.step});
     }
   }
@@ -82,10 +81,10 @@ StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
   info.scenario = scenario_name;
   info.seed = s.seed;
   info.step_mm = s.grid.step * 1e3;
-  info.ix_max = half_cells(s.grid.half_extent_x, s.grid.step);
-  info.iy_max = half_cells(s.grid.half_extent_y, s.grid.step);
-  info.ix_min = -info.ix_max;
-  info.iy_min = -info.iy_max;
+  info.ix_min = first_cell(s.grid.x_range[0], s.grid.step);
+  info.ix_max = last_cell(s.grid.x_range[1], s.grid.step);
+  info.iy_min = first_cell(s.grid.y_range[0], s.grid.step);
+  info.iy_max = last_cell(s.grid.y_range[1], s.grid.step);
   info.nominal_x_m = s.task.target_xy[0];
   info.nominal_y_m = s.task.target_xy[1];
   info.controllers = controllers;
@@ -135,7 +134,8 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
       const Task& t = tasks[i];
       TrialResult result;
       try {
-        result = runner.run(t.kind, {t.cell.dx, t.cell.dy}, trial_seed(s.seed, t.kind, t.cell.cell));
+        result =
+            runner.run(t.kind, {t.cell.dx, t.cell.dy}, trial_seed(s.seed, t.kind, t.cell.cell));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -163,8 +163,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   if (failure) std::rethrow_exception(failure);
 
   report.trials_run = static_cast<int>(tasks.size());
-  report.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.simulated_s = simulated;
 
   const StudyInfo info = grid_study_info(s, o.scenario_name, controllers);

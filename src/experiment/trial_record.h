@@ -30,10 +30,10 @@ struct TrialRecord {
   double time_to_grasp = -1.0;  // [s] from start to a declared grasp (-1: none)
   double trial_time = 0.0;      // [s] simulated until the trial ended
   int regrasps = 0;
-  std::string regrasp_kinds;    // e.g. "pull+pinch" ('+'-separated, empty when none)
-  double peak_force = 0.0;      // [N] largest fingertip contact force
-  std::string trigger;          // what started the grasp (near, tips, occlude, target, none)
-  std::string fault;            // the MuJoCo warning for sim faults
+  std::string regrasp_kinds;  // e.g. "pull+pinch" ('+'-separated, empty when none)
+  double peak_force = 0.0;    // [N] largest fingertip contact force
+  std::string trigger;        // what started the grasp (near, tips, occlude, target, none)
+  std::string fault;          // the MuJoCo warning for sim faults
 };
 
 }  // namespace rg

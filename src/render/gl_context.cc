@@ -38,9 +38,7 @@ GlBackend select_gl_backend(const std::string& flag) {
   return GlBackend::kOsmesa;
 }
 
-const char* to_string(GlBackend backend) {
-  return backend == GlBackend::kEgl ? "egl" : "osmesa";
-}
+const char* to_string(GlBackend backend) { return backend == GlBackend::kEgl ? "egl" : "osmesa"; }
 
 struct GlContext::Impl {
   OSMesaContext osmesa = nullptr;
@@ -82,8 +80,8 @@ void create_egl(GlContext::Impl& impl) {
   impl.terminate = reinterpret_cast<decltype(&eglTerminate)>(sym("eglTerminate"));
 
   // surfaceless needs no X server or DRM device; fall back to the default display
-  auto platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      get_proc("eglGetPlatformDisplayEXT"));
+  auto platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(get_proc("eglGetPlatformDisplayEXT"));
   if (platform_display) {
     impl.display = platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   }
@@ -94,15 +92,24 @@ void create_egl(GlContext::Impl& impl) {
   if (impl.display == EGL_NO_DISPLAY) fail("no EGL display");
   EGLint major = 0, minor = 0;
   if (initialize(impl.display, &major, &minor) != EGL_TRUE) fail("eglInitialize failed");
-  const EGLint attributes[] = {EGL_RED_SIZE,        8,
-                               EGL_GREEN_SIZE,      8,
-                               EGL_BLUE_SIZE,       8,
-                               EGL_ALPHA_SIZE,      8,
-                               EGL_DEPTH_SIZE,      24,
-                               EGL_STENCIL_SIZE,    8,
-                               EGL_COLOR_BUFFER_TYPE, EGL_RGB_BUFFER,
-                               EGL_SURFACE_TYPE,    EGL_PBUFFER_BIT,
-                               EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+  const EGLint attributes[] = {EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_ALPHA_SIZE,
+                               8,
+                               EGL_DEPTH_SIZE,
+                               24,
+                               EGL_STENCIL_SIZE,
+                               8,
+                               EGL_COLOR_BUFFER_TYPE,
+                               EGL_RGB_BUFFER,
+                               EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT,
+                               EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
                                EGL_NONE};
   EGLConfig config;
   EGLint count = 0;
@@ -153,7 +160,7 @@ GlContext::~GlContext() {
     impl_->destroy_context(impl_->display, impl_->context);
   }
   if (impl_->display != EGL_NO_DISPLAY) impl_->terminate(impl_->display);
-  // libEGL stays loaded: MuJoCo's GL loader may still hold function pointers into it
+    // libEGL stays loaded: MuJoCo's GL loader may still hold function pointers into it
 #endif
 }
 

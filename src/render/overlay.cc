@@ -13,7 +13,7 @@ constexpr float kRayIdle[4] = {0.2f, 0.75f, 1.0f, 0.8f};
 constexpr float kContact[4] = {1.0f, 0.9f, 0.1f, 1.0f};
 constexpr float kForce[4] = {0.1f, 0.9f, 0.2f, 1.0f};
 constexpr double kRayWidth = 0.0015;      // [m] capsule radius of a drawn ray
-constexpr double kContactRadius = 0.004;  // [m]
+constexpr double kContactRadius = 0.006;  // [m]
 constexpr double kArrowWidth = 0.004;     // [m]
 
 mjvGeom* next_geom(mjvScene* scene) {
@@ -32,6 +32,8 @@ void add_connector(mjvScene* scene, int type, double width, const mjtNum from[3]
   mjvGeom* g = next_geom(scene);
   if (!g) return;
   mjv_makeConnector(g, type, width, from[0], from[1], from[2], to[0], to[1], to[2]);
+  // measured in 2.2.2: an arrow renders half as long as the size[2] mjv_makeConnector sets
+  if (type == mjGEOM_ARROW) g->size[2] *= 2;
   for (int i = 0; i < 4; ++i) g->rgba[i] = rgba[i];
 }
 
@@ -70,15 +72,20 @@ void Overlay::add_geoms(const mjModel* m, const mjData* d, const OverlayState& s
     mjv_initGeom(g, mjGEOM_SPHERE, size, con.pos, nullptr, kContact);
     g->category = mjCAT_DECOR;
     g->segid = -1;
-    // mjContact's force acts on geom2; the arrow shows what the tip applies to the object
+    g->emission = 0.5f;
+    // mjContact's force acts on geom2. The arrow shows the force the tip applies to the object
+    // and ends at the contact: drawn from there it would vanish inside the object.
     mjtNum local[6], world[3];
     mj_contactForce(m, d, c, local);
     mju_mulMatTVec(world, con.frame, local, 3, 3);
-    const mjtNum sign = tip1 ? force_scale : -force_scale;
-    const mjtNum end[3] = {con.pos[0] + sign * world[0], con.pos[1] + sign * world[1],
-                           con.pos[2] + sign * world[2]};
-    if (mju_dist3(con.pos, end) > 1e-4) {
-      add_connector(scene, mjGEOM_ARROW, kArrowWidth, con.pos, end, kForce);
+    // impacts reach tens of newtons: cap the length so the arrow stays near the hand
+    const mjtNum norm = mju_norm3(world);
+    const mjtNum len = std::fmin(force_scale * norm, max_arrow);
+    const mjtNum k = norm > 0 ? (tip1 ? len / norm : -len / norm) : 0;
+    const mjtNum tail[3] = {con.pos[0] - k * world[0], con.pos[1] - k * world[1],
+                            con.pos[2] - k * world[2]};
+    if (mju_dist3(con.pos, tail) > 1e-4) {
+      add_connector(scene, mjGEOM_ARROW, kArrowWidth, tail, con.pos, kForce);
     }
   }
 }

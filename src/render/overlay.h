@@ -2,7 +2,8 @@
 // Overlays that explain the reflexes in a rendered frame: each ToF ray from its emitter site
 // along the site's +z with its reading as length, coloured by whether its potential field is
 // active; the fingertips' contact points with the force each tip applies as an arrow; and a text
-// line with the simulated time and the controller's phase.
+// line with the simulated time and the controller's phase. Arrows end at the contact point (their
+// tail lies behind the fingertip), so they stay visible outside the object.
 //
 // The controller is the seam: a caller may pass an OverlayFill that overwrites the defaults
 // (readings cast with mj_ray from the rendered state, field active below Table I's 0.09 m,
@@ -23,9 +24,9 @@ namespace rg {
 inline constexpr double kDefaultFieldThreshold = 0.09;
 
 struct OverlayState {
-  std::array<double, kNumProximity> proximity{};     // [m] drawn ray lengths, eq. (2) order
-  std::array<bool, kNumProximity> field_active{};    // the ray's potential field is active
-  std::string phase;                                 // controller state (approach, triggered, ...)
+  std::array<double, kNumProximity> proximity{};   // [m] drawn ray lengths, eq. (2) order
+  std::array<bool, kNumProximity> field_active{};  // the ray's potential field is active
+  std::string phase;                               // controller state (approach, triggered, ...)
 };
 
 // Called for each frame with the rendered state and the defaults already filled in.
@@ -42,7 +43,8 @@ class Overlay {
                  mjvScene* scene) const;
   static std::string text(const mjData* d, const OverlayState& state);
 
-  double force_scale = 0.015;  // [m/N] arrow length per newton
+  double force_scale = 0.01;  // [m/N] arrow length per newton
+  double max_arrow = 0.08;    // [m] longest arrow drawn
 
  private:
   PlatformMap map_;

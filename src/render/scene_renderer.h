@@ -13,11 +13,11 @@
 namespace rg {
 
 struct ViewSpec {
-  std::string camera;                              // a model camera by name; empty: free camera
+  std::string camera;                                // a model camera by name; empty: free camera
   std::array<double, 3> lookat = {0.50, 0.0, 0.80};  // [m] world
-  double distance = 1.3;                           // [m] from lookat
-  double azimuth = 140.0;                          // [deg] about world z (MuJoCo's convention)
-  double elevation = -22.0;                        // [deg] negative looks down
+  double distance = 1.3;                             // [m] from lookat
+  double azimuth = 140.0;                            // [deg] about world z (MuJoCo's convention)
+  double elevation = -22.0;                          // [deg] negative looks down
 };
 
 class SceneRenderer {

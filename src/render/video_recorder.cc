@@ -19,6 +19,7 @@ void check_options(const VideoOptions& o) {
                       ": expected a factor in (0, 1000] (1 = real time, 10 = ten times slower)");
   }
   if (!(o.view.distance > 0)) throw ConfigError("--distance: expected a positive distance [m]");
+  if (o.multisamples > 16) throw ConfigError("--samples: expected 0..16 anti-aliasing samples");
 }
 
 // The free camera's pose as MuJoCo's mjv_updateCamera computes it.
@@ -62,7 +63,8 @@ void VideoRecorder::attach(SimBackend& backend) {
 
 void VideoRecorder::start(const mjModel* m) {
   gl_.make_current();
-  renderer_ = std::make_unique<SceneRenderer>(m, options_.width, options_.height);
+  renderer_ =
+      std::make_unique<SceneRenderer>(m, options_.width, options_.height, options_.multisamples);
   renderer_->set_view(options_.view);
   if (options_.overlays) overlay_ = std::make_unique<Overlay>(m, options_.tof_max_range);
   rgb_.resize(3 * static_cast<std::size_t>(options_.width) * options_.height);
@@ -83,8 +85,8 @@ void VideoRecorder::start(const mjModel* m) {
       camera_ = std::make_unique<RgbdCamera>(m, options_.view.camera, config);
     }
   }
-  writer_ = std::make_unique<VideoWriter>(options_.out, options_.width, options_.height,
-                                          options_.fps);
+  writer_ =
+      std::make_unique<VideoWriter>(options_.out, options_.width, options_.height, options_.fps);
 }
 
 void VideoRecorder::frame(const mjModel* m, const mjData* d) {
@@ -119,7 +121,8 @@ void VideoRecorder::save_pngs(const mjData* d) {
   std::snprintf(name, sizeof(name), "frame_%06d_color.png", png_index_);
   write_png_rgb8((dir / name).string(), w, h, png_rgb_.data());
   for (std::size_t i = 0; i < n; ++i) {
-    png_depth_[i] = static_cast<std::uint16_t>(std::lround(std::fmin(rgbd_.depth[i] * 1e3, 65535.0)));
+    png_depth_[i] =
+        static_cast<std::uint16_t>(std::lround(std::fmin(rgbd_.depth[i] * 1e3, 65535.0)));
   }
   std::snprintf(name, sizeof(name), "frame_%06d_depth.png", png_index_);
   write_png_gray16((dir / name).string(), w, h, png_depth_.data());

@@ -27,6 +27,7 @@ struct VideoOptions {
   ViewSpec view;           // a named model camera or the free camera
   std::string frames_dir;  // if set: per frame colour, depth (16-bit mm) and segmentation PNGs
   std::string gl;          // --gl value; empty: $MUJOCO_GL, else osmesa
+  int multisamples = -1;   // anti-aliasing samples; -1: the model's (4); 0 is ~2x faster
   bool overlays = true;
   double tof_max_range = 0.2;  // [m] drawn length of a ray that sees nothing
 };

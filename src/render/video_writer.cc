@@ -37,11 +37,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   char size[32], rate[32];
   std::snprintf(size, sizeof(size), "%dx%d", width, height);
   std::snprintf(rate, sizeof(rate), "%.6g", fps);
-  std::vector<std::string> args = {"ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error",
-                                   "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-                                   "-r", rate, "-i", "-", "-vf", "vflip", "-c:v", "libx264",
-                                   "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p",
-                                   "-movflags", "+faststart", "-f", "mp4", tmp_};
+  std::vector<std::string> args = {"ffmpeg",  "-nostdin",  "-hide_banner", "-loglevel", "error",
+                                   "-y",      "-f",        "rawvideo",     "-pix_fmt",  "rgb24",
+                                   "-s",      size,        "-r",           rate,        "-i",
+                                   "-",       "-vf",       "vflip",        "-c:v",      "libx264",
+                                   "-preset", "veryfast",  "-crf",         "20",        "-pix_fmt",
+                                   "yuv420p", "-movflags", "+faststart",   "-f",        "mp4",
+                                   tmp_};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

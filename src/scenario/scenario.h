@@ -14,6 +14,13 @@ struct ModelConfig {
   double timestep = 0.001;                        // [s] physics step (<= 1 ms)
 };
 
+// Simulation-only options.
+struct SimConfig {
+  // every command and reading of the sim backend goes through hw/'s CAN codecs (default
+  // CanConfig ranges), so the controller sees the wire's quantization and saturation
+  bool wire_codecs = false;
+};
+
 struct RatesConfig {
   double arm_pd_hz = 1000.0;     // eq. (1) for the arm, evaluated by the backend
   double finger_pd_hz = 500.0;   // eq. (1) for the fingers
@@ -31,14 +38,14 @@ struct SensorConfig {
 };
 
 struct ObjectConfig {
-  std::string kind = "cup";                // models/objects/<kind>.xml
+  std::string kind = "cup";  // models/objects/<kind>.xml
   // [m] world x/y displacement of the object centre from the nominal grasp location
   // (task.target_xy); the grid study sets it per cell
   std::array<double, 2> offset = {0.0, 0.0};
-  double yaw = 0.0;                        // [rad] about world z
-  double mass = 0.0;                       // [kg]; 0 keeps the model file's mass
-  double friction = 0.0;                   // sliding friction; 0 keeps the model file's
-  double scale = 1.0;                      // uniform size scale of the model file's geometry
+  double yaw = 0.0;       // [rad] about world z
+  double mass = 0.0;      // [kg]; 0 keeps the model file's mass
+  double friction = 0.0;  // sliding friction; 0 keeps the model file's
+  double scale = 1.0;     // uniform size scale of the model file's geometry
 };
 
 struct SceneConfig {
@@ -49,7 +56,7 @@ struct ArmConfig {
   std::array<double, 7> kp = {300, 300, 150, 150, 30, 30, 20};  // [N m/rad]
   std::array<double, 7> kd = {12, 12, 6, 6, 1.0, 1.0, 0.6};     // [N m s/rad]
   bool gravity_compensation = true;
-  std::array<double, 3> home_palm = {0.30, 0.0, 0.85};  // [m] palm position at start, world
+  std::array<double, 3> home_palm = {0.25, 0.0, 0.85};  // [m] palm position at start, world
 };
 
 struct FingerConfig {
@@ -102,11 +109,11 @@ struct PoseConfig {
 };
 
 struct TaskConfig {
-  std::array<double, 2> target_xy = {0.55, 0.0};  // [m] nominal grasp location, world
+  std::array<double, 2> target_xy = {0.55, 0.0};   // [m] nominal grasp location, world
   std::array<double, 2> place_xy = {0.45, -0.25};  // [m] where the object is set down
   double approach_yaw = 0.0;                       // [rad]
   double grasp_depth = 0.115;                      // [m] palm -> object centre at the target
-  double approach_distance = 0.15;                 // [m]
+  double approach_distance = 0.20;                 // [m]
   double approach_speed = 0.25;                    // [m/s]
   double speed = 0.5;                              // [m/s] peak palm speed elsewhere
   double acceleration = 2.0;                       // [m/s^2]
@@ -119,15 +126,17 @@ struct TaskConfig {
 };
 
 struct GridConfig {
-  double step = 0.0125;         // [m] cell size
-  double half_extent_x = 0.10;  // [m] the grid spans +-this around the nominal location
-  double half_extent_y = 0.10;
+  double step = 0.0125;  // [m] cell size
+  // [m] offsets from the nominal location the grid spans (rounded inward to whole cells)
+  std::array<double, 2> x_range = {-0.20, 0.10};
+  std::array<double, 2> y_range = {-0.10, 0.10};
   std::string controllers = "baseline,partial,full";
 };
 
 struct Scenario {
   std::uint64_t seed = 1;
   ModelConfig model;
+  SimConfig sim;
   RatesConfig rates;
   SensorConfig sensors;
   SceneConfig scene;

@@ -111,6 +111,12 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   rate_ok(s.rates.finger_pd_hz, "rates.finger_pd_hz");
   rate_ok(s.rates.sensor_hz, "rates.sensor_hz");
   rate_ok(s.rates.controller_hz, "rates.controller_hz");
+  for (const auto* range : {&s.grid.x_range, &s.grid.y_range}) {
+    if ((*range)[0] > 0 || (*range)[1] < 0) {
+      throw ConfigError(origin + ": grid." + (range == &s.grid.x_range ? "x_range" : "y_range") +
+                        ": must contain 0 (the nominal location), e.g. [-0.1, 0.1]");
+    }
+  }
 }
 
 std::string scenario_to_yaml(const Scenario& s) {

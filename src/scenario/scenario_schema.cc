@@ -124,6 +124,8 @@ Keys make_keys() {
   add_string(k, "model.scene", RG_FIELD(model.scene), {},
              "MJCF scene (robot + environment), relative to the repo root or absolute");
   add_number(k, "model.timestep", RG_FIELD(model.timestep), {1e-5, 1e-3}, "physics step [s]");
+  add_bool(k, "sim.wire_codecs", RG_FIELD(sim.wire_codecs),
+           "sim backend: commands and readings through the CAN codecs (hw/ quantization)");
 
   add_number(k, "rates.arm_pd_hz", RG_FIELD(rates.arm_pd_hz), {10, 1e5}, "arm PD rate [Hz]");
   add_number(k, "rates.finger_pd_hz", RG_FIELD(rates.finger_pd_hz), {10, 1e5},
@@ -215,8 +217,7 @@ Keys make_keys() {
              "closing time before a re-grasp may be planned [s]");
   add_number(k, "grasp.baseline_close_time", RG_FIELD(grasp.baseline_close_time), {0, 10},
              "the baseline's closing time before it lifts [s]");
-  add_count(k, "grasp.max_regrasps", RG_FIELD(grasp.max_regrasps), {0, 8},
-            "re-grasps per attempt");
+  add_count(k, "grasp.max_regrasps", RG_FIELD(grasp.max_regrasps), {0, 8}, "re-grasps per attempt");
   add_number(k, "grasp.regrasp_move_time", RG_FIELD(grasp.regrasp_move_time), {0.01, 10},
              "duration of one re-grasp finger motion [s]");
   add_number(k, "grasp.regrasp_clearance", RG_FIELD(grasp.regrasp_clearance), {0, 0.1},
@@ -263,10 +264,10 @@ Keys make_keys() {
              "simulated time limit per trial [s]");
 
   add_number(k, "grid.step", RG_FIELD(grid.step), {0.001, 0.2}, "grid cell size [m]");
-  add_number(k, "grid.half_extent_x", RG_FIELD(grid.half_extent_x), {0, 1},
-             "grid half-width along world x [m]");
-  add_number(k, "grid.half_extent_y", RG_FIELD(grid.half_extent_y), {0, 1},
-             "grid half-width along world y [m]");
+  add_vector(k, "grid.x_range", RG_FIELD(grid.x_range), {-1, 1},
+             "[min, max] object offset along world x the grid spans [m]");
+  add_vector(k, "grid.y_range", RG_FIELD(grid.y_range), {-1, 1},
+             "[min, max] object offset along world y the grid spans [m]");
   add_string(k, "grid.controllers", RG_FIELD(grid.controllers), {},
              "comma-separated controllers of the study (baseline,partial,full)");
   add_vector(k, "run.pregrasp", RG_FIELD(run.pregrasp), {-5, 5},

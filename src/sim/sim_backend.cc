@@ -43,6 +43,7 @@ SimBackend::SimBackend(const mjModel* model, const Scenario& scenario, std::uint
   arm_pd_ = RateSchedule(scenario.rates.arm_pd_hz, dt);
   finger_pd_ = RateSchedule(scenario.rates.finger_pd_hz, dt);
   sensors_ = RateSchedule(scenario.rates.sensor_hz, dt);
+  if (scenario.sim.wire_codecs) wire_.emplace(scenario);
   reset({}, {});
 }
 
@@ -136,6 +137,7 @@ Status SimBackend::read(RobotState& state, SensorFrame& sensors) {
     }
   }
   sensors = pipeline_.visible(d_->time);
+  if (wire_) wire_->state(state, sensors);
   return fault_.empty() ? Status::kOk : Status::kError;
 }
 
@@ -166,6 +168,8 @@ Status SimBackend::write(const JointCommand& command) {
     clamp_target(command_.arm[i], m_->actuator_trnid[2 * map_.arm_actuator[i]]);
   }
   for (int i = 0; i < kFingerJoints; ++i) clamp_target(command_.finger[i], map_.finger_joint[i]);
+  // after the clamp, as CanBackend::write() clamps before it encodes
+  if (wire_) command_ = wire_->command(command_);
 
   // advance to the next controller tick
   const std::int64_t end = controller_.next_step();

@@ -7,13 +7,15 @@
 // coupling) are evaluated, and the ToF and fingertip sensors are sampled (200 Hz) into a
 // SensorPipeline (noise, latency, sample-and-hold). ctrl is written between mj_step1 and
 // mj_step2, so sensors and PD see the state at the step's start. Any MuJoCo warning during a run
-// is a simulation fault: write() returns kError and fault() names it.
+// is a simulation fault: write() returns kError and fault() names it. With sim.wire_codecs every
+// command and reading also makes the round trip through the CAN codecs (sim/wire_quantizer.h).
 
 #include <mujoco/mujoco.h>
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "core/backend.h"
@@ -22,6 +24,7 @@
 #include "sim/rate_schedule.h"
 #include "sim/scene_builder.h"
 #include "sim/sensor_pipeline.h"
+#include "sim/wire_quantizer.h"
 
 namespace rg {
 
@@ -50,6 +53,8 @@ class SimBackend final : public Backend {
   void place_object(const std::string& name, double x, double y, double yaw, double surface_z);
   Pose3 body_pose(const std::string& name) const;
   const std::string& fault() const { return fault_; }
+  // The command the PDs evaluate: the last write()'s, clamped (and through the wire codecs).
+  const JointCommand& latched_command() const { return command_; }
   double peak_tip_force() const { return peak_tip_force_; }
   const PlatformMap& map() const { return map_; }
   const mjModel* model() const { return m_; }
@@ -82,6 +87,7 @@ class SimBackend final : public Backend {
   double peak_tip_force_ = 0.0;
   SensorFrame ideal_{};
   std::array<double, kFingerJoints> motor_tau_{};
+  std::optional<WireQuantizer> wire_;  // set by sim.wire_codecs
 };
 
 }  // namespace rg

@@ -45,11 +45,11 @@ struct DepthNoise {
 
 struct CameraConfig {
   CameraIntrinsics intrinsics;
-  DepthNoise noise;           // zero: exact depth
-  double min_depth = 0.0;     // [m] nearer returns read 0 (D435i: ~0.28 m)
-  double max_depth = 10.0;    // [m] farther returns read 0
-  std::uint64_t seed = 1;     // depth noise
-  bool segmentation = true;   // a second render pass for the id images
+  DepthNoise noise;          // zero: exact depth
+  double min_depth = 0.0;    // [m] nearer returns read 0 (D435i: ~0.28 m)
+  double max_depth = 10.0;   // [m] farther returns read 0
+  std::uint64_t seed = 1;    // depth noise
+  bool segmentation = true;  // a second render pass for the id images
 };
 
 struct CameraPose {

@@ -46,8 +46,10 @@ const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup
 
 // "width,height,frames" of the first video stream
 std::string probe(const std::string& mp4) {
-  const Result r = run("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                       "stream=width,height,nb_read_frames,codec_name -of csv=p=0 " + mp4);
+  const Result r =
+      run("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+          "stream=width,height,nb_read_frames,codec_name -of csv=p=0 " +
+          mp4);
   EXPECT_EQ(r.code, 0) << r.err;
   return r.out.substr(0, r.out.find('\n'));
 }
@@ -73,7 +75,8 @@ TEST(Video, SlowMotionTakesFramesMoreOften) {
   const Result r =
       run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
           " --set run.duration=0.2 --width 96 --height 64 --fps 25 --slowmo 4 --camera front "
-          "--no-overlay --out " + mp4);
+          "--no-overlay --out " +
+          mp4);
   ASSERT_EQ(r.code, 0) << r.err;
   const int frames = printed_frames(r.out);
   EXPECT_NEAR(frames, 0.2 * 25 * 4, 1) << r.out;
@@ -84,8 +87,8 @@ TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
   const std::string dir = temp_path("_frames");
   std::filesystem::remove_all(dir);
   const Result r = run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-                       " --set run.duration=0.1 --width 64 --height 48 --fps 10 --frames " +
-                       dir + " --out " + temp_path(".mp4"));
+                       " --set run.duration=0.1 --width 64 --height 48 --fps 10 --frames " + dir +
+                       " --out " + temp_path(".mp4"));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* kind : {"color", "depth", "seg"}) {
     const std::string png = dir + "/frame_000000_" + std::string(kind) + ".png";

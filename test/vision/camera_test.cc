@@ -9,6 +9,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "core/error.h"
 #include "render/gl_context.h"
@@ -59,7 +60,8 @@ TEST_F(CameraTest, PlaneAtKnownDistanceHasThatDepthEverywhere) {
     // the floor alone: the objects would hide it
     auto m = testing::load_inline(R"(<mujoco><statistic extent="1" center="0 0 0"/><worldbody>
         <geom type="plane" size="10 10 0.1"/>
-        <camera name="down" pos="0 0 )" + std::to_string(height) +
+        <camera name="down" pos="0 0 )" +
+                                  std::to_string(height) +
                                   R"(" xyaxes="1 0 0 0 1 0"/></worldbody></mujoco>)");
     DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
@@ -126,9 +128,8 @@ void expect_corner_found(const mjModel* m, const mjData* d, RgbdCamera& camera) 
       }
     }
   }
-  std::printf("corner error %.3f mm\n", 1e3 * (found - corner).norm());
-  EXPECT_LT((found - corner).norm(), 0.002) << "found " << found.transpose() << " true "
-                                            << corner.transpose();
+  EXPECT_LT((found - corner).norm(), 0.002)
+      << "found " << found.transpose() << " true " << corner.transpose();
 }
 
 TEST_F(CameraTest, BackProjectedBoxCornerIsWhereTheModelPutsIt) {
@@ -179,10 +180,9 @@ TEST_F(CameraTest, SegmentationGivesEachObjectItsOwnIdAndBackgroundZero) {
     const int body = mj_name2id(m.get(), mjOBJ_BODY, name);
     EXPECT_GT(pixels[body], 20) << name;
     // the object's centre projects onto its own id and geom
-    const Eigen::Vector2d uv =
-        project(f.intrinsics, f.pose, Eigen::Vector3d(d->xpos + 3 * body));
-    const int i = f.index(static_cast<int>(std::lround(uv.x())),
-                          static_cast<int>(std::lround(uv.y())));
+    const Eigen::Vector2d uv = project(f.intrinsics, f.pose, Eigen::Vector3d(d->xpos + 3 * body));
+    const int i =
+        f.index(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
     EXPECT_EQ(f.object[i], body) << name;
     EXPECT_EQ(f.geom[i], m->body_geomadr[body]) << name;
   }
@@ -195,12 +195,15 @@ TEST_F(CameraTest, CaptureOnlyReadsTheSimulation) {
   auto m = testing::load_inline(scene_xml(1.0));
   DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
-  DataPtr before(mj_copyData(nullptr, m.get(), d.get()));
+  // a byte copy of the whole buffer (mj_copyData skips the alignment padding between arrays)
+  std::vector<unsigned char> before(static_cast<unsigned char*>(d->buffer),
+                                    static_cast<unsigned char*>(d->buffer) + m->nbuffer);
+  const int pstack = d->pstack;
   RgbdCamera camera(m.get(), "down", small_config());
   RgbdFrame f;
   camera.capture(d.get(), f);
-  EXPECT_EQ(0, std::memcmp(before->buffer, d->buffer, m->nbuffer));
-  EXPECT_EQ(before->pstack, d->pstack);
+  EXPECT_EQ(0, std::memcmp(before.data(), d->buffer, m->nbuffer));
+  EXPECT_EQ(pstack, d->pstack);
 }
 
 TEST_F(CameraTest, UnequalFocalLengthsAreRejected) {

@@ -1,0 +1,32 @@
+#pragma once
+// "Sim sees the wire" (scenario key sim.wire_codecs): the simulation's commands and readings make
+// the round trip through hw/'s CAN codecs with the default CanConfig (ids, ranges, torque
+// constants), so a controller in simulation sees the same fixed-point steps and saturation it
+// will see on the robot. Only the pure codecs are used (no transport, no linux/can.h); they are
+// compiled into rg_wire, below rg_sim, for exactly this.
+
+#include "core/joint_command.h"
+#include "core/robot_state.h"
+#include "core/sensor_frame.h"
+#include "hw/can_config.h"
+#include "scenario/scenario.h"
+
+namespace rg {
+
+class WireQuantizer {
+ public:
+  explicit WireQuantizer(const Scenario& scenario);
+
+  // What the drives and the board decode from the command CanBackend::write() would send.
+  JointCommand command(const JointCommand& c) const;
+  // What CanBackend::read() would decode from the replies to this state (the timestamp and the
+  // sample's validity flags travel unchanged).
+  void state(RobotState& state, SensorFrame& sensors) const;
+
+  const hw::CanConfig& config() const { return config_; }
+
+ private:
+  hw::CanConfig config_;
+};
+
+}  // namespace rg

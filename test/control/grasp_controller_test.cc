@@ -1,0 +1,165 @@
+#include "control/grasp_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "control/arm_ik.h"
+#include "control/grasp_controller_config.h"
+
+// Counts heap allocations while armed, to prove update() never allocates.
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rg {
+namespace {
+
+RobotState at_home() {
+  RobotState s;
+  const ArmIkResult ik = solve_arm_ik_horizontal(PlatformGeometry{}.arm, {0.30, 0.0, 0.85}, 0.0);
+  for (int i = 0; i < kArmJoints; ++i) s.arm_q[i] = ik.q[i];
+  return s;
+}
+
+SensorFrame empty_frame() {
+  SensorFrame f;
+  f.proximity.fill(0.2);
+  f.proximity_valid.fill(true);
+  f.tip_valid = {true, true};
+  return f;
+}
+
+Goal nominal_goal() {
+  Goal g;
+  g.target = {0.55, 0.0, 0.755};
+  g.place = {0.45, -0.25, 0.755};
+  g.id = 1;
+  return g;
+}
+
+GraspControllerConfig config_of(ControllerKind kind) {
+  GraspControllerConfig c;
+  c.kind = kind;
+  c.reflexes = reflexes_of(kind);
+  c.arm.kp.fill(100);
+  c.arm.kd.fill(5);
+  return c;
+}
+
+TEST(GraspController, UpdateNeverAllocates) {
+  for (ControllerKind kind :
+       {ControllerKind::kBaseline, ControllerKind::kPartial, ControllerKind::kFull}) {
+    GraspController c(PlatformGeometry{}, config_of(kind));
+    RobotState s = at_home();
+    SensorFrame f = empty_frame();
+    c.update(s, f, nominal_goal());  // the first call plans the approach
+    g_allocations = 0;
+    g_counting = true;
+    for (int i = 0; i < 3000; ++i) {
+      s.time = i / 300.0;
+      // something near the hand now and then, so fields, triggers and re-grasps all run
+      f.proximity[kInL] = (i % 200 < 100) ? 0.05 : 0.2;
+      f.proximity[kPalm] = (i > 1500) ? 0.04 : 0.2;
+      f.tip[0].in_contact = f.tip[1].in_contact = i > 1600;
+      f.tip[0].force = {0, 0, i > 1600 ? 1.0 : 0.0};
+      c.update(s, f, nominal_goal());
+    }
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << to_string(kind);
+  }
+}
+
+TEST(GraspController, BaselineIgnoresTheSensors) {
+  GraspController a(PlatformGeometry{}, config_of(ControllerKind::kBaseline));
+  GraspController b(PlatformGeometry{}, config_of(ControllerKind::kBaseline));
+  RobotState s = at_home();
+  SensorFrame quiet = empty_frame(), busy = empty_frame();
+  busy.proximity = {0.01, 0.02, 0.03, 0.01, 0.03, 0.02, 0.01};
+  busy.tip[0] = {{1, 2, 3}, 0.3, 0.1, true};
+  for (int i = 0; i < 1200; ++i) {
+    s.time = i / 300.0;
+    const JointCommand ca = a.update(s, quiet, nominal_goal());
+    const JointCommand cb = b.update(s, busy, nominal_goal());
+    for (int j = 0; j < kFingerJoints; ++j) {
+      ASSERT_EQ(ca.finger[j].q_des, cb.finger[j].q_des);
+      ASSERT_EQ(ca.finger[j].tau_ff, cb.finger[j].tau_ff);
+    }
+    ASSERT_EQ(a.status().phase, b.status().phase);
+  }
+}
+
+TEST(GraspController, FieldsBendTheReflexFingersAwayFromAnObstacle) {
+  GraspController c(PlatformGeometry{}, config_of(ControllerKind::kPartial));
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  const JointCommand free = c.update(s, f, nominal_goal());
+  EXPECT_FALSE(c.status().field_active[kLeft][0]);
+  f.proximity[kOutL] = 0.03;  // an obstacle outside the left finger
+  const JointCommand pushed = c.update(s, f, nominal_goal());
+  EXPECT_TRUE(c.status().field_active[kLeft][0]);
+  // the field closes the left finger (positive flexion torque on MCP), right finger untouched
+  EXPECT_GT(pushed.finger[kMcp].tau_ff, free.finger[kMcp].tau_ff);
+  EXPECT_EQ(pushed.finger[4 + kMcp].tau_ff, free.finger[4 + kMcp].tau_ff);
+  EXPECT_LT(pushed.finger[kMcp].kp, free.finger[kMcp].kp);  // compliant while the field acts
+}
+
+TEST(GraspController, PalmProximityTriggersTheGraspEarly) {
+  GraspController c(PlatformGeometry{}, config_of(ControllerKind::kFull));
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kPalm] = 0.045;
+  c.update(s, f, nominal_goal());
+  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
+  EXPECT_EQ(c.status().trigger, TriggerCause::kNear);
+}
+
+TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
+  GraspController c(PlatformGeometry{}, config_of(ControllerKind::kPartial));
+  RobotState s = at_home();
+  const SensorFrame f = empty_frame();
+  for (int i = 0; i < 3000 && c.status().phase == GraspPhase::kApproach; ++i) {
+    s.time = i / 300.0;
+    c.update(s, f, nominal_goal());
+  }
+  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
+  EXPECT_EQ(c.status().trigger, TriggerCause::kTarget);
+}
+
+TEST(GraspController, GivesUpAfterTFailWithoutAGrasp) {
+  GraspControllerConfig cfg = config_of(ControllerKind::kPartial);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  f.proximity[kPalm] = 0.045;            // trigger at once
+  f.tip[0] = {{0, 0, 1.0}, 0, 0, true};  // touching, so it is not an empty hand
+  double trigger_time = -1;
+  for (int i = 0; i < 6000 && !c.status().finished(); ++i) {
+    s.time = i / 300.0;
+    s.finger_qd.fill(1.0);  // fingers never settle: eq. (10) never holds
+    c.update(s, f, nominal_goal());
+    if (trigger_time < 0 && c.status().trigger_time >= 0) trigger_time = c.status().trigger_time;
+    if (c.status().phase == GraspPhase::kRetract) {
+      EXPECT_NEAR(s.time - trigger_time, cfg.reflex.t_fail, 2.0 / 300.0);
+      break;
+    }
+  }
+  EXPECT_EQ(c.status().phase, GraspPhase::kRetract);
+}
+
+}  // namespace
+}  // namespace rg

@@ -1,0 +1,58 @@
+#include "control/object_estimate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rg {
+namespace {
+
+// a contact on a circle (centre c, radius r) at angle a, normal pointing at the centre
+ContactGeometry on_circle(const Eigen::Vector3d& c, double r, double a) {
+  ContactGeometry g;
+  g.in_contact = true;
+  const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);
+  g.point = c + r * dir;
+  g.normal = -dir;
+  return g;
+}
+
+TEST(ObjectEstimate, RecoversACircleFromTwoContacts) {
+  const Eigen::Vector3d c(0.11, 0.01, 0.0);
+  for (double r : {0.02, 0.0325, 0.05}) {
+    for (double spread : {0.0, 0.3, -0.4}) {
+      const ObjectEstimate e = estimate_object(
+          {on_circle(c, r, M_PI / 2 + spread), on_circle(c, r, -M_PI / 2 + spread)}, {});
+      ASSERT_TRUE(e.valid);
+      EXPECT_NEAR(e.radius, r, 1e-9);
+      EXPECT_LT((e.centre - c).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(ObjectEstimate, AntipodalErrorMeasuresTheNormals) {
+  const Eigen::Vector3d c(0.1, 0, 0);
+  const ObjectEstimate straight =
+      estimate_object({on_circle(c, 0.03, M_PI / 2), on_circle(c, 0.03, -M_PI / 2)}, {});
+  EXPECT_NEAR(straight.antipodal_error[0], 0.0, 1e-9);
+  // both contacts 30 degrees towards the back of the object: each normal is 30 degrees off
+  const double a = 30.0 * M_PI / 180.0;
+  const ObjectEstimate skew =
+      estimate_object({on_circle(c, 0.03, M_PI / 2 + a), on_circle(c, 0.03, -M_PI / 2 - a)}, {});
+  EXPECT_NEAR(skew.antipodal_error[0], a, 1e-9);
+  EXPECT_NEAR(skew.antipodal_error[1], a, 1e-9);
+}
+
+TEST(ObjectEstimate, OneContactUsesTheOtherFingersRay) {
+  const Eigen::Vector3d c(0.1, 0, 0);
+  const ObjectEstimate e = estimate_object({on_circle(c, 0.03, M_PI / 2), ContactGeometry{}},
+                                           {ContactGeometry{}, on_circle(c, 0.03, -M_PI / 2)});
+  ASSERT_TRUE(e.valid);
+  EXPECT_FALSE(e.two_contacts);
+  EXPECT_NEAR(e.radius, 0.03, 1e-9);
+}
+
+TEST(ObjectEstimate, NoContactNoEstimate) { EXPECT_FALSE(estimate_object({}, {}).valid); }
+
+}  // namespace
+}  // namespace rg

@@ -1,0 +1,125 @@
+// The grid study end to end on a coarse grid (CI size): the paper's ordering of the controllers,
+// summary numbers that trials.csv reproduces, identical results for any --jobs, and a resume
+// that neither loses nor repeats a trial.
+
+#include "experiment/grid_study.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+#include "experiment/trial_csv.h"
+#include "scenario/scenario_loader.h"
+
+namespace rg {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+Scenario coarse(double step, double half_extent, bool default_ranges = false) {
+  Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml");
+  s.grid.step = step;
+  if (default_ranges) return s;
+  s.grid.x_range = {-half_extent, half_extent};
+  s.grid.y_range = {-half_extent, half_extent};
+  return s;
+}
+
+GridStudyReport run(const Scenario& s, const fs::path& dir, int jobs) {
+  GridStudyOptions o;
+  o.scenario_name = "grid_cup.yaml";
+  o.jobs = jobs;
+  o.out_dir = dir.string();
+  o.progress = false;
+  return run_grid_study(s, o);
+}
+
+// The CI study: 25 mm grid, all three controllers.
+TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
+  const fs::path dir = fresh_dir("grid25");
+  const Scenario s = coarse(0.025, 0.0, true);  // the study's own ranges
+  const GridStudyReport report = run(s, dir, 2);
+
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  const double baseline = summary["controllers"]["baseline"]["area_mm2"];
+  const double partial = summary["controllers"]["partial"]["area_mm2"];
+  const double full = summary["controllers"]["full"]["area_mm2"];
+  EXPECT_GE(full, partial);
+  EXPECT_GE(partial, baseline);
+  EXPECT_GT(full, baseline);
+  EXPECT_GT(baseline, 0.0);  // every controller grasps at the nominal location
+
+  // every number in the summary comes back from trials.csv
+  std::map<std::string, int> trials, successes;
+  for (const TrialRecord& r : read_trials_csv((dir / "trials.csv").string())) {
+    ++trials[r.controller];
+    successes[r.controller] += r.success ? 1 : 0;
+  }
+  const int cells = static_cast<int>(grid_cells(s.grid).size());
+  for (const char* c : {"baseline", "partial", "full"}) {
+    EXPECT_EQ(trials[c], cells) << c;
+    EXPECT_EQ(summary["controllers"][c]["trials"].get<int>(), trials[c]) << c;
+    EXPECT_EQ(summary["controllers"][c]["successes"].get<int>(), successes[c]) << c;
+    EXPECT_DOUBLE_EQ(summary["controllers"][c]["area_mm2"].get<double>(), successes[c] * 625.0);
+  }
+  EXPECT_TRUE(fs::exists(dir / "grid.png"));
+  EXPECT_TRUE(fs::exists(dir / "grid.svg"));
+  EXPECT_EQ(report.trials_run, 3 * cells);
+}
+
+TEST(GridStudy, ResultsAreIdenticalForAnyNumberOfJobs) {
+  const Scenario s = coarse(0.0375, 0.075);
+  const fs::path one = fresh_dir("jobs1"), two = fresh_dir("jobs2");
+  run(s, one, 1);
+  run(s, two, 2);
+  EXPECT_EQ(slurp(one / "trials.csv"), slurp(two / "trials.csv"));
+  EXPECT_EQ(slurp(one / "summary.json"), slurp(two / "summary.json"));
+}
+
+TEST(GridStudy, ResumeRunsOnlyTheMissingTrials) {
+  const Scenario s = coarse(0.0375, 0.075);
+  const fs::path whole = fresh_dir("whole"), resumed = fresh_dir("resumed");
+  run(s, whole, 2);
+  // a study killed part-way: the first rows and a torn one on disk
+  fs::create_directories(resumed);
+  const std::string csv = slurp(whole / "trials.csv");
+  std::size_t cut = 0;
+  for (int line = 0; line < 1 + 20; ++line) cut = csv.find('\n', cut) + 1;
+  std::ofstream(resumed / "trials.csv") << csv.substr(0, cut) << csv.substr(cut, 17);
+  fs::copy_file(whole / "scenario.yaml", resumed / "scenario.yaml");
+  const GridStudyReport r = run(s, resumed, 2);
+  EXPECT_EQ(r.trials_resumed, 20);
+  EXPECT_EQ(r.trials_run, r.summary.controllers.size() * 25 - 20);
+  EXPECT_EQ(slurp(whole / "trials.csv"), slurp(resumed / "trials.csv"));
+  EXPECT_EQ(slurp(whole / "summary.json"), slurp(resumed / "summary.json"));
+}
+
+TEST(GridStudy, ADirectoryOfAnotherScenarioIsRefused) {
+  const fs::path dir = fresh_dir("other");
+  Scenario s = coarse(0.05, 0.05);
+  s.grid.controllers = "baseline";
+  run(s, dir, 1);
+  s.seed = 99;
+  EXPECT_THROW(run(s, dir, 1), ConfigError);
+}
+
+}  // namespace
+}  // namespace rg

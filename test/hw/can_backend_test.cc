@@ -1,0 +1,122 @@
+// The CAN backend end to end over UDP against the emulator (hardware-in-the-loop style): the
+// lifecycle on the wire, and the state that comes back equals the simulation's within the wire's
+// quantization.
+
+#include "hw/can_backend.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "emulated_robot.h"
+
+namespace rg::hw {
+namespace {
+
+using testing::EmulatedRobot;
+using testing::HoldAndClose;
+
+TEST(CanBackend, ConfigureNamesTheDeviceThatDoesNotAnswer) {
+  Scenario s;
+  CanConfig config = testing::test_config(s);
+  config.answer_timeout = 0.05;
+  EmulatedRobot robot(config, s);
+  robot.emulator().set_muted(5, true);
+  try {
+    robot.backend().configure();
+    FAIL() << "configure() should have thrown";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("motor j6 (CAN id 6) did not answer"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(CanBackend, ActivateEntersMotorModeInOrderAndDeactivateDampsThenExits) {
+  Scenario s;
+  EmulatedRobot robot(testing::test_config(s), s);
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  EXPECT_TRUE(b.active());
+  robot.stop();
+  for (int i = 0; i < kArmJoints; ++i) {
+    EXPECT_TRUE(robot.emulator().drive(i).enabled) << i;
+    EXPECT_EQ(robot.emulator().drive(i).enters, 1) << i;
+  }
+  EXPECT_TRUE(robot.emulator().board().enabled);
+  robot.start();
+  b.deactivate();
+  b.deactivate();  // idempotent
+  robot.stop();
+  for (int i = 0; i < kArmJoints; ++i) {
+    EXPECT_FALSE(robot.emulator().drive(i).enabled) << i;
+    EXPECT_TRUE(robot.emulator().drive(i).damped_before_exit) << i;
+  }
+  EXPECT_FALSE(robot.emulator().board().enabled);
+  EXPECT_TRUE(b.fault().empty()) << b.fault();
+}
+
+TEST(CanBackend, HoldAndCloseOverUdpMatchesTheSimulationWithinQuantization) {
+  Scenario s;
+  const CanConfig config = testing::test_config(s);
+  EmulatedRobot robot(config, s);
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  HoldAndClose controller(s, 0.1, 0.6);
+  RobotState state, first;
+  SensorFrame sensors;
+  const int cycles = static_cast<int>(0.6 * config.loop_hz);
+  for (int k = 0; k < cycles; ++k) {
+    ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+    if (k == 0) first = state;
+    ASSERT_EQ(b.write(controller.update(state, sensors, Goal{})), Status::kOk) << b.fault();
+  }
+  // the emulator answers what is pending and stops; the next read collects those replies
+  robot.stop();
+  ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+  const Emulator& e = robot.emulator();
+  for (int i = 0; i < kArmJoints; ++i) {
+    const MotorConfig& m = config.motors[i];
+    const JointReading& truth = e.drive(i).replied;
+    const double tol = 1e-9;
+    EXPECT_NEAR(state.arm_q[i], truth.q, quantum(m.ranges.p, 16) + tol) << i;
+    EXPECT_NEAR(state.arm_qd[i], truth.qd, quantum(m.ranges.v, 12) + tol) << i;
+    EXPECT_NEAR(state.arm_tau[i], truth.tau, quantum(m.ranges.i, 12) * m.kt * m.gear_ratio + tol)
+        << i;
+    // the hold holds: gravity feed-forward, stiff gains
+    EXPECT_NEAR(state.arm_q[i], first.arm_q[i], 0.05) << i;
+  }
+  const GripperState& g = e.board().replied;
+  const GripperRanges& r = config.gripper.ranges;
+  for (int i = 0; i < kFingerJoints; ++i) {
+    EXPECT_NEAR(state.finger_q[i], g.q[i], quantum(r.p, 16) + 1e-9) << i;
+    EXPECT_NEAR(state.finger_qd[i], g.qd[i], quantum(r.v, 12) + 1e-9) << i;
+    EXPECT_NEAR(state.finger_tau[i], g.tau[i], quantum(r.t, 12) + 1e-9) << i;
+  }
+  for (int t = 0; t < 2; ++t) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(sensors.tip[t].force[c], g.tip[t].force[c], quantum(r.force, 12) + 1e-9);
+    }
+    EXPECT_NEAR(sensors.tip[t].theta, g.tip[t].theta, quantum(r.theta, 12) + 1e-9);
+    EXPECT_NEAR(sensors.tip[t].phi, g.tip[t].phi, quantum(r.phi, 12) + 1e-9);
+    EXPECT_EQ(sensors.tip[t].in_contact, g.tip[t].in_contact);
+    EXPECT_EQ(sensors.tip_valid[t], g.tip_valid[t]);
+  }
+  for (int i = 0; i < kNumProximity; ++i) {
+    EXPECT_NEAR(sensors.proximity[i], g.proximity[i], 0.5e-3 + 1e-9) << i;
+    EXPECT_EQ(sensors.proximity_valid[i], g.proximity_valid[i]) << i;
+  }
+  // the hand closed towards its target (cable-driven flexion, soft gains)
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_GT(state.finger_q[f * kFingerJointsPerFinger + kMcp], 0.3) << f;
+  }
+  EXPECT_EQ(b.decode_stats().rejected(), 0u);
+  EXPECT_EQ(b.transport().stats().rejected, 0u);
+  EXPECT_GE(b.loop_stats().cycles(), static_cast<std::uint64_t>(cycles - 1));
+  robot.start();
+  b.deactivate();
+  EXPECT_NE(b.report().find("stop: deactivated"), std::string::npos) << b.report();
+}
+
+}  // namespace
+}  // namespace rg::hw

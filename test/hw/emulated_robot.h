@@ -1,0 +1,109 @@
+#pragma once
+// A CanBackend talking over UDP on 127.0.0.1 to an in-process Emulator served by a thread: the
+// hardware-in-the-loop set-up of `reflexgrasp emulate` + `run --backend=can`, in one process.
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "control/gravity_compensation.h"
+#include "core/controller.h"
+#include "hw/can_backend.h"
+#include "hw/emulator.h"
+#include "hw/udp_transport.h"
+
+namespace rg::hw::testing {
+
+// Holds the arm where it started (scenario gains, gravity feed-forward) and closes the hand's
+// flexion joints to `close_q` after `close_time`.
+class HoldAndClose final : public Controller {
+ public:
+  HoldAndClose(const Scenario& s, double close_time = 0.1, double close_q = 0.6)
+      : s_(s), close_time_(close_time), close_q_(close_q) {}
+
+  JointCommand update(const RobotState& state, const SensorFrame&, const Goal&) override {
+    if (!started_) {
+      hold_ = state.arm_q;
+      started_ = true;
+    }
+    JointCommand cmd;
+    ArmVector q;
+    for (int i = 0; i < kArmJoints; ++i) q[i] = state.arm_q[i];
+    const ArmVector g = gravity_torques(geometry_.arm, q);
+    for (int i = 0; i < kArmJoints; ++i) {
+      cmd.arm[i] = {hold_[i], 0.0, s_.arm.kp[i], s_.arm.kd[i], g[i]};
+    }
+    const bool closing = state.time >= close_time_;
+    for (int i = 0; i < kFingerJoints; ++i) {
+      const bool abd = i % kFingerJointsPerFinger == kAbd;
+      cmd.finger[i] = {(closing && !abd) ? close_q_ : 0.0, 0.0,
+                       abd ? s_.finger.kp_abd : s_.finger.kp_flex, s_.finger.kd, 0.0};
+    }
+    return cmd;
+  }
+
+ private:
+  Scenario s_;
+  PlatformGeometry geometry_;
+  double close_time_, close_q_;
+  bool started_ = false;
+  std::array<double, kArmJoints> hold_{};
+};
+
+// Timings generous enough for a loaded CI machine; tests that time the watchdog set their own.
+inline CanConfig test_config(const Scenario& s) {
+  CanConfig c = default_can_config(s);
+  c.watchdog_timeout = 0.25;
+  c.answer_timeout = 0.5;
+  c.damping_time = 0.03;
+  return c;
+}
+
+class EmulatedRobot {
+ public:
+  explicit EmulatedRobot(const CanConfig& config, const Scenario& s = Scenario{})
+      : scenario_(s),
+        config_(config),
+        robot_bus_(std::make_unique<UdpTransport>("127.0.0.1", 0, UdpTransport::Role::kBind)),
+        emulator_(s, config, *robot_bus_) {
+    backend_ = std::make_unique<CanBackend>(
+        std::make_unique<UdpTransport>("127.0.0.1", robot_bus_->local_port(),
+                                       UdpTransport::Role::kConnect),
+        config);
+    start();
+  }
+  ~EmulatedRobot() {
+    backend_.reset();  // deactivates while the emulator still answers
+    stop();
+  }
+
+  void start() {
+    if (thread_.joinable()) return;
+    stop_ = false;
+    thread_ = std::thread([this] { status_ = emulator_.serve([this] { return stop_.load(); }); });
+  }
+  // Joins the serving thread; the emulator answers what was pending first.
+  void stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  // Closes the robot's socket (a dead peer); only while stopped.
+  void unplug() { robot_bus_.reset(); }
+
+  CanBackend& backend() { return *backend_; }
+  Emulator& emulator() { return emulator_; }
+  const Scenario& scenario() const { return scenario_; }
+  const CanConfig& config() const { return config_; }
+
+ private:
+  Scenario scenario_;
+  CanConfig config_;
+  std::unique_ptr<UdpTransport> robot_bus_;
+  Emulator emulator_;
+  std::unique_ptr<CanBackend> backend_;
+  std::thread thread_;
+  std::atomic<bool> stop_{false};
+  Status status_ = Status::kOk;
+};
+
+}  // namespace rg::hw::testing
