@@ -5,7 +5,8 @@
 
 #include "app/commands.h"
 #include "core/error.h"
-#include "experiment/single_run.h"
+#include "experiment/grasp_run.h"
+#include "render/controller_overlay.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario_loader.h"
 #include "sim/sim_backend.h"
@@ -26,23 +27,16 @@ int render(RenderArgs& args) {
   }
   args.video.tof_max_range = s.sensors.tof_max_range;
   // the GL context and the options are checked before the run starts
-  VideoRecorder recorder(args.video);
-  std::FILE* quiet = std::fopen("/dev/null", "w");
-  if (!quiet) throw std::runtime_error("cannot open /dev/null");
-  SingleRunReport r;
-  try {
-    r = run_single_demo(s, quiet, [&](SimBackend& b) { recorder.attach(b); });
-  } catch (...) {
-    std::fclose(quiet);
-    throw;
-  }
-  std::fclose(quiet);
+  GraspStatus live;
+  VideoRecorder recorder(args.video, overlay_from(live));
+  const TrialResult r = run_grasp(
+      s, nullptr, [&](SimBackend& b) { recorder.attach(b); }, &live);
   recorder.finish();
   const VideoOptions& v = args.video;
-  std::printf("wrote %s: %d frames, %dx%d at %g fps, %gx slow motion, %g s simulated%s%s\n",
-              v.out.c_str(), recorder.frames(), v.width, v.height, v.fps, v.slowmo, s.run.duration,
-              r.fault.empty() ? "" : "; simulation fault: ", r.fault.c_str());
-  return r.fault.empty() ? 0 : 1;
+  std::printf("wrote %s: %d frames, %dx%d at %g fps, %gx slow motion, %.2f s simulated; ",
+              v.out.c_str(), recorder.frames(), v.width, v.height, v.fps, v.slowmo, r.simulated);
+  print_grasp_outcome(stdout, r);
+  return r.record.outcome == TrialOutcome::kSimFault ? 1 : 0;
 }
 
 }  // namespace

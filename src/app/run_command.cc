@@ -3,8 +3,9 @@
 
 #include "app/commands.h"
 #include "core/error.h"
-#include "experiment/single_run.h"
+#include "experiment/grasp_run.h"
 #include "hw/can_run.h"
+#include "render/controller_overlay.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario_loader.h"
 
@@ -16,24 +17,26 @@ int run_single(const ScenarioArgs& args, const std::string& backend, const std::
                const hw::CanRunOptions& can) {
   const Scenario s = load_scenario(args.scenario, args.overrides);
   if (backend == "can") return hw::run_on_can(s, can, stdout);
-  // --video: the render command's defaults (1280x720, 30 fps, free camera)
+  // --video: the render command's defaults (1280x720, 30 fps, free camera); the overlay shows
+  // the controller's phase and which potential fields act
+  GraspStatus live;
   std::unique_ptr<VideoRecorder> recorder;
   if (!video.empty()) {
     VideoOptions options;
     options.out = video;
     options.tof_max_range = s.sensors.tof_max_range;
-    recorder = std::make_unique<VideoRecorder>(options);
+    recorder = std::make_unique<VideoRecorder>(options, overlay_from(live));
   }
-  const SingleRunReport r = run_single_demo(s, stdout, [&](SimBackend& b) {
-    if (recorder) recorder->attach(b);
-  });
+  const TrialResult r = run_grasp(
+      s, stdout,
+      [&](SimBackend& b) {
+        if (recorder) recorder->attach(b);
+      },
+      &live);
   if (recorder) recorder->finish();
-  std::printf(
-      "\noutcome: palm %.1f mm from the commanded pre-grasp, peak fingertip force %.2f N, "
-      "contact L=%s R=%s, simulation %s\n",
-      r.palm_error * 1e3, r.peak_tip_force, r.left_contact ? "yes" : "no",
-      r.right_contact ? "yes" : "no", r.fault.empty() ? "healthy" : r.fault.c_str());
-  return r.fault.empty() ? 0 : 1;
+  std::printf("\n");
+  print_grasp_outcome(stdout, r);
+  return r.record.outcome == TrialOutcome::kSimFault ? 1 : 0;
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "experiment/single_run.h"
+#include "experiment/grasp_run.h"
+#include "experiment/trial_csv.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario_loader.h"
 #include "sim/sim_backend.h"
@@ -62,7 +63,7 @@ int printed_frames(const std::string& out) {
 TEST(Video, RenderWritesAnMp4WithTheFramesAndSizeAsked) {
   const std::string mp4 = temp_path(".mp4");
   const Result r = run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-                       " --set run.duration=0.3 --width 160 --height 120 --fps 20 --out " + mp4);
+                       " --set task.time_limit=0.3 --width 160 --height 120 --fps 20 --out " + mp4);
   ASSERT_EQ(r.code, 0) << r.err;
   const int frames = printed_frames(r.out);
   EXPECT_NEAR(frames, 0.3 * 20, 1) << r.out;  // one frame per 1/20 s of simulated time
@@ -74,7 +75,7 @@ TEST(Video, SlowMotionTakesFramesMoreOften) {
   const std::string mp4 = temp_path(".mp4");
   const Result r =
       run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-          " --set run.duration=0.2 --width 96 --height 64 --fps 25 --slowmo 4 --camera front "
+          " --set task.time_limit=0.2 --width 96 --height 64 --fps 25 --slowmo 4 --camera front "
           "--no-overlay --out " +
           mp4);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -87,8 +88,8 @@ TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
   const std::string dir = temp_path("_frames");
   std::filesystem::remove_all(dir);
   const Result r = run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-                       " --set run.duration=0.1 --width 64 --height 48 --fps 10 --frames " + dir +
-                       " --out " + temp_path(".mp4"));
+                       " --set task.time_limit=0.1 --width 64 --height 48 --fps 10 --frames " +
+                       dir + " --out " + temp_path(".mp4"));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* kind : {"color", "depth", "seg"}) {
     const std::string png = dir + "/frame_000000_" + std::string(kind) + ".png";
@@ -104,7 +105,7 @@ TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
 TEST(Video, RunWithVideoOption) {
   const std::string mp4 = temp_path(".mp4");
   const Result r = run(std::string(RG_CLI_PATH) + " run --scenario " + kScenario +
-                       " --set run.duration=0.1 --video " + mp4);
+                       " --set task.time_limit=0.1 --video " + mp4);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string p = probe(mp4);
   EXPECT_EQ(p.substr(0, 14), "h264,1280,720,") << p;
@@ -114,7 +115,7 @@ TEST(Video, NoGlContextIsOneLineAndExitCode2) {
   for (const std::string env : {"MUJOCO_GL=nonsense ", ""}) {
     const std::string flag = env.empty() ? " --gl vulkan" : "";
     const Result r = run(env + RG_CLI_PATH + " render --scenario " + kScenario + flag +
-                         " --set run.duration=0.1 --out " + temp_path(".mp4"));
+                         " --set task.time_limit=0.1 --out " + temp_path(".mp4"));
     EXPECT_EQ(r.code, 2) << env << flag;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("osmesa|egl"), std::string::npos) << r.err;
@@ -122,10 +123,10 @@ TEST(Video, NoGlContextIsOneLineAndExitCode2) {
   }
 }
 
-// The run's printed log and outcome, with or without a video attached.
-std::string run_log(const Scenario& s, VideoRecorder* recorder, SingleRunReport& report) {
+// The grasp trial's printed log and result, with or without a video attached.
+std::string run_log(const Scenario& s, VideoRecorder* recorder, TrialResult& result) {
   std::FILE* log = std::tmpfile();
-  report = run_single_demo(s, log, [&](SimBackend& b) {
+  result = run_grasp(s, log, [&](SimBackend& b) {
     if (recorder) recorder->attach(b);
   });
   std::rewind(log);
@@ -137,8 +138,8 @@ std::string run_log(const Scenario& s, VideoRecorder* recorder, SingleRunReport&
 }
 
 TEST(Video, RenderingDoesNotChangeTheRun) {
-  const Scenario s = load_scenario(kScenario, {"run.duration=2.0"});
-  SingleRunReport plain, filmed;
+  const Scenario s = load_scenario(kScenario, {"task.time_limit=2.5"});
+  TrialResult plain, filmed;
   const std::string plain_log = run_log(s, nullptr, plain);
   VideoOptions o;
   o.out = temp_path(".mp4");
@@ -150,11 +151,8 @@ TEST(Video, RenderingDoesNotChangeTheRun) {
   recorder.finish();
   EXPECT_GE(recorder.frames(), 20);
   EXPECT_EQ(plain_log, filmed_log);
-  EXPECT_EQ(plain.palm_error, filmed.palm_error);
-  EXPECT_EQ(plain.peak_tip_force, filmed.peak_tip_force);
-  EXPECT_EQ(plain.left_contact, filmed.left_contact);
-  EXPECT_EQ(plain.right_contact, filmed.right_contact);
-  EXPECT_EQ(plain.fault, filmed.fault);
+  EXPECT_EQ(format_trial_row(plain.record), format_trial_row(filmed.record));
+  EXPECT_EQ(plain.simulated, filmed.simulated);
 }
 
 }  // namespace

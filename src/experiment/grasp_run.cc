@@ -1,0 +1,67 @@
+#include "experiment/grasp_run.h"
+
+#include "experiment/controller_factory.h"
+
+namespace rg {
+namespace {
+
+void print_sensors(std::FILE* log, const TrialTick& t) {
+  std::fprintf(log, "t=%5.2f s %-9s ToF [m]:", t.state.time, to_string(t.status.phase));
+  for (double d : t.sensors.proximity) std::fprintf(log, " %5.3f", d);
+  for (int f = 0; f < 2; ++f) {
+    const auto& tip = t.sensors.tip[f];
+    std::fprintf(log, "  %s F=(%5.2f %5.2f %5.2f) N", f == 0 ? "L" : "R", tip.force[0],
+                 tip.force[1], tip.force[2]);
+  }
+  std::fprintf(log, "\n");
+}
+
+}  // namespace
+
+TrialResult run_grasp(const Scenario& s, std::FILE* log,
+                      const std::function<void(SimBackend&)>& attach, GraspStatus* live) {
+  const ModelPtr model = build_model(s);
+  const GraspTrialRunner runner(model.get(), s);
+  const ControllerKind kind = controller_kind(s.controller.kind);
+  if (log) {
+    std::fprintf(log, "%s controller, %s displaced (%.1f, %.1f) mm from the nominal location\n",
+                 s.controller.kind.c_str(), s.object.kind.c_str(), s.object.offset[0] * 1e3,
+                 s.object.offset[1] * 1e3);
+    std::fprintf(log, "proximity order: out_l fwd_l in_l palm in_r fwd_r out_r\n");
+  }
+  GraspPhase last = GraspPhase::kDone;
+  double next_print = 0.0;
+  auto observe = [&](const TrialTick& t) {
+    if (live) *live = t.status;
+    if (!log) return;
+    if (t.status.phase != last) {
+      std::fprintf(log, "t=%5.2f s -> %s", t.state.time, to_string(t.status.phase));
+      if (t.status.phase == GraspPhase::kClosing && t.status.regrasps == 0) {
+        std::fprintf(log, " (trigger: %s)", to_string(t.status.trigger));
+      }
+      if (t.status.phase == GraspPhase::kRegrasp) {
+        std::fprintf(log, " (%s)", to_string(t.status.regrasp_kinds[(t.status.regrasps - 1) % 8]));
+      }
+      std::fprintf(log, "\n");
+      last = t.status.phase;
+    }
+    if (t.state.time >= next_print - 1e-9) {
+      print_sensors(log, t);
+      next_print += 0.25;
+    }
+  };
+  return runner.run(kind, s.object.offset, s.seed, observe, attach);
+}
+
+void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
+  const TrialRecord& rec = r.record;
+  std::fprintf(out,
+               "outcome: %s (%s controller; trigger %s, %d re-grasps%s%s, grasp at %.2f s, "
+               "peak fingertip force %.2f N, %.2f s simulated)%s%s\n",
+               to_string(rec.outcome), rec.controller.c_str(), rec.trigger.c_str(), rec.regrasps,
+               rec.regrasp_kinds.empty() ? "" : ": ", rec.regrasp_kinds.c_str(), rec.time_to_grasp,
+               rec.peak_force, rec.trial_time,
+               rec.fault.empty() ? "" : " fault: ", rec.fault.c_str());
+}
+
+}  // namespace rg
