@@ -23,8 +23,7 @@ void BM_GraspTrial(benchmark::State& state) {
     simulated += r.simulated;
     benchmark::DoNotOptimize(r.record.success);
   }
-  state.counters["sim_s_per_wall_s"] =
-      benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["trials_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
