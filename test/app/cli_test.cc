@@ -1,7 +1,6 @@
 // The CLI's contract for bad input: one line on stderr naming the problem, exit code 2.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,29 +8,12 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli_runner.h"
+
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result run_cli(const std::string& args) {
-  // ctest runs tests in parallel processes: each test gets its own capture files
-  const std::string base = ::testing::TempDir() + "/cli_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = base + ".out", err = base + ".err";
-  const std::string cmd = std::string(RG_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+using rg::testing::CliResult;
+using rg::testing::run_cli;
 
 std::string write_scenario(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" +
@@ -47,7 +29,7 @@ int lines(const std::string& s) {
   return n;
 }
 
-void expect_one_line_error(const Result& r, const std::string& needle) {
+void expect_one_line_error(const CliResult& r, const std::string& needle) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
@@ -78,7 +60,7 @@ TEST(Cli, UnknownOverride) {
 }
 
 TEST(Cli, InfoListsTheBoundary) {
-  const Result r = run_cli("info");
+  const CliResult r = run_cli("info");
   EXPECT_EQ(r.code, 0) << r.err;
   for (const char* name : {"arm_j7", "r_dip", "l_cable_pip", "tof_palm", "controller 300 Hz"}) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
@@ -87,7 +69,7 @@ TEST(Cli, InfoListsTheBoundary) {
 
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"info", "keys", "run"}) {
-    const Result r = run_cli(std::string(sub) + " --help");
+    const CliResult r = run_cli(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;
   }

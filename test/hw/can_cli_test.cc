@@ -13,32 +13,12 @@
 
 #include "hw/mit_motor_codec.h"
 #include "hw/udp_transport.h"
+#include "support/cli_runner.h"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string base() {
-  return ::testing::TempDir() + "/can_cli_" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->name();
-}
-
-Result run_cli(const std::string& args) {
-  const std::string out = base() + ".out", err = base() + ".err";
-  const std::string cmd = std::string(RG_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+using rg::testing::run_cli;
+using Result = rg::testing::CliResult;
 
 const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup.yaml";
 
@@ -70,7 +50,8 @@ TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
     port = probe.local_port();
   }
   const std::string bus = "udp:127.0.0.1:" + std::to_string(port);
-  const std::string emu_out = base() + ".emu", emu_pid = base() + ".pid";
+  const std::string emu_out = rg::testing::test_temp_path(".emu"),
+                    emu_pid = rg::testing::test_temp_path(".pid");
   // the emulator serves for a bounded time, so a failed run cannot leave it behind
   const std::string emulate = std::string(RG_CLI_PATH) + " emulate --scenario " + kScenario +
                               " --transport " + bus + " --duration 20 >" + emu_out +
@@ -87,7 +68,7 @@ TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       answered = ping.receive(rx) == rg::hw::RxResult::kFrame;
     }
-    ASSERT_TRUE(answered) << slurp(emu_out);
+    ASSERT_TRUE(answered) << rg::testing::slurp(emu_out);
   }
   // the emulator is not a real-time process: on a loaded test machine its replies can be late
   const Result r = run_cli("run --scenario " + kScenario + " --backend=can --transport " + bus +
