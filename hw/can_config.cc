@@ -1,12 +1,19 @@
 #include "hw/can_config.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace rg::hw {
 
 CanConfig default_can_config(const Scenario& scenario) {
   CanConfig c;
-  for (int i = 0; i < kArmJoints; ++i) c.motors[i].id = static_cast<std::uint32_t>(i + 1);
+  for (int i = 0; i < kArmJoints; ++i) {
+    MotorConfig& m = c.motors[i];
+    m.id = static_cast<std::uint32_t>(i + 1);
+    // the drive's kd field must carry the scenario's joint damping (DESIGN.md's 0..5 N m s/rad
+    // default is below j1-j4's 12, 12, 6, 6): the firmware range is configurable per drive
+    m.ranges.kd.max = std::max(m.ranges.kd.max, scenario.arm.kd[i]);
+  }
   c.loop_hz = scenario.rates.controller_hz;
   return c;
 }

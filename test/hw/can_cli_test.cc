@@ -72,7 +72,7 @@ TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
   }
   // the emulator is not a real-time process: on a loaded test machine its replies can be late
   const Result r = run_cli("run --scenario " + kScenario + " --backend=can --transport " + bus +
-                           " --realtime=ignore --watchdog-ms 500 --set run.duration=0.6");
+                           " --realtime=ignore --watchdog-ms 500 --set task.time_limit=0.6");
   // Ctrl-C for the emulator (by its pid): it prints its summary and exits
   std::system(("kill -INT $(cat " + emu_pid + ")").c_str());
   EXPECT_EQ(r.code, 0) << r.out << r.err;

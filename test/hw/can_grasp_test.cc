@@ -30,11 +30,7 @@ TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
   const Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml",
                                    {"controller.kind=full", "object.offset=[0, 0]"});
   CanConfig config = testing::test_config(s);
-  // drives configured to carry the scenario's arm gains: DESIGN.md's kd 0..5 cannot carry j1-j4's
-  // 12, 12, 6, 6 N m s/rad, and with the clamped damping the arm never reaches the cup
-  for (int i = 0; i < kArmJoints; ++i) {
-    config.motors[i].ranges.kd.max = std::max(config.motors[i].ranges.kd.max, s.arm.kd[i]);
-  }
+  // the default drive set-up widens each drive's kd field to carry the scenario's arm damping
   UdpTransport robot_bus("127.0.0.1", 0, UdpTransport::Role::kBind);
   Emulator emulator(s, config, robot_bus);
   const Pose3 start = emulator.sim().body_pose("object");

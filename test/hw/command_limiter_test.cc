@@ -39,8 +39,8 @@ TEST_F(CommandLimiterTest, LimitViolationsAreClampedPerField) {
   EXPECT_EQ(r.non_finite, -1);
   EXPECT_EQ(c.arm[0].q_des, g_.arm.q_max[0]);
   EXPECT_EQ(c.arm[0].qd_des, -g_.arm.qd_max[0]);
-  EXPECT_EQ(c.arm[0].kp, 500.0);  // the MIT KP field's top
-  EXPECT_EQ(c.arm[0].kd, 5.0);
+  EXPECT_EQ(c.arm[0].kp, 500.0);                            // the MIT KP field's top
+  EXPECT_EQ(c.arm[0].kd, config_.motors[0].ranges.kd.max);  // the drive's KD field top
   // j1 is rated 36 N m but the drive's T field tops out at 18 N m (transmission 1)
   EXPECT_EQ(c.arm[0].tau_ff, -18.0);
   EXPECT_EQ(c.arm[3].q_des, g_.arm.q_min[3]);
@@ -59,7 +59,7 @@ TEST_F(CommandLimiterTest, TransmissionScalesWhatTheWireCarries) {
   geared.motors[0].transmission = 2.0;  // a 2:1 belt: twice the torque, four times the gains
   const CommandLimiter limiter(g_, geared);
   EXPECT_EQ(limiter.limits(0).tau.max, 36.0);
-  EXPECT_EQ(limiter.limits(0).kd.max, 20.0);
+  EXPECT_EQ(limiter.limits(0).kd.max, 4.0 * config_.motors[0].ranges.kd.max);
 }
 
 TEST_F(CommandLimiterTest, NonFiniteFieldsAreRefusedAndNamed) {

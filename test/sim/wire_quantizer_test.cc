@@ -123,10 +123,14 @@ TEST(WireQuantizer, SaturatesWhatTheWireCannotCarry) {
   const Scenario s;
   const WireQuantizer wire(s);
   JointCommand c;
-  c.arm[0] = {0.1, 0.0, 300.0, 12.0, 0.0};    // kd above the MIT field's 5 N m s/rad
+  // the drive's kd field spans 0..max(5, the scenario's kd): j5 (kd 1) saturates at 5, j1 at
+  // its scenario kd of 12
+  c.arm[4] = {0.1, 0.0, 300.0, 12.0, 0.0};
+  c.arm[0] = {0.1, 0.0, 300.0, 25.0, 0.0};
   c.finger[0] = {0.1, 0.0, 50.0, 0.05, 0.0};  // kp above the board's 20 N m/rad
   const JointCommand q = wire.command(c);
-  EXPECT_NEAR(q.arm[0].kd, 5.0, 1e-12);
+  EXPECT_NEAR(q.arm[4].kd, 5.0, 1e-12);
+  EXPECT_NEAR(q.arm[0].kd, s.arm.kd[0], 1e-12);
   EXPECT_NEAR(q.finger[0].kp, 20.0, 1e-12);
 }
 
