@@ -220,14 +220,8 @@ Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
     state.arm_qd[i] = arm_[i].qd;
     state.arm_tau[i] = arm_[i].tau;
   }
-  state.finger_q = gripper_.q;
-  state.finger_qd = gripper_.qd;
-  state.finger_tau = gripper_.tau;
+  apply_gripper_state(gripper_, state, sensors);
   sensors.timestamp = gripper_stamp_ - epoch_;
-  sensors.proximity = gripper_.proximity;
-  sensors.proximity_valid = gripper_.proximity_valid;
-  sensors.tip = gripper_.tip;
-  sensors.tip_valid = gripper_.tip_valid;
   return Status::kOk;
 }
 

@@ -149,15 +149,8 @@ void Emulator::reply_drive(int i) {
 void Emulator::reply_board() {
   if (muted_[kArmJoints].load()) return;
   GripperState& s = board_.replied;
+  s = gripper_state_of(state_, sensors_, board_.enabled);
   s.sequence = sequence_++;
-  s.enabled = board_.enabled;
-  s.q = state_.finger_q;
-  s.qd = state_.finger_qd;
-  s.tau = state_.finger_tau;
-  s.tip = sensors_.tip;
-  s.tip_valid = sensors_.tip_valid;
-  s.proximity = sensors_.proximity;
-  s.proximity_valid = sensors_.proximity_valid;
   if (transport_.send(encode_gripper_state(config_.gripper.state_id, s, config_.gripper.ranges)) ==
       Status::kOk) {
     ++replies_;

@@ -167,4 +167,27 @@ DecodeResult decode_gripper_state(const CanFrame& f, std::uint32_t id, const Gri
   return result;
 }
 
+GripperState gripper_state_of(const RobotState& state, const SensorFrame& sensors, bool enabled) {
+  GripperState s;
+  s.enabled = enabled;
+  s.q = state.finger_q;
+  s.qd = state.finger_qd;
+  s.tau = state.finger_tau;
+  s.tip = sensors.tip;
+  s.tip_valid = sensors.tip_valid;
+  s.proximity = sensors.proximity;
+  s.proximity_valid = sensors.proximity_valid;
+  return s;
+}
+
+void apply_gripper_state(const GripperState& s, RobotState& state, SensorFrame& sensors) {
+  state.finger_q = s.q;
+  state.finger_qd = s.qd;
+  state.finger_tau = s.tau;
+  sensors.tip = s.tip;
+  sensors.tip_valid = s.tip_valid;
+  sensors.proximity = s.proximity;
+  sensors.proximity_valid = s.proximity_valid;
+}
+
 }  // namespace rg::hw

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "core/joint_command.h"
+#include "core/robot_state.h"
 #include "core/sensor_frame.h"
 #include "hw/can_frame.h"
 #include "hw/decode_stats.h"
@@ -51,6 +52,10 @@ struct GripperState {
   std::array<double, kNumProximity> proximity{};
   std::array<bool, kNumProximity> proximity_valid{};
 };
+
+// What the board reports for the fingers' state and the latest sensor sample, and back.
+GripperState gripper_state_of(const RobotState& state, const SensorFrame& sensors, bool enabled);
+void apply_gripper_state(const GripperState& s, RobotState& state, SensorFrame& sensors);
 
 enum class GripperFrameKind { kCommand, kEnable, kDisable };
 

@@ -52,27 +52,13 @@ void WireQuantizer::state(RobotState& state, SensorFrame& sensors) const {
     state.arm_qd[i] = j.qd;
     state.arm_tau[i] = j.tau;
   }
-  hw::GripperState s;
-  s.enabled = true;
-  s.q = state.finger_q;
-  s.qd = state.finger_qd;
-  s.tau = state.finger_tau;
-  s.tip = sensors.tip;
-  s.tip_valid = sensors.tip_valid;
-  s.proximity = sensors.proximity;
-  s.proximity_valid = sensors.proximity_valid;
+  const hw::GripperState s = hw::gripper_state_of(state, sensors, true);
   const hw::GripperConfig& gc = config_.gripper;
   const hw::CanFrame f = hw::encode_gripper_state(gc.state_id, s, gc.ranges);
   hw::GripperState got;
   RG_CHECK(hw::decode_gripper_state(f, gc.state_id, gc.ranges, got, stats) == hw::DecodeResult::kOk,
            "wire round trip: gripper state not decodable");
-  state.finger_q = got.q;
-  state.finger_qd = got.qd;
-  state.finger_tau = got.tau;
-  sensors.tip = got.tip;
-  sensors.tip_valid = got.tip_valid;
-  sensors.proximity = got.proximity;
-  sensors.proximity_valid = got.proximity_valid;
+  hw::apply_gripper_state(got, state, sensors);
 }
 
 }  // namespace rg
