@@ -1,5 +1,6 @@
-# One run at the grid study's nominal location: the cup on the table, the hand moved to a
-# pre-grasp pose beside it, opened and closed. Every key and its unit: `reflexgrasp keys`.
+# One grasp trial of the cup on the table at the nominal location, e.g.
+#   reflexgrasp run --scenario scenarios/table_cup.yaml --set controller.kind=baseline
+# Every key and its unit: `reflexgrasp keys`.
 seed: 1
 model:
   scene: models/scenes/table.xml
@@ -20,7 +21,3 @@ object:
   offset: [0.0, 0.0]
   mass: 0.12
   friction: 0.8
-run:
-  pregrasp: [0.43, 0.0, 0.76]
-  duration: 4.0
-  move_time: 1.5

@@ -65,13 +65,6 @@ struct FingerConfig {
   double kd = 0.05;      // [N m s/rad]
 };
 
-// The scripted demo of `reflexgrasp run` before the controller existed (kept for rendering).
-struct RunConfig {
-  std::array<double, 3> pregrasp = {0.42, 0.0, 0.76};  // [m] palm target of the demo run
-  double duration = 4.0;                               // [s] simulated
-  double move_time = 1.5;                              // [s] home -> pre-grasp
-};
-
 struct ControllerConfig {
   std::string kind = "full";  // baseline | partial | full
 };
@@ -149,7 +142,6 @@ struct Scenario {
   PoseConfig pose;
   TaskConfig task;
   GridConfig grid;
-  RunConfig run;
 };
 
 }  // namespace rg

@@ -270,11 +270,6 @@ Keys make_keys() {
              "[min, max] object offset along world y the grid spans [m]");
   add_string(k, "grid.controllers", RG_FIELD(grid.controllers), {},
              "comma-separated controllers of the study (baseline,partial,full)");
-  add_vector(k, "run.pregrasp", RG_FIELD(run.pregrasp), {-5, 5},
-             "palm target of the scripted demo, world [m]");
-  add_number(k, "run.duration", RG_FIELD(run.duration), {0.01, 600}, "demo simulated time [s]");
-  add_number(k, "run.move_time", RG_FIELD(run.move_time), {0.05, 60},
-             "demo home -> pre-grasp duration [s]");
   return k;
 }
 
