@@ -278,16 +278,6 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   if (status_.phase != GraspPhase::kApproach) status_.field_active = {};
 }
 
-bool GraspController::antipodal_contacts(const SensorFrame& sensors) const {
-  std::array<ContactGeometry, 2> contacts;
-  for (Finger f : {kLeft, kRight}) {
-    contacts[f] = contact_geometry(geometry_.finger, frames_[f], sensors.tip[f]);
-  }
-  const ObjectEstimate o = estimate_object(contacts, {});
-  return o.valid && o.two_contacts && o.antipodal_error[0] < config_.reflex.gamma_a &&
-         o.antipodal_error[1] < config_.reflex.gamma_a;
-}
-
 void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
   const ReflexParams& p = config_.reflex;
   std::array<ContactGeometry, 2> contacts, seen;

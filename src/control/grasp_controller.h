@@ -39,7 +39,6 @@ class GraspController final : public Controller {
   void begin_regrasp(const SensorFrame& sensors, double time);
   void start_move(int waypoint, double time);
   void start_squeeze();
-  bool antipodal_contacts(const SensorFrame& sensors) const;
   void begin_transport(double time);
   void begin_retract(double time, bool failed);
   void hold_arm(double time);

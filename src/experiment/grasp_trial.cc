@@ -78,7 +78,8 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   backend.configure();
   backend.activate();
   if (on_backend) on_backend(backend);
-  const Pose3 start = backend.body_pose("object");
+  const int object_body = mj_name2id(model_, mjOBJ_BODY, "object");
+  const Pose3 start = backend.body_pose(object_body);
 
   TrialResult result;
   TrialRecord& rec = result.record;
@@ -96,7 +97,7 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
     status = backend.write(cmd);
     if (status != Status::kOk) break;
     status = backend.read(state, sensors);
-    const Pose3 object = backend.body_pose("object");
+    const Pose3 object = backend.body_pose(object_body);
     if (object.pos[2] > start.pos[2] + kLiftedHeight) lifted = true;
     if (!lifted && tilt_of(object) > kFallenTilt) {
       fell_before_lift = true;
@@ -120,7 +121,7 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   }
   rec.peak_force = backend.peak_tip_force();
 
-  const Pose3 end = backend.body_pose("object");
+  const Pose3 end = backend.body_pose(object_body);
   const double place_error = std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]);
   const bool resting = std::abs(end.pos[2] - start.pos[2]) < 0.01;
   const bool upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;

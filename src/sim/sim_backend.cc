@@ -104,6 +104,10 @@ void SimBackend::place_object(const std::string& name, double x, double y, doubl
 Pose3 SimBackend::body_pose(const std::string& name) const {
   const int body = mj_name2id(m_, mjOBJ_BODY, name.c_str());
   RG_CHECK(body >= 0, "unknown body");
+  return body_pose(body);
+}
+
+Pose3 SimBackend::body_pose(int body) const {
   Pose3 p;
   for (int i = 0; i < 3; ++i) p.pos[i] = d_->xpos[3 * body + i];
   for (int i = 0; i < 4; ++i) p.quat[i] = d_->xquat[4 * body + i];

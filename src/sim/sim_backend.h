@@ -52,6 +52,7 @@ class SimBackend final : public Backend {
   // Puts body `name`'s free joint at world (x, y) resting on `surface_z`, turned by yaw.
   void place_object(const std::string& name, double x, double y, double yaw, double surface_z);
   Pose3 body_pose(const std::string& name) const;
+  Pose3 body_pose(int body_id) const;  // for per-tick use: no name lookup
   const std::string& fault() const { return fault_; }
   // The command the PDs evaluate: the last write()'s, clamped (and through the wire codecs).
   const JointCommand& latched_command() const { return command_; }
