@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <tuple>
 
 #include "app/commands.h"
 #include "experiment/grid_study.h"
@@ -27,6 +28,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     int jobs = 1;
     std::string out;
     bool quiet = false;
+    std::string shard;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -39,6 +41,8 @@ void add_grid_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "output directory (trials.csv, summary.json, grid.png)")
       ->required();
   cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->add_option("--shard", args->shard,
+                  "K/N: run only every N-th trial from the K-th (join shards with `merge`)");
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
     GridStudyOptions o;
@@ -47,11 +51,32 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     o.jobs = args->jobs;
     o.out_dir = args->out;
     o.progress = !args->quiet;
+    if (!args->shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(args->shard);
     const GridStudyReport report = run_grid_study(s, o);
     print_summary_table(stdout, report.summary);
     print_speed_report(stdout, report, o.jobs);
     std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
                 o.out_dir.c_str());
+    exit_code = 0;
+  });
+}
+
+void add_merge_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::vector<std::string> shards;
+    std::string out;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "merge", "join the directories of a sharded grid study into the single-run outputs");
+  cmd->add_option("shards", args->shards, "the shard directories (grid --shard K/N --out DIR)")
+      ->required();
+  cmd->add_option("--out", args->out, "output directory")->required();
+  cmd->callback([args, &exit_code] {
+    const StudySummary summary = merge_grid_studies(args->shards, args->out);
+    print_summary_table(stdout, summary);
+    std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
+                args->out.c_str());
     exit_code = 0;
   });
 }

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace rg {
@@ -336,6 +339,21 @@ void write_grid_figure(const StudySummary& summary, const GridFigureOptions& opt
     const cairo_status_t written = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
     check(drawn != CAIRO_STATUS_SUCCESS ? drawn : written, svg + ".tmp");
+    // Cairo numbers its surfaces with a process-wide counter ("surface167"): make the id fixed
+    // so the same study always writes the same bytes (shards merged, resumed runs)
+    std::string text;
+    {
+      std::ifstream in(svg + ".tmp", std::ios::binary);
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      text =
+          std::regex_replace(buffer.str(), std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
+    }
+    {
+      std::ofstream out_file(svg + ".tmp", std::ios::binary | std::ios::trunc);
+      out_file << text;
+      if (!out_file) throw std::runtime_error(svg + ".tmp: cannot write");
+    }
     rename_into_place(svg + ".tmp", svg);
   }
 }

@@ -1,5 +1,6 @@
 #include "experiment/grid_study.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -57,6 +59,23 @@ void claim_directory(const std::string& dir, const std::string& effective) {
   write_file_atomically(path.string(), effective);
 }
 
+std::string slurp_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot read (is it a study directory?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_study_outputs(const StudySummary& summary, const Scenario& s, const std::string& dir) {
+  write_summary_json(summary, dir);
+  GridFigureOptions figure;
+  const double depth_mm = s.task.grasp_depth * 1e3;
+  const double base_mm = PlatformGeometry{}.finger.base_half_spacing * 1e3;
+  figure.finger_bases_mm = {{-depth_mm, base_mm}, {-depth_mm, -base_mm}};
+  write_grid_figure(summary, figure, dir);
+}
+
 struct Task {
   ControllerKind kind;
   std::string controller;
@@ -95,8 +114,11 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   const std::vector<std::string> controllers =
       o.controllers.empty() ? split_list(s.grid.controllers) : o.controllers;
   if (controllers.empty()) throw ConfigError("grid.controllers: no controller to run");
+  // the study's fixed order: baseline, partial, full (so shards and single runs agree)
+  std::vector<std::string> ordered = controllers;
+  std::stable_sort(ordered.begin(), ordered.end(), controller_order_less);
   std::vector<ControllerKind> kinds;
-  for (const auto& c : controllers) kinds.push_back(controller_kind(c));
+  for (const auto& c : ordered) kinds.push_back(controller_kind(c));
   const std::vector<GridCellSpec> cells = grid_cells(s.grid);
 
   claim_directory(o.out_dir, scenario_to_yaml(s));
@@ -106,9 +128,11 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   for (const TrialRecord& r : read_trials_csv(csv)) finished.insert({r.controller, r.cell});
 
   std::vector<Task> tasks;
+  std::size_t index = 0;
   for (std::size_t k = 0; k < kinds.size(); ++k) {
     for (const GridCellSpec& c : cells) {
-      if (!finished.count({controllers[k], c.cell})) tasks.push_back({kinds[k], controllers[k], c});
+      const bool mine = static_cast<int>(index++ % o.shard_count) == o.shard_index;
+      if (mine && !finished.count({ordered[k], c.cell})) tasks.push_back({kinds[k], ordered[k], c});
     }
   }
 
@@ -166,15 +190,76 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.simulated_s = simulated;
 
-  const StudyInfo info = grid_study_info(s, o.scenario_name, controllers);
+  const StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
   report.summary = summarize_study(read_trials_csv(csv), info);
-  write_summary_json(report.summary, o.out_dir);
-  GridFigureOptions figure;
-  const double depth_mm = s.task.grasp_depth * 1e3;
-  const double base_mm = PlatformGeometry{}.finger.base_half_spacing * 1e3;
-  figure.finger_bases_mm = {{-depth_mm, base_mm}, {-depth_mm, -base_mm}};
-  write_grid_figure(report.summary, figure, o.out_dir);
+  write_study_outputs(report.summary, s, o.out_dir);
   return report;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int k = -1, n = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> k >> slash >> n) || slash != '/' || n < 1 || k < 0 || k >= n || !in.eof()) {
+    throw ConfigError("--shard " + text + ": expected K/N with 0 <= K < N, e.g. --shard 0/4");
+  }
+  return {k, n};
+}
+
+StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
+                                const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  if (shard_dirs.empty()) throw ConfigError("merge: give the shard directories to join");
+  const std::string effective = slurp_file((fs::path(shard_dirs[0]) / "scenario.yaml").string());
+  std::vector<TrialRecord> rows;
+  std::string scenario_name;
+  for (const auto& dir : shard_dirs) {
+    const fs::path yaml = fs::path(dir) / "scenario.yaml";
+    if (slurp_file(yaml.string()) != effective) {
+      throw ConfigError(yaml.string() + ": a different scenario than " + shard_dirs[0] +
+                        "; merge only the shards of one study");
+    }
+    const fs::path summary = fs::path(dir) / "summary.json";
+    const auto json = nlohmann::json::parse(slurp_file(summary.string()), nullptr, false);
+    if (json.is_discarded() || !json.contains("scenario")) {
+      throw ConfigError(summary.string() + ": missing or corrupt; re-run that shard");
+    }
+    scenario_name = json["scenario"].get<std::string>();
+    for (TrialRecord& r : read_trials_csv((fs::path(dir) / "trials.csv").string())) {
+      rows.push_back(std::move(r));
+    }
+  }
+  const Scenario s = parse_scenario(effective, shard_dirs[0] + "/scenario.yaml");
+  std::vector<std::string> controllers;
+  for (const auto& r : rows) {
+    if (std::find(controllers.begin(), controllers.end(), r.controller) == controllers.end()) {
+      controllers.push_back(r.controller);
+    }
+  }
+  std::stable_sort(controllers.begin(), controllers.end(), controller_order_less);
+  const StudyInfo info = grid_study_info(s, scenario_name, controllers);
+  // duplicates (overlapping shards) are refused here; missing cells show as incomplete
+  StudySummary summary = summarize_study(rows, info);
+  for (const auto& c : summary.controllers) {
+    if (!c.complete) {
+      throw ConfigError("merge: controller " + c.name + " has " + std::to_string(c.trials) +
+                        " of " + std::to_string(c.cells_expected) +
+                        " trials; a shard is missing or unfinished");
+    }
+  }
+  std::sort(rows.begin(), rows.end(), [](const TrialRecord& a, const TrialRecord& b) {
+    if (a.controller != b.controller) return controller_order_less(a.controller, b.controller);
+    return a.cell < b.cell;
+  });
+  claim_directory(out_dir, effective);
+  const fs::path csv = fs::path(out_dir) / "trials.csv";
+  if (fs::exists(csv)) fs::remove(csv);
+  {
+    TrialCsvWriter writer(out_dir);
+    for (const auto& r : rows) writer.append(r);
+  }
+  write_study_outputs(summary, s, out_dir);
+  return summary;
 }
 
 void print_speed_report(std::FILE* out, const GridStudyReport& r, int jobs) {

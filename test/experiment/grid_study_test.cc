@@ -123,3 +123,42 @@ TEST(GridStudy, ADirectoryOfAnotherScenarioIsRefused) {
 
 }  // namespace
 }  // namespace rg
+
+namespace rg {
+namespace {
+
+TEST(GridStudyShards, MergedShardsEqualASingleRunByteForByte) {
+  const Scenario s = coarse(0.0375, 0.075);
+  const fs::path whole = fresh_dir("shard_whole");
+  run(s, whole, 2);
+  std::vector<std::string> shards;
+  for (int k = 0; k < 3; ++k) {
+    const fs::path dir = fresh_dir("shard_" + std::to_string(k));
+    GridStudyOptions o;
+    o.scenario_name = "grid_cup.yaml";
+    o.out_dir = dir.string();
+    o.progress = false;
+    o.shard_index = k;
+    o.shard_count = 3;
+    run_grid_study(s, o);
+    shards.push_back(dir.string());
+  }
+  const fs::path merged = fresh_dir("shard_merged");
+  merge_grid_studies(shards, merged.string());
+  for (const char* f : {"trials.csv", "summary.json", "scenario.yaml", "grid.png", "grid.svg"}) {
+    EXPECT_EQ(slurp(whole / f), slurp(merged / f)) << f;
+  }
+  // a missing shard is refused, not silently summarized
+  EXPECT_THROW(merge_grid_studies({shards[0], shards[1]}, fresh_dir("shard_bad").string()),
+               ConfigError);
+}
+
+TEST(GridStudyShards, ShardSpecIsChecked) {
+  EXPECT_EQ(parse_shard("1/4"), std::make_pair(1, 4));
+  EXPECT_THROW(parse_shard("4/4"), ConfigError);
+  EXPECT_THROW(parse_shard("1-4"), ConfigError);
+  EXPECT_THROW(parse_shard("a/b"), ConfigError);
+}
+
+}  // namespace
+}  // namespace rg
