@@ -94,13 +94,13 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   const double yaw0 = std::atan2(palm.R(1, 0), palm.R(0, 0));
   const Eigen::Vector3d axis = yaw_axis(goal.approach_yaw);
   const Eigen::Vector3d target(goal.target.data());
-  palm_grasp_ = target - config_.task.grasp_depth * axis;
-  const Eigen::Vector3d pre = palm_grasp_ - config_.task.approach_distance * axis;
+  const Eigen::Vector3d palm_grasp = target - config_.task.grasp_depth * axis;
+  const Eigen::Vector3d pre = palm_grasp - config_.task.approach_distance * axis;
   trajectory_.reset({palm.p, yaw0});
   trajectory_.add({pre, goal.approach_yaw}, 0.0, config_.task.transport);
   const double approach_time = min_jerk_duration(
       config_.task.approach_distance, config_.task.approach_speed, config_.task.transport.a_max);
-  trajectory_.add({palm_grasp_, goal.approach_yaw}, approach_time);
+  trajectory_.add({palm_grasp, goal.approach_yaw}, approach_time);
   trajectory_t0_ = state.time;
   finger_mode_ = FingerMode::kOpenWithFields;
   enter(GraspPhase::kApproach, state.time);

@@ -65,8 +65,6 @@ class GraspController final : public Controller {
   CartesianTrajectory trajectory_;
   double trajectory_t0_ = 0.0;
   CartesianSample arm_sample_{};
-  Eigen::Vector3d palm_grasp_ = Eigen::Vector3d::Zero();  // palm at the grasp target, world
-  int transport_segments_ = 0;  // lift, transport, lower: which segment ends which phase
 
   FingerMode finger_mode_ = FingerMode::kOpenWithFields;
   std::array<FingerVector, 2> nominal_q_{};
