@@ -5,6 +5,7 @@
 
 #include "control/finger_ik.h"
 #include "control/grasp_evaluator.h"
+#include "control/joint_limits.h"
 #include "control/potential_field.h"
 
 namespace rg {
@@ -133,6 +134,7 @@ JointCommand GraspController::update(const RobotState& state, const SensorFrame&
   arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
   tracker_.track(arm_sample_, state.arm_q, {}, cmd);
   fingers(state, sensors, cmd);
+  clamp_to_joint_limits(geometry_, cmd);
   return cmd;
 }
 

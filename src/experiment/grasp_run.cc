@@ -62,6 +62,10 @@ void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
                rec.regrasp_kinds.empty() ? "" : ": ", rec.regrasp_kinds.c_str(), rec.time_to_grasp,
                rec.peak_force, rec.trial_time,
                rec.fault.empty() ? "" : " fault: ", rec.fault.c_str());
+  if (rec.command_violations > 0) {
+    std::fprintf(out, "commands outside joint or torque limits: %d (first at %s)\n",
+                 rec.command_violations, r.first_command_violation.c_str());
+  }
 }
 
 }  // namespace rg

@@ -6,6 +6,7 @@
 #include "control/arm_ik.h"
 #include "control/finger_ik.h"
 #include "core/error.h"
+#include "experiment/command_check.h"
 #include "experiment/controller_factory.h"
 
 namespace rg {
@@ -90,9 +91,11 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   double finished_at = -1.0;
   RobotState state;
   SensorFrame sensors;
+  CommandCheck command_check(command_limits(model_, backend.map()));
   Status status = backend.read(state, sensors);
   while (status == Status::kOk && state.time < s.task.time_limit) {
     const JointCommand cmd = controller.update(state, sensors, goal_);
+    command_check.check(cmd, state.time);
     if (observer) observer({state, sensors, controller.status(), backend});
     status = backend.write(cmd);
     if (status != Status::kOk) break;
@@ -120,6 +123,9 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
     rec.regrasp_kinds += to_string(result.status.regrasp_kinds[i]);
   }
   rec.peak_force = backend.peak_tip_force();
+  rec.peak_grip_force = backend.peak_grip_force();
+  rec.command_violations = command_check.violations();
+  result.first_command_violation = command_check.first();
 
   const Pose3 end = backend.body_pose(object_body);
   const double place_error = std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "control/grasp_controller.h"
 #include "experiment/trial_record.h"
@@ -28,7 +29,8 @@ using TrialObserver = std::function<void(const TrialTick&)>;
 struct TrialResult {
   TrialRecord record;
   GraspStatus status;
-  double simulated = 0.0;  // [s]
+  double simulated = 0.0;               // [s]
+  std::string first_command_violation;  // CommandCheck::first(), empty when none
 };
 
 class GraspTrialRunner {

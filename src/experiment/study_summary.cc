@@ -53,6 +53,13 @@ nlohmann::ordered_json rounded(double v, int decimals) {
   return r;
 }
 
+// "mjWARN_BADQACC (bad qacc) at t=0.1 s" -> "mjWARN_BADQACC"; other texts up to " at t=".
+std::string sim_fault_warning(const std::string& fault) {
+  std::size_t end = fault.find(" (");
+  if (end == std::string::npos) end = fault.find(" at t=");
+  return fault.empty() ? "unknown" : fault.substr(0, end);
+}
+
 ControllerSummary summarize_controller(const std::string& name,
                                        const std::vector<TrialRecord>& rows, const StudyInfo& info,
                                        double cell_area) {
@@ -62,13 +69,28 @@ ControllerSummary summarize_controller(const std::string& name,
   double ttg_sum = 0.0, regrasp_sum = 0.0;
   int ttg_n = 0;
   std::vector<double> forces;
+  std::vector<double> grip_forces;
   for (const TrialRecord& row : rows) {
     if (row.controller != name) continue;
     const TrialRecord* r = &row;
     ++s.trials;
     ++s.outcome_counts[static_cast<int>(r->outcome)];
     regrasp_sum += r->regrasps;
-    if (r->outcome != TrialOutcome::kSimFault) forces.push_back(r->peak_force);
+    s.command_violations += r->command_violations;
+    if (r->outcome != TrialOutcome::kSimFault) {
+      forces.push_back(r->peak_force);
+      grip_forces.push_back(r->peak_grip_force);
+    } else {
+      ++s.sim_faults;
+      const std::string warning = sim_fault_warning(r->fault);
+      auto it = std::find_if(s.sim_fault_warnings.begin(), s.sim_fault_warnings.end(),
+                             [&](const auto& w) { return w.first == warning; });
+      if (it == s.sim_fault_warnings.end()) {
+        s.sim_fault_warnings.emplace_back(warning, 1);
+      } else {
+        ++it->second;
+      }
+    }
     s.tried_cells.emplace_back(r->ix, r->iy);
     if (!r->success) continue;
     ++s.successes;
@@ -89,6 +111,9 @@ ControllerSummary summarize_controller(const std::string& name,
   s.mean_regrasps = s.trials > 0 ? regrasp_sum / s.trials : kNaN;
   s.peak_force_max_n = forces.empty() ? kNaN : *std::max_element(forces.begin(), forces.end());
   s.peak_force_median_n = median(forces);
+  s.peak_grip_force_max_n =
+      grip_forces.empty() ? kNaN : *std::max_element(grip_forces.begin(), grip_forces.end());
+  std::sort(s.sim_fault_warnings.begin(), s.sim_fault_warnings.end());
   s.complete = s.trials == s.cells_expected;
   s.bounded = s.border_successes == 0;
   return s;
@@ -207,6 +232,12 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     e["mean_regrasps"] = rounded(c.mean_regrasps, 4);
     e["peak_force_max_n"] = rounded(c.peak_force_max_n, 3);
     e["peak_force_median_n"] = rounded(c.peak_force_median_n, 3);
+    e["peak_grip_force_max_n"] = rounded(c.peak_grip_force_max_n, 3);
+    e["command_violations"] = c.command_violations;
+    e["sim_faults"] = c.sim_faults;
+    Json& warnings = e["sim_fault_warnings"];
+    warnings = Json::object();
+    for (const auto& [name, n] : c.sim_fault_warnings) warnings[name] = n;
     const double paper = paper_area_mm2(c.name);
     e["paper_area_mm2"] = paper > 0.0 ? Json(paper) : Json(nullptr);
     e["area_vs_paper_pct"] =
@@ -285,6 +316,21 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
     if (!c.complete) {
       std::fprintf(out, "note: %s ran %d of %d cells (* bounded only among the cells run)\n",
                    c.name.c_str(), c.trials, c.cells_expected);
+    }
+    if (c.sim_faults > 0) {
+      std::string names;
+      for (const auto& [name, n] : c.sim_fault_warnings) {
+        names += (names.empty() ? "" : ", ") + name + " " + std::to_string(n);
+      }
+      std::fprintf(
+          out, "note: %s had %d simulation faults (%s): those trials are not counted as physics\n",
+          c.name.c_str(), c.sim_faults, names.c_str());
+    }
+    if (c.command_violations > 0) {
+      std::fprintf(out,
+                   "note: %s sent %d commands outside joint or torque limits (trials.csv "
+                   "command_violations)\n",
+                   c.name.c_str(), c.command_violations);
     }
   }
 }

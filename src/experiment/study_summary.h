@@ -44,6 +44,12 @@ struct ControllerSummary {
   // over trials that are not sim faults (their physics is not trustworthy); NaN when none
   double peak_force_max_n = 0.0;
   double peak_force_median_n = 0.0;
+  // safety: over trials that are not sim faults; NaN when none
+  double peak_grip_force_max_n = 0.0;
+  int command_violations = 0;  // summed over all trials
+  int sim_faults = 0;          // trials whose physics MuJoCo flagged (outcome sim_fault)
+  // (warning name, trials) for the sim faults, by name: "mjWARN_BADQACC" from the fault text
+  std::vector<std::pair<std::string, int>> sim_fault_warnings;
   int cells_expected = 0;    // grid cells
   bool complete = false;     // every grid cell has a trial
   int border_successes = 0;  // successes on the grid's outermost ring

@@ -19,7 +19,7 @@ namespace {
 
 constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
                                          "dropped", "timeout", "sim_fault"};
-constexpr int kColumns = 15;
+constexpr int kColumns = 17;
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
@@ -130,7 +130,7 @@ TrialOutcome outcome_from_string(const std::string& name) {
 const std::string& trial_csv_header() {
   static const std::string header =
       "controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,"
-      "regrasp_kinds,peak_force_n,trigger,fault";
+      "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations";
   return header;
 }
 
@@ -157,6 +157,9 @@ std::string format_trial_row(const TrialRecord& r) {
   append_string(out, r.trigger);
   out += ',';
   append_string(out, r.fault);
+  out += ',';
+  append_fixed(out, r.peak_grip_force, 3);
+  out += ',' + std::to_string(r.command_violations);
   return out;
 }
 
@@ -190,6 +193,8 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
   r.peak_force = parse_double(f[12], "peak_force_n", where);
   r.trigger = f[13];
   r.fault = f[14];
+  r.peak_grip_force = parse_double(f[15], "peak_grip_force_n", where);
+  r.command_violations = parse_int(f[16], "command_violations", where);
   return r;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 // trials.csv (DESIGN.md §9): one row per finished trial, appended and flushed as trials finish so
 // a killed study loses nothing it already wrote and can resume. Numbers are printed with fixed,
-// locale-independent formats: offsets "%.2f" mm, times "%.4f" s, forces "%.3f" N.
+// locale-independent formats: offsets "%.2f" mm, times "%.4f" s, forces "%.3f" N. peak_grip_force_n
+// is the largest force one finger (or the palm) exerted on the object; command_violations counts
+// the controller ticks whose command broke a joint or torque limit (command_check.h).
 //
 // Columns, in order:
 //   controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,
-//   regrasp_kinds,peak_force_n,trigger,fault
+//   regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations
 // success is 0|1; outcome is one of success|missed|knocked_over|dropped|timeout|sim_fault.
 // Strings are quoted (RFC 4180, "" for a quote) when they hold a comma or a quote; line breaks
 // and other control characters in strings are written as spaces so one row is one line.

@@ -34,6 +34,11 @@ struct TrialRecord {
   double peak_force = 0.0;    // [N] largest fingertip contact force
   std::string trigger;        // what started the grasp (near, tips, occlude, target, none)
   std::string fault;          // the MuJoCo warning for sim faults
+  // safety under faults (simulation ground truth): the largest force one finger or the palm
+  // exerted on the object [N], and the controller ticks whose command broke a limit
+  // (experiment/command_check.h)
+  double peak_grip_force = 0.0;
+  int command_violations = 0;
 };
 
 }  // namespace rg

@@ -37,6 +37,19 @@ struct SensorConfig {
   double contact_force_floor = 0.05;  // [N] below this normal force the tip reports no contact
 };
 
+// Injected sensor faults (sim/sensor_faults.h), seeded from the trial seed; all off by default.
+struct SensorFaultConfig {
+  double tof_dropout = 0.0;        // probability per ToF sample and channel of reading max range
+  int tof_stuck_channel = -1;      // eq. (2) index 0..6 of a ToF channel that freezes; -1 none
+  double tof_stuck_time = 0.0;     // [s] from when the stuck channel repeats its last reading
+  double tof_spike_prob = 0.0;     // probability per ToF sample and channel of a spike
+  double tof_spike_size = 0.05;    // [m] spike magnitude, random sign, clamped to [0, max range]
+  double tof_extra_latency = 0.0;  // [s] added to sensors.tof_latency
+  double force_bias = 0.0;         // [N] added to both tips' normal force
+  double force_noise_std = 0.0;    // [N] extra Gaussian noise per force component
+  std::string dead_tip = "none";   // none | left | right: that tip reads zero force, no contact
+};
+
 struct ObjectConfig {
   std::string kind = "cup";  // models/objects/<kind>.xml
   // [m] world x/y displacement of the object centre from the nominal grasp location
@@ -132,6 +145,7 @@ struct Scenario {
   SimConfig sim;
   RatesConfig rates;
   SensorConfig sensors;
+  SensorFaultConfig faults;
   SceneConfig scene;
   ObjectConfig object;
   ArmConfig arm;

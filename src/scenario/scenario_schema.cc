@@ -147,6 +147,25 @@ Keys make_keys() {
   add_number(k, "sensors.contact_force_floor", RG_FIELD(sensors.contact_force_floor), {0, 10},
              "normal force below which a tip reports no contact [N]");
 
+  add_number(k, "faults.tof_dropout", RG_FIELD(faults.tof_dropout), {0, 1},
+             "probability per ToF sample and channel that it reads max range");
+  add_count(k, "faults.tof_stuck_channel", RG_FIELD(faults.tof_stuck_channel), {-1, 6},
+            "ToF channel (eq. 2 order, 0..6) that freezes at faults.tof_stuck_time; -1 none");
+  add_number(k, "faults.tof_stuck_time", RG_FIELD(faults.tof_stuck_time), {0, 600},
+             "when the stuck ToF channel starts repeating its last reading [s]");
+  add_number(k, "faults.tof_spike_prob", RG_FIELD(faults.tof_spike_prob), {0, 1},
+             "probability per ToF sample and channel of a spike");
+  add_number(k, "faults.tof_spike_size", RG_FIELD(faults.tof_spike_size), {0, 2},
+             "ToF spike magnitude, random sign [m]");
+  add_number(k, "faults.tof_extra_latency", RG_FIELD(faults.tof_extra_latency), {0, 1},
+             "ToF latency added to sensors.tof_latency [s]");
+  add_number(k, "faults.force_bias", RG_FIELD(faults.force_bias), {-20, 20},
+             "bias added to both fingertips' normal force [N]");
+  add_number(k, "faults.force_noise_std", RG_FIELD(faults.force_noise_std), {0, 10},
+             "extra fingertip force noise per component [N]");
+  add_string(k, "faults.dead_tip", RG_FIELD(faults.dead_tip), {"none", "left", "right"},
+             "fingertip sensor that reads zero force and no contact");
+
   add_number(k, "scene.surface_z", RG_FIELD(scene.surface_z), {-10, 10},
              "height of the surface the object rests on [m]");
 

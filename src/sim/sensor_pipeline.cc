@@ -4,14 +4,19 @@
 
 namespace rg {
 
-SensorPipeline::SensorPipeline(const SensorConfig& config, std::uint64_t seed)
-    : config_(config), rng_(seed) {
+SensorPipeline::SensorPipeline(const SensorConfig& config, std::uint64_t seed,
+                               const SensorFaultConfig& faults)
+    : config_(config),
+      faults_(faults, config, seed),
+      tof_latency_(config.tof_latency + faults.tof_extra_latency),
+      rng_(seed) {
   reset(seed);
 }
 
 void SensorPipeline::reset(std::uint64_t seed) {
   rng_.seed(seed);
   normal_.reset();
+  faults_.reset(seed);
   count_ = 0;
   out_ = SensorFrame{};
   out_.proximity.fill(config_.tof_max_range);  // nothing seen before the first sample
@@ -30,6 +35,7 @@ void SensorPipeline::push(double time, const SensorFrame& ideal) {
       for (double& f : tip.force) f += config_.force_noise_std * normal_(rng_);
     }
   }
+  faults_.apply(time, s);
   ring_[count_ % kCapacity] = s;
   ++count_;
 }
@@ -44,7 +50,7 @@ const SensorFrame& SensorPipeline::visible(double now) {
     }
     return nullptr;
   };
-  if (const SensorFrame* tof = newest(config_.tof_latency)) {
+  if (const SensorFrame* tof = newest(tof_latency_)) {
     out_.proximity = tof->proximity;
     out_.proximity_valid = tof->proximity_valid;
     out_.timestamp = tof->timestamp;

@@ -8,12 +8,14 @@
 
 #include "core/sensor_frame.h"
 #include "scenario/scenario.h"
+#include "sim/sensor_faults.h"
 
 namespace rg {
 
 class SensorPipeline {
  public:
-  SensorPipeline(const SensorConfig& config, std::uint64_t seed);
+  SensorPipeline(const SensorConfig& config, std::uint64_t seed,
+                 const SensorFaultConfig& faults = {});
 
   // A new ideal sample taken at `time`; noise is added here, in sampling order.
   void push(double time, const SensorFrame& ideal);
@@ -24,6 +26,8 @@ class SensorPipeline {
  private:
   static constexpr int kCapacity = 512;  // 2.5 s at 200 Hz: bounds the usable latency
   SensorConfig config_;
+  SensorFaults faults_;
+  double tof_latency_;  // [s] the sensor's plus an injected extra latency
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::array<SensorFrame, kCapacity> ring_{};

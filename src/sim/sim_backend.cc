@@ -36,7 +36,7 @@ SimBackend::SimBackend(const mjModel* model, const Scenario& scenario, std::uint
       d_(mj_makeData(model)),
       scenario_(scenario),
       map_(map_platform(model, scenario.model.scene)),
-      pipeline_(scenario.sensors, seed),
+      pipeline_(scenario.sensors, seed, scenario.faults),
       seed_(seed) {
   const double dt = m_->opt.timestep;
   controller_ = RateSchedule(scenario.rates.controller_hz, dt);
@@ -44,6 +44,19 @@ SimBackend::SimBackend(const mjModel* model, const Scenario& scenario, std::uint
   finger_pd_ = RateSchedule(scenario.rates.finger_pd_hz, dt);
   sensors_ = RateSchedule(scenario.rates.sensor_hz, dt);
   if (scenario.sim.wire_codecs) wire_.emplace(scenario);
+  object_body_ = mj_name2id(m_, mjOBJ_BODY, "object");
+  grip_part_.assign(m_->nbody, -1);
+  const int finger_base[2] = {mj_name2id(m_, mjOBJ_BODY, "l_base"),
+                              mj_name2id(m_, mjOBJ_BODY, "r_base")};
+  for (int b = 1; b < m_->nbody; ++b) {
+    for (int a = b; a > 0; a = m_->body_parentid[a]) {
+      if (a == finger_base[0] || a == finger_base[1]) {
+        grip_part_[b] = a == finger_base[0] ? 0 : 1;
+        break;
+      }
+      if (a == map_.gripper_body) grip_part_[b] = 2;
+    }
+  }
   reset({}, {});
 }
 
@@ -74,6 +87,7 @@ void SimBackend::reset(const std::array<double, kArmJoints>& arm_q,
   pipeline_.reset(seed_);
   fault_.clear();
   peak_tip_force_ = 0.0;
+  peak_grip_force_ = 0.0;
   motor_tau_.fill(0.0);
   // hold the initial pose until the first command arrives
   for (int i = 0; i < kArmJoints; ++i) command_.arm[i] = {arm_q[i], 0, 0, 0, 0};
@@ -185,6 +199,7 @@ Status SimBackend::write(const JointCommand& command) {
       if (finger_pd_.due(step_)) apply_finger_pd();
     }
     mj_step2(m_, d_.get());
+    track_grip_force();
     // efc forces and contacts now describe the step's start: sample them with that time
     if (sensors_.due(step_)) sample_sensors(t0);
     if (observer_ && observer_schedule_.due(step_)) observer_(m_, d_.get());
@@ -234,6 +249,28 @@ void SimBackend::sample_sensors(double time) {
     peak_tip_force_ = std::max(peak_tip_force_, tip.force_norm);
   }
   pipeline_.push(time, ideal_);
+}
+
+void SimBackend::track_grip_force() {
+  if (object_body_ < 0) return;
+  // after mj_step2 the contacts and their efc forces belong to the same step
+  mjtNum total[3][3] = {};
+  bool touching = false;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+    const int part = b1 == object_body_ ? grip_part_[b2] : b2 == object_body_ ? grip_part_[b1] : -1;
+    if (part < 0) continue;
+    mjtNum local[6], world[3];
+    mj_contactForce(m_, d_.get(), i, local);
+    mju_mulMatTVec(world, c.frame, local, 3, 3);
+    // sum per part in one sign convention: the force on geom2
+    const mjtNum sign = b2 == object_body_ ? 1.0 : -1.0;
+    for (int k = 0; k < 3; ++k) total[part][k] += sign * world[k];
+    touching = true;
+  }
+  if (!touching) return;
+  for (const auto& f : total) peak_grip_force_ = std::max(peak_grip_force_, mju_norm3(f));
 }
 
 bool SimBackend::check_warnings() {

@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/backend.h"
 #include "scenario/scenario.h"
@@ -57,6 +58,9 @@ class SimBackend final : public Backend {
   // The command the PDs evaluate: the last write()'s, clamped (and through the wire codecs).
   const JointCommand& latched_command() const { return command_; }
   double peak_tip_force() const { return peak_tip_force_; }
+  // [N] the largest force one finger (or the palm) has exerted on body "object", over every
+  // physics step since reset (ground truth, for the safety bound; 0 without an object).
+  double peak_grip_force() const { return peak_grip_force_; }
   const PlatformMap& map() const { return map_; }
   const mjModel* model() const { return m_; }
   const mjData* data() const { return d_.get(); }
@@ -71,6 +75,7 @@ class SimBackend final : public Backend {
   void apply_finger_pd();
   void sample_sensors(double time);  // `time`: when the data in mjData was valid
   bool check_warnings();
+  void track_grip_force();
 
   const mjModel* m_;
   DataPtr d_;
@@ -86,6 +91,9 @@ class SimBackend final : public Backend {
   std::array<int, mjNWARNING> warnings_at_reset_{};
   std::string fault_;
   double peak_tip_force_ = 0.0;
+  double peak_grip_force_ = 0.0;
+  int object_body_ = -1;
+  std::vector<int> grip_part_;  // per body: 0 left finger, 1 right finger, 2 palm, -1 other
   SensorFrame ideal_{};
   std::array<double, kFingerJoints> motor_tau_{};
   std::optional<WireQuantizer> wire_;  // set by sim.wire_codecs

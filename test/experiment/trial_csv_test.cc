@@ -49,6 +49,8 @@ TrialRecord awkward(int cell) {
   r.peak_force = 12.345;
   r.trigger = "tips, \"both\"";
   r.fault = "mjWARN_BADQACC, time = 1.2, \"nan\" in qacc";
+  r.peak_grip_force = 31.25;
+  r.command_violations = cell;
   return r;
 }
 
@@ -66,6 +68,8 @@ void expect_same(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.regrasps, b.regrasps);
   EXPECT_EQ(a.regrasp_kinds, b.regrasp_kinds);
   EXPECT_DOUBLE_EQ(a.peak_force, b.peak_force);
+  EXPECT_DOUBLE_EQ(a.peak_grip_force, b.peak_grip_force);
+  EXPECT_EQ(a.command_violations, b.command_violations);
   EXPECT_EQ(a.trigger, b.trigger);
   EXPECT_EQ(a.fault, b.fault);
 }
@@ -93,8 +97,10 @@ TEST(TrialCsv, RowUsesFixedFormats) {
   r.trial_time = 6.0;
   r.peak_force = 4.5;
   r.trigger = "near";
+  r.peak_grip_force = 12.34567;
+  r.command_violations = 3;
   EXPECT_EQ(format_trial_row(r),
-            "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,");
+            "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3");
 }
 
 TEST(TrialCsv, RoundTripsAwkwardStrings) {
