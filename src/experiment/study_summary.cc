@@ -322,9 +322,10 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
       for (const auto& [name, n] : c.sim_fault_warnings) {
         names += (names.empty() ? "" : ", ") + name + " " + std::to_string(n);
       }
-      std::fprintf(
-          out, "note: %s had %d simulation faults (%s): those trials are not counted as physics\n",
-          c.name.c_str(), c.sim_faults, names.c_str());
+      std::fprintf(out,
+                   "note: %s had %d simulation faults (%s): their physics is not trustworthy "
+                   "(trials.csv fault column)\n",
+                   c.name.c_str(), c.sim_faults, names.c_str());
     }
     if (c.command_violations > 0) {
       std::fprintf(out,
