@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libcairo2-dev libpng-dev ffmpeg
+  jq                                  # scripts/robustness.sh reads summary.json
 )
 
 missing=()
