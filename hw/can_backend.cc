@@ -44,8 +44,10 @@ bool CanBackend::drain() {
         handle(rx);
         break;
       case RxResult::kEmpty:
+        match_replies();
         return true;
       case RxResult::kError:
+        match_replies();
         return false;
     }
   }
@@ -65,6 +67,12 @@ void CanBackend::handle(const RxFrame& rx) {
         DecodeResult::kOk) {
       return;
     }
+    if (phase_ == Phase::kActive) {
+      // matched against the requests once the drain is done (match_replies)
+      if (n_received_ == kMaxReceived) match_replies();
+      received_[n_received_++] = {motor, reply, rx.stamp};
+      return;
+    }
     arm_[motor] = reply_to_joint(reply, m);
     last_reply_[motor] = rx.stamp;
     watchdog_.feed(motor, rx.stamp);
@@ -74,6 +82,12 @@ void CanBackend::handle(const RxFrame& rx) {
         DecodeResult::kOk) {
       return;
     }
+    // the board numbers its state frames: a gap is a lost reply
+    if (have_sequence_) {
+      missing_[kArmJoints] += static_cast<std::uint8_t>(s.sequence - last_sequence_ - 1);
+    }
+    have_sequence_ = true;
+    last_sequence_ = s.sequence;
     gripper_ = s;
     gripper_stamp_ = rx.stamp;
     last_reply_[kArmJoints] = rx.stamp;
@@ -81,6 +95,72 @@ void CanBackend::handle(const RxFrame& rx) {
   } else {
     decode_.record(DecodeResult::kWrongId);
   }
+}
+
+void CanBackend::expect_replies() {
+  const double now = monotonic_now();
+  // a request older than the watchdog's timeout will not be answered any more: its reply was lost
+  int keep = 0;
+  for (int k = 0; k < n_expected_; ++k) {
+    if (now - expected_[k].sent > watchdog_.timeout()) {
+      ++missing_[expected_[k].motor];
+    } else {
+      expected_[keep++] = expected_[k];
+    }
+  }
+  n_expected_ = keep;
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (n_expected_ == kMaxExpected) {  // cannot happen with the expiry above; stay bounded
+      ++missing_[expected_[0].motor];
+      std::copy(expected_.begin() + 1, expected_.begin() + n_expected_, expected_.begin());
+      --n_expected_;
+    }
+    expected_[n_expected_++] = {i, now};
+  }
+}
+
+void CanBackend::match_replies() {
+  const int n = n_received_, m = std::min(n_expected_, kMatchWindow);
+  n_received_ = 0;
+  if (n == 0) return;
+  // longest common subsequence of the replies (in arrival order) and the requests (in send
+  // order): what fits is used, a reply that does not fit is from the wrong motor, a request
+  // skipped over lost its reply
+  std::array<std::array<std::uint8_t, kMatchWindow + 1>, kMaxReceived + 1> lcs{};
+  for (int i = n - 1; i >= 0; --i) {
+    for (int j = m - 1; j >= 0; --j) {
+      lcs[i][j] = received_[i].motor == expected_[j].motor ? lcs[i + 1][j + 1] + 1
+                                                           : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+    }
+  }
+  std::array<bool, kMatchWindow> matched{};
+  int i = 0, j = 0, consumed = 0;
+  while (i < n) {
+    const Received& r = received_[i];
+    if (j < m && r.motor == expected_[j].motor && lcs[i][j] == lcs[i + 1][j + 1] + 1) {
+      arm_[r.motor] = reply_to_joint(r.reply, config_.motors[r.motor]);
+      last_reply_[r.motor] = r.stamp;
+      watchdog_.feed(r.motor, r.stamp);
+      matched[j] = true;
+      consumed = ++j;
+      ++i;
+    } else if (j >= m || lcs[i][j] == lcs[i + 1][j]) {
+      ++wrong_motor_;
+      last_wrong_motor_ =
+          "reply from motor " + std::to_string(config_.motors[r.motor].id) +
+          (j < m ? " where " + std::to_string(config_.motors[expected_[j].motor].id) + " expected"
+                 : " with no request outstanding");
+      ++i;
+    } else {
+      ++j;  // skipped: counted as missing once a later reply is matched past it
+    }
+  }
+  // requests up to the last match are done with: answered or lost
+  for (int k = 0; k < consumed; ++k) {
+    if (!matched[k]) ++missing_[expected_[k].motor];
+  }
+  std::copy(expected_.begin() + consumed, expected_.begin() + n_expected_, expected_.begin());
+  n_expected_ -= consumed;
 }
 
 bool CanBackend::await_reply(int device, double since, bool enabled) {
@@ -167,6 +247,12 @@ void CanBackend::activate() {
   }
   epoch_ = monotonic_now();
   watchdog_.arm(epoch_);
+  n_expected_ = n_received_ = 0;
+  wrong_motor_ = 0;
+  last_wrong_motor_.clear();
+  missing_.fill(0);
+  corrupt_at_activation_ = transport_->stats().rejected;
+  malformed_at_activation_ = decode_.rejected();
   stats_.reset();
   first_read_ = true;
   unconfirmed_exits_ = 0;
@@ -206,7 +292,8 @@ Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
   const int silent = watchdog_.expired(t);
   if (silent >= 0) {
     safe_stop("watchdog: " + device_name(config_, silent) + " sent no reply for " +
-                  ms(watchdog_.silence(silent, t)) + " (timeout " + ms(watchdog_.timeout()) + ")",
+                  ms(watchdog_.silence(silent, t)) + " (timeout " + ms(watchdog_.timeout()) + ")" +
+                  fault_context(silent),
               true);
     return Status::kError;
   }
@@ -245,6 +332,7 @@ Status CanBackend::write(const JointCommand& command) {
       return Status::kError;
     }
   }
+  expect_replies();
   GripperCommand g;
   for (int i = 0; i < kFingerJoints; ++i) g[i] = c.finger[i];
   if (transport_->send(encode_gripper_command(config_.gripper.command_id, g,
@@ -301,6 +389,23 @@ void CanBackend::safe_stop(const std::string& reason, bool fault) {
   }
 }
 
+std::string CanBackend::fault_context(int silent) const {
+  // what the bus did since activation that explains the silence
+  std::string out;
+  auto add = [&](std::uint64_t n, const std::string& what) {
+    if (n == 0) return;
+    out += (out.empty() ? "; " : ", ") + std::to_string(n) + " " + what;
+  };
+  // lost for sure, plus the requests still waiting (a dead drive's never expire before this)
+  std::uint64_t unanswered = missing_[silent];
+  for (int k = 0; k < n_expected_; ++k) unanswered += expected_[k].motor == silent;
+  add(unanswered, "of its replies missing");
+  add(wrong_motor_, "replies from the wrong motor (last: " + last_wrong_motor_ + ")");
+  add(transport_->stats().rejected - corrupt_at_activation_, "corrupt frames");
+  add(decode_.rejected() - malformed_at_activation_, "malformed frames");
+  return out;
+}
+
 std::string CanBackend::report() const {
   const TransportStats& t = transport_->stats();
   auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
@@ -321,6 +426,20 @@ std::string CanBackend::report() const {
     sep = ", ";
   }
   if (*sep == ',') out += ")";
+  std::uint64_t missing = 0;
+  for (std::uint64_t n : missing_) missing += n;
+  if (missing + wrong_motor_ > 0) {
+    out += "\nreplies: " + std::to_string(missing) + " missing";
+    const char* s2 = " (";
+    for (int i = 0; i < kDevices; ++i) {
+      if (missing_[i] == 0) continue;
+      out += s2 + device_name(config_, i) + " " + std::to_string(missing_[i]);
+      s2 = ", ";
+    }
+    if (*s2 == ',') out += ")";
+    out += ", " + std::to_string(wrong_motor_) + " from the wrong motor";
+    if (wrong_motor_ > 0) out += " (last: " + last_wrong_motor_ + ")";
+  }
   out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
   if (unconfirmed_exits_ > 0) {
     out += "; " + std::to_string(unconfirmed_exits_) + " device(s) did not confirm exit-motor-mode";

@@ -51,6 +51,9 @@ class CanBackend final : public Backend {
   const DecodeStats& decode_stats() const { return decode_; }
   const Transport& transport() const { return *transport_; }
   std::uint64_t clamped_fields() const { return clamped_; }
+  // Since activation: replies that never came (per device) and replies from the wrong motor.
+  const std::array<std::uint64_t, kDevices>& missing_replies() const { return missing_; }
+  std::uint64_t wrong_motor_replies() const { return wrong_motor_; }
   // The end-of-run report: loop period and jitter, bus and frame counts, why the robot stopped.
   std::string report() const;
 
@@ -59,6 +62,12 @@ class CanBackend final : public Backend {
 
   bool drain();  // false on a transport failure
   void handle(const RxFrame& rx);
+  // In the loop the drives' replies are matched to the requests in the order they were sent
+  // (drivers answer at once, and replies on master id 0 win arbitration, so order is kept): a
+  // reply that fits no request is from the wrong motor and is counted, never used.
+  void match_replies();
+  void expect_replies();
+  std::string fault_context(int silent) const;
   // Drains until `device` has replied after `since` (and, for the gripper, reports `enabled`).
   bool await_reply(int device, double since, bool enabled = false);
   void send_config(const CanFrame& f, int device);
@@ -87,6 +96,30 @@ class CanBackend final : public Backend {
   std::uint64_t clamped_ = 0;
   std::array<std::uint64_t, kCommandJoints> clamped_by_joint_{};
   int unconfirmed_exits_ = 0;
+
+  struct Expected {
+    int motor = 0;
+    double sent = 0.0;  // [s] monotonic
+  };
+  struct Received {
+    int motor = 0;
+    MotorReply reply;
+    double stamp = 0.0;
+  };
+  // a silent drive leaves a request per cycle until the watchdog trips: room for a 250 ms timeout
+  // at 1 kHz, beyond that the oldest are dropped as lost; matching looks at the oldest kMatchWindow
+  static constexpr int kMaxExpected = 2048;
+  static constexpr int kMatchWindow = 64;
+  static constexpr int kMaxReceived = 64;
+  std::array<Expected, kMaxExpected> expected_{};
+  std::array<Received, kMaxReceived> received_{};
+  int n_expected_ = 0, n_received_ = 0;
+  std::uint64_t wrong_motor_ = 0;
+  std::string last_wrong_motor_;                   // "reply from motor 5 where 3 expected"
+  std::array<std::uint64_t, kDevices> missing_{};  // replies that never came, per device
+  std::uint64_t corrupt_at_activation_ = 0, malformed_at_activation_ = 0;
+  bool have_sequence_ = false;
+  std::uint8_t last_sequence_ = 0;
 };
 
 }  // namespace rg::hw

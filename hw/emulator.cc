@@ -11,8 +11,13 @@
 
 namespace rg::hw {
 
-Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport)
-    : config_(config), transport_(transport), model_(build_model(scenario)) {
+Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport,
+                   const EmulatorFaults& faults)
+    : config_(config),
+      transport_(transport),
+      model_(build_model(scenario)),
+      faults_(faults),
+      fault_rng_(faults.seed) {
   // one write() of the sim backend = one physics step: the emulator is paced by wall time
   Scenario s = scenario;
   s.rates.controller_hz = 1.0 / model_->opt.timestep;
@@ -139,11 +144,11 @@ void Emulator::reply_drive(int i) {
   d.replied = {state_.arm_q[i], state_.arm_qd[i], state_.arm_tau[i]};
   MotorReply r = joint_to_reply(d.replied, m);
   r.p -= zero_offset_[i];
-  if (transport_.send(encode_motor_reply(config_.master_id, r, m.ranges)) == Status::kOk) {
-    ++replies_;
-  } else {
-    ++send_errors_;
+  if (i == faults_.wrong_id_drive && sim_->now() >= faults_.after) {
+    r.id = static_cast<std::uint8_t>(faults_.wrong_id);
+    ++misnamed_;
   }
+  send_reply(encode_motor_reply(config_.master_id, r, m.ranges), i);
 }
 
 void Emulator::reply_board() {
@@ -151,9 +156,22 @@ void Emulator::reply_board() {
   GripperState& s = board_.replied;
   s = gripper_state_of(state_, sensors_, board_.enabled);
   s.sequence = sequence_++;
-  if (transport_.send(encode_gripper_state(config_.gripper.state_id, s, config_.gripper.ranges)) ==
-      Status::kOk) {
+  send_reply(encode_gripper_state(config_.gripper.state_id, s, config_.gripper.ranges), kArmJoints);
+}
+
+void Emulator::send_reply(const CanFrame& frame, int device) {
+  const double t = sim_->now();
+  if (device == kArmJoints && t >= faults_.board_silent_after) return;
+  const bool active = t >= faults_.after;
+  if (active && faults_.drop_replies > 0 && uniform_(fault_rng_) < faults_.drop_replies) {
+    ++dropped_;
+    return;
+  }
+  const bool corrupt =
+      active && faults_.corrupt_replies > 0 && uniform_(fault_rng_) < faults_.corrupt_replies;
+  if ((corrupt ? transport_.send_corrupted(frame) : transport_.send(frame)) == Status::kOk) {
     ++replies_;
+    corrupted_ += corrupt;
   } else {
     ++send_errors_;
   }
@@ -230,7 +248,16 @@ std::string Emulator::summary() const {
                 static_cast<unsigned long long>(decode_.accepted),
                 static_cast<unsigned long long>(decode_.rejected()), enabled,
                 board_.enabled ? "on" : "off", fault_.empty() ? "" : "; ", fault_.c_str());
-  return buf;
+  std::string out = buf;
+  if (dropped_ + corrupted_ + misnamed_ > 0) {
+    std::snprintf(buf, sizeof(buf),
+                  "; injected: %llu replies dropped, %llu corrupted, %llu with a wrong motor id",
+                  static_cast<unsigned long long>(dropped_),
+                  static_cast<unsigned long long>(corrupted_),
+                  static_cast<unsigned long long>(misnamed_));
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace rg::hw

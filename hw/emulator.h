@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "core/robot_state.h"
@@ -46,11 +47,25 @@ struct EmulatedBoard {
   GripperState replied;  // the exact state behind the last state frame
 };
 
+// Hardware-side faults the emulator injects into its replies (`reflexgrasp emulate --fault-...`),
+// from `after` [s] of simulated time on (the simulation runs in real time while a device is in
+// motor mode, so that is about the time since power-on). Draws are seeded.
+struct EmulatorFaults {
+  double after = 0.0;
+  double drop_replies = 0.0;     // fraction of replies (every device) never sent
+  double corrupt_replies = 0.0;  // fraction of replies sent corrupted (the receiver's CRC fails)
+  int wrong_id_drive = -1;       // drive index 0..6 whose replies name `wrong_id` instead
+  std::uint32_t wrong_id = 0;
+  double board_silent_after = kServeForever;  // [s] simulated: the gripper board goes silent
+  std::uint64_t seed = 1;
+};
+
 class Emulator {
  public:
   // Builds the scenario's scene with the arm at its home pose and the object placed. The config
   // must be the controller's (ids, ranges, transmissions). `transport` must outlive the emulator.
-  Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport);
+  Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport,
+           const EmulatorFaults& faults = {});
 
   // Serves in real time until `should_stop()` or `duration` [s] of wall time, then answers the
   // frames still pending. kError on a simulation fault (fault()). May be called again.
@@ -77,6 +92,8 @@ class Emulator {
   void reply_drive(int i);
   void reply_board();
   bool any_enabled() const;
+  // Sends a reply through the injected faults (which may swallow or corrupt it).
+  void send_reply(const CanFrame& frame, int device);
 
   CanConfig config_;
   Transport& transport_;
@@ -91,6 +108,10 @@ class Emulator {
   DecodeStats decode_;
   std::uint8_t sequence_ = 0;
   std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0;
+  EmulatorFaults faults_;
+  std::mt19937_64 fault_rng_;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  std::uint64_t dropped_ = 0, corrupted_ = 0, misnamed_ = 0;
   std::string fault_;
 };
 

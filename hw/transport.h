@@ -41,6 +41,15 @@ class Transport {
   virtual RxResult receive(RxFrame& out) = 0;
   // Blocks until a frame may be pending or `timeout` [s] passes; true when readable.
   virtual bool wait(double timeout) = 0;
+  // Fault injection (the emulator): sends `frame` so that the receiver's integrity check fails, as
+  // a frame hit by noise on the wire. kError where the transport cannot do that (on SocketCAN
+  // the controller hardware computes the CRC).
+  virtual Status send_corrupted(const CanFrame& frame) {
+    (void)frame;
+    error_ = name_ + ": cannot send a corrupted frame on this transport";
+    ++stats_.send_errors;
+    return Status::kError;
+  }
 
   const std::string& name() const { return name_; }    // "can0", "udp:127.0.0.1:5000"
   const std::string& error() const { return error_; }  // the last failure, with the name

@@ -88,6 +88,8 @@ Status UdpTransport::send(const CanFrame& frame) {
   if (!has_peer_) return Status::kOk;
   std::uint8_t buf[kUdpMaxDatagram];
   const std::size_t n = encode_udp_datagram(frame, buf);
+  if (corrupt_next_)
+    buf[kUdpHeaderBytes] ^= 0x01;  // first data byte (or the CRC of an empty frame)
   const ssize_t rc = role_ == Role::kConnect
                          ? ::send(fd_, buf, n, MSG_DONTWAIT)
                          : sendto(fd_, buf, n, MSG_DONTWAIT,
@@ -100,6 +102,13 @@ Status UdpTransport::send(const CanFrame& frame) {
   }
   ++stats_.sent;
   return Status::kOk;
+}
+
+Status UdpTransport::send_corrupted(const CanFrame& frame) {
+  corrupt_next_ = true;
+  const Status s = send(frame);
+  corrupt_next_ = false;
+  return s;
 }
 
 RxResult UdpTransport::receive(RxFrame& out) {

@@ -27,6 +27,8 @@ class UdpTransport final : public Transport {
 
   void set_filter(const std::vector<std::uint32_t>& ids) override;
   Status send(const CanFrame& frame) override;
+  // the datagram with one data bit flipped after its CRC: the receiver rejects it as corrupt
+  Status send_corrupted(const CanFrame& frame) override;
   RxResult receive(RxFrame& out) override;
   bool wait(double timeout) override;
 
@@ -37,6 +39,7 @@ class UdpTransport final : public Transport {
   Role role_;
   sockaddr_in peer_{};
   bool has_peer_ = false;
+  bool corrupt_next_ = false;  // set only inside send_corrupted()
   std::vector<std::uint32_t> filter_;
 };
 

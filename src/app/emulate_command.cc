@@ -3,8 +3,10 @@
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "app/commands.h"
+#include "core/error.h"
 #include "hw/can_config.h"
 #include "hw/emulator.h"
 #include "hw/stop_signal.h"
@@ -18,13 +20,43 @@ struct EmulateArgs {
   ScenarioArgs scenario;
   std::string transport, iface;
   double duration = 0.0;
+  hw::EmulatorFaults faults;
+  std::string wrong_id;  // "J:ID"
 };
+
+// Checks the --fault options and parses --wrong-id J:ID (drive jJ's replies name CAN id ID).
+void check_faults(EmulateArgs& a) {
+  auto fraction = [](double v, const char* option) {
+    if (!(v >= 0.0 && v <= 1.0)) {
+      throw ConfigError(std::string(option) + ": must be a fraction in [0, 1]");
+    }
+  };
+  fraction(a.faults.drop_replies, "--drop-replies");
+  fraction(a.faults.corrupt_replies, "--corrupt-replies");
+  if (!(a.faults.after >= 0.0)) throw ConfigError("--faults-after: must be >= 0 s");
+  if (!(a.faults.board_silent_after >= 0.0)) {
+    throw ConfigError("--board-silent-after: must be >= 0 s");
+  }
+  if (a.wrong_id.empty()) return;
+  unsigned j = 0, id = 0;
+  char tail = 0;
+  if (std::sscanf(a.wrong_id.c_str(), "%u:%u%c", &j, &id, &tail) != 2 || j < 1 ||
+      j > static_cast<unsigned>(kArmJoints) || id > 255) {
+    throw ConfigError(
+        "--wrong-id: expected J:ID with J the drive 1..7 and ID a CAN id 0..255, got '" +
+        a.wrong_id + "' (e.g. --wrong-id 3:5)");
+  }
+  a.faults.wrong_id_drive = static_cast<int>(j) - 1;
+  a.faults.wrong_id = id;
+}
 
 int run_emulate(const EmulateArgs& args) {
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
   const hw::CanConfig config = hw::default_can_config(s);
   auto transport = hw::open_transport(args.transport, args.iface, hw::BusSide::kRobot);
-  hw::Emulator emulator(s, config, *transport);
+  EmulateArgs checked = args;
+  check_faults(checked);
+  hw::Emulator emulator(s, config, *transport, checked.faults);
   std::printf(
       "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) and the gripper board (0x%X -> "
       "0x%X) on %s; Ctrl-C to stop\n",
@@ -52,6 +84,17 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--iface", args->iface, "SocketCAN interface, e.g. vcan0");
   cmd->add_option("--duration", args->duration,
                   "stop after this many seconds (default: until Ctrl-C)");
+  cmd->add_option("--drop-replies", args->faults.drop_replies,
+                  "fault: fraction of replies (every device) never sent");
+  cmd->add_option("--corrupt-replies", args->faults.corrupt_replies,
+                  "fault: fraction of replies sent corrupted (the receiver's CRC check fails)");
+  cmd->add_option("--wrong-id", args->wrong_id,
+                  "fault: J:ID, drive jJ's replies name CAN id ID (e.g. 3:5)");
+  cmd->add_option("--board-silent-after", args->faults.board_silent_after,
+                  "fault: the gripper board stops answering after this many simulated seconds");
+  cmd->add_option("--faults-after", args->faults.after,
+                  "the faults above start after this many simulated seconds (default 0)");
+  cmd->add_option("--fault-seed", args->faults.seed, "seed of the fault draws (default 1)");
   cmd->callback([args, &exit_code] { exit_code = run_emulate(*args); });
 }
 

@@ -61,11 +61,12 @@ inline CanConfig test_config(const Scenario& s) {
 
 class EmulatedRobot {
  public:
-  explicit EmulatedRobot(const CanConfig& config, const Scenario& s = Scenario{})
+  explicit EmulatedRobot(const CanConfig& config, const Scenario& s = Scenario{},
+                         const EmulatorFaults& faults = {})
       : scenario_(s),
         config_(config),
         robot_bus_(std::make_unique<UdpTransport>("127.0.0.1", 0, UdpTransport::Role::kBind)),
-        emulator_(s, config, *robot_bus_) {
+        emulator_(s, config, *robot_bus_, faults) {
     backend_ = std::make_unique<CanBackend>(
         std::make_unique<UdpTransport>("127.0.0.1", robot_bus_->local_port(),
                                        UdpTransport::Role::kConnect),

@@ -1,0 +1,173 @@
+// Hardware-side faults injected by the emulator (EmulatorFaults), against the CAN backend over UDP
+// on 127.0.0.1: lost replies, a reply naming the wrong motor, corrupted frames and a gripper
+// board that falls silent each end in the watchdog's damping stop within its time, and the stop
+// message names the device and the fault. Frames that are corrupt or from the wrong motor are
+// counted and never used.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "emulated_robot.h"
+
+namespace rg::hw {
+namespace {
+
+using testing::EmulatedRobot;
+using testing::HoldAndClose;
+
+constexpr double kFaultsAfter = 0.15;  // [s] simulated: clean cycles first
+
+struct LoopResult {
+  Status why = Status::kOk;
+  int cycles = 0;
+  double last_good = 0.0;  // [s] backend time of the last good read
+  double q5_error = 0.0;   // [rad] largest |q5 - q5 at the start| the backend reported
+};
+
+LoopResult run_until_stop(EmulatedRobot& robot, int max_cycles = 3000) {
+  CanBackend& b = robot.backend();
+  HoldAndClose controller(robot.scenario(), 10.0);  // holds the hand open, the arm still
+  RobotState state;
+  SensorFrame sensors;
+  LoopResult r;
+  double q5_start = NAN;
+  for (; r.cycles < max_cycles; ++r.cycles) {
+    r.why = b.read(state, sensors);
+    if (r.why != Status::kOk) return r;
+    r.last_good = state.time;
+    if (std::isnan(q5_start)) q5_start = state.arm_q[4];
+    r.q5_error = std::max(r.q5_error, std::abs(state.arm_q[4] - q5_start));
+    r.why = b.write(controller.update(state, sensors, Goal{}));
+    if (r.why != Status::kOk) return r;
+  }
+  return r;
+}
+
+void expect_all_damped_then_off(const Emulator& e) {
+  for (int i = 0; i < kArmJoints; ++i) {
+    EXPECT_FALSE(e.drive(i).enabled) << i;
+    EXPECT_TRUE(e.drive(i).damped_before_exit) << i;
+  }
+  EXPECT_FALSE(e.board().enabled);
+  EXPECT_TRUE(e.board().damped_before_disable);
+}
+
+CanConfig fault_config(const Scenario& s) {
+  CanConfig c = testing::test_config(s);
+  c.watchdog_timeout = 0.05;  // generous for a loaded CI machine, still 15 periods
+  c.answer_timeout = 0.1;     // a silent device never confirms its exit
+  return c;
+}
+
+// The stop comes after the fault starts and within the watchdog's timeout of it, plus the loop
+// period and 15 ms for scheduling and the emulator's head start (it runs from the first drive's
+// motor mode, a few ms before the backend's clock starts).
+void expect_stop_in_time(const LoopResult& r, const CanConfig& c, double fault_start) {
+  EXPECT_EQ(r.why, Status::kError);
+  EXPECT_GT(r.last_good, fault_start - 0.015);
+  EXPECT_LT(r.last_good, fault_start + c.watchdog_timeout + 1.0 / c.loop_hz + 0.015);
+}
+
+TEST(HwFaults, LostRepliesTripTheWatchdogAndAreCounted) {
+  const Scenario s;
+  const CanConfig config = fault_config(s);
+  EmulatorFaults f;
+  f.after = kFaultsAfter;
+  f.drop_replies = 1.0;
+  EmulatedRobot robot(config, s, f);
+  robot.backend().activate();
+  const LoopResult r = run_until_stop(robot);
+  expect_stop_in_time(r, config, kFaultsAfter);
+  const std::string& fault = robot.backend().fault();
+  EXPECT_EQ(fault.rfind("watchdog: motor j", 0), 0u) << fault;
+  EXPECT_NE(fault.find("of its replies missing"), std::string::npos) << fault;
+  EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u);
+  robot.stop();
+  expect_all_damped_then_off(robot.emulator());
+}
+
+TEST(HwFaults, APartOfTheRepliesLostIsCountedAtItsRate) {
+  const Scenario s;
+  CanConfig config = fault_config(s);
+  config.watchdog_timeout = 0.5;  // 0.3^150: this test is about counting, not tripping
+  EmulatorFaults f;
+  f.drop_replies = 0.3;
+  f.after = 0.05;  // after activation; 15 of the 600 cycles are clean
+  EmulatedRobot robot(config, s, f);
+  robot.backend().activate();
+  const int cycles = 600;
+  const LoopResult r = run_until_stop(robot, cycles);
+  ASSERT_EQ(r.why, Status::kOk) << robot.backend().fault();
+  std::uint64_t missing = 0;
+  for (int i = 0; i < kArmJoints; ++i) missing += robot.backend().missing_replies()[i];
+  // 4200 requests, binomial sigma = sqrt(0.21 / 4200) = 0.7 %; 2.5 % clean cycles, the last two
+  // cycles in flight
+  EXPECT_NEAR(static_cast<double>(missing) / (kArmJoints * cycles), 0.3, 0.05);
+  const double board = static_cast<double>(robot.backend().missing_replies()[kArmJoints]);
+  EXPECT_NEAR(board / cycles, 0.3,
+              0.07);  // 600 frames: sigma 1.9 %  // from the board's sequence numbers
+  EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u);
+}
+
+TEST(HwFaults, AReplyNamingTheWrongMotorIsNeverUsed) {
+  const Scenario s;
+  const CanConfig config = fault_config(s);
+  EmulatorFaults f;
+  f.after = kFaultsAfter;
+  f.wrong_id_drive = 2;  // j3's replies claim to be j5's
+  f.wrong_id = 5;
+  EmulatedRobot robot(config, s, f);
+  robot.backend().activate();
+  const LoopResult r = run_until_stop(robot);
+  expect_stop_in_time(r, config, kFaultsAfter);
+  const std::string& fault = robot.backend().fault();
+  EXPECT_EQ(fault.rfind("watchdog: " + device_name(config, 2), 0), 0u) << fault;
+  EXPECT_NE(fault.find("reply from motor 5 where 3 expected"), std::string::npos) << fault;
+  EXPECT_GT(robot.backend().wrong_motor_replies(), 0u);
+  // j3 sits at q = 0, j5 elsewhere: had a misnamed reply been used, q5 would have jumped
+  EXPECT_LT(r.q5_error, 0.01);
+  robot.stop();
+  expect_all_damped_then_off(robot.emulator());
+}
+
+TEST(HwFaults, CorruptFramesAreCountedNotUsedAndTripTheWatchdog) {
+  const Scenario s;
+  const CanConfig config = fault_config(s);
+  EmulatorFaults f;
+  f.after = kFaultsAfter;
+  f.corrupt_replies = 1.0;
+  EmulatedRobot robot(config, s, f);
+  robot.backend().activate();
+  const LoopResult r = run_until_stop(robot);
+  expect_stop_in_time(r, config, kFaultsAfter);
+  const std::string& fault = robot.backend().fault();
+  EXPECT_EQ(fault.rfind("watchdog: ", 0), 0u) << fault;
+  EXPECT_NE(fault.find("corrupt frames"), std::string::npos) << fault;
+  EXPECT_GT(robot.backend().transport().stats().rejected, 0u);
+  EXPECT_LT(r.q5_error, 0.01);
+  robot.stop();
+  expect_all_damped_then_off(robot.emulator());
+}
+
+TEST(HwFaults, ASilentGripperBoardTripsTheWatchdogByName) {
+  const Scenario s;
+  const CanConfig config = fault_config(s);
+  EmulatorFaults f;
+  f.board_silent_after = kFaultsAfter;
+  EmulatedRobot robot(config, s, f);
+  robot.backend().activate();
+  const LoopResult r = run_until_stop(robot);
+  expect_stop_in_time(r, config, kFaultsAfter);
+  const std::string& fault = robot.backend().fault();
+  EXPECT_EQ(fault.rfind("watchdog: " + device_name(config, kArmJoints) + " sent no reply for", 0),
+            0u)
+      << fault;
+  robot.stop();
+  // the silent board still obeys: it was damped, then disabled
+  expect_all_damped_then_off(robot.emulator());
+}
+
+}  // namespace
+}  // namespace rg::hw
