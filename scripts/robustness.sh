@@ -32,7 +32,7 @@ faults=(
 table="$out/robustness.md"
 mkdir -p "$out"
 {
-  echo "| fault | baseline [mm²] | partial [mm²] | full [mm²] | full: outcomes (success/missed/knocked/dropped/timeout/sim) | max grip force [N] |"
+  echo "| fault | baseline [mm²] | partial [mm²] | full [mm²] | full: success/missed/knocked over/dropped/timeout/sim fault | peak grip force b/p/f [N] |"
   echo "|---|---|---|---|---|---|"
 } >"$table.tmp"
 for entry in "${faults[@]}"; do
@@ -46,7 +46,8 @@ for entry in "${faults[@]}"; do
   area() { jq -r ".controllers.$1.area_mm2" "$summary"; }
   outcomes=$(jq -r '.controllers.full.outcomes | [.success, .missed, .knocked_over, .dropped,
     .timeout, .sim_fault] | map(tostring) | join("/")' "$summary")
-  force=$(jq -r '[.controllers[].peak_grip_force_max_n] | max' "$summary")
+  force=$(jq -r '[.controllers[].peak_grip_force_max_n | . * 10 | round / 10 | tostring] | join("/")' \
+    "$summary")
   echo "| $what | $(area baseline) | $(area partial) | $(area full) | $outcomes | $force |" \
     >>"$table.tmp"
 done

@@ -190,3 +190,43 @@ TEST(StudySummary, TablePrintsOursBesideThePaper) {
 
 }  // namespace
 }  // namespace rg
+
+namespace rg {
+namespace {
+
+TrialRecord faulted(int cell, const std::string& fault, double grip, int violations) {
+  TrialRecord r;
+  r.controller = "full";
+  r.cell = cell;
+  r.ix = cell;
+  r.outcome = fault.empty() ? TrialOutcome::kMissed : TrialOutcome::kSimFault;
+  r.fault = fault;
+  r.peak_grip_force = grip;
+  r.command_violations = violations;
+  return r;
+}
+
+TEST(StudySummary, SimFaultsAreCountedByWarningAndLeftOutOfTheForces) {
+  const StudyInfo info = grid_info();
+  const std::vector<TrialRecord> rows = {
+      faulted(0, "mjWARN_BADQACC (bad qacc) at t=0.001000 s", 900.0, 0),
+      faulted(1, "mjWARN_BADQACC (bad qacc) at t=2.500000 s", 0.0, 0),
+      faulted(2, "mjWARN_CONTACTFULL (contact list full) at t=1.000000 s", 0.0, 0),
+      faulted(3, "non-finite arm command", 0.0, 2), faulted(4, "", 12.5, 3)};
+  const StudySummary s = summarize_study(rows, info);
+  const ControllerSummary* full = s.find("full");
+  ASSERT_NE(full, nullptr);
+  EXPECT_EQ(full->sim_faults, 4);
+  const std::vector<std::pair<std::string, int>> expected = {
+      {"mjWARN_BADQACC", 2}, {"mjWARN_CONTACTFULL", 1}, {"non-finite arm command", 1}};
+  EXPECT_EQ(full->sim_fault_warnings, expected);
+  EXPECT_DOUBLE_EQ(full->peak_grip_force_max_n, 12.5);  // the faulted trial's 900 N is not physics
+  EXPECT_EQ(full->command_violations, 5);
+  const nlohmann::ordered_json j = summary_to_json(s);
+  EXPECT_EQ(j["controllers"]["full"]["sim_faults"], 4);
+  EXPECT_EQ(j["controllers"]["full"]["sim_fault_warnings"]["mjWARN_BADQACC"], 2);
+  EXPECT_EQ(j["controllers"]["baseline"]["sim_faults"], 0);
+}
+
+}  // namespace
+}  // namespace rg
