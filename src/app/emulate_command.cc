@@ -53,9 +53,9 @@ void check_faults(EmulateArgs& a) {
 int run_emulate(const EmulateArgs& args) {
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
   const hw::CanConfig config = hw::default_can_config(s);
-  auto transport = hw::open_transport(args.transport, args.iface, hw::BusSide::kRobot);
   EmulateArgs checked = args;
   check_faults(checked);
+  auto transport = hw::open_transport(args.transport, args.iface, hw::BusSide::kRobot);
   hw::Emulator emulator(s, config, *transport, checked.faults);
   std::printf(
       "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) and the gripper board (0x%X -> "

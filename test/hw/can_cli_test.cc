@@ -31,6 +31,18 @@ TEST(CanCli, MissingSocketCanIsOneLineAndExitCode2) {
   EXPECT_NE(r.err.find("--transport udp:HOST:PORT"), std::string::npos);
 }
 
+TEST(CanCli, BadEmulatorFaultOptionsAreOneLineAndExitCode2) {
+  for (const char* bad : {"--wrong-id 9:5", "--wrong-id 3", "--drop-replies 1.5",
+                          "--corrupt-replies -0.1", "--board-silent-after -1"}) {
+    const Result r = run_cli("emulate --scenario " + kScenario +
+                             " --transport udp:127.0.0.1:0 --duration 0.1 " + bad);
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // exactly one line
+    const std::string option = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+  }
+}
+
 TEST(CanCli, NoEmulatorListeningIsOneLineAndExitCode2) {
   int port = 0;
   {
