@@ -53,6 +53,9 @@ target_include_directories(rg_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rg_wire PUBLIC rg_control)
 
 file(GLOB RG_SIM_SRC CONFIGURE_DEPENDS src/scenario/*.cc src/sim/*.cc src/experiment/*.cc)
+# the clutter study renders its camera images: it sits above rg_render (below)
+file(GLOB RG_CLUTTER_SRC CONFIGURE_DEPENDS src/experiment/clutter_*.cc)
+list(REMOVE_ITEM RG_SIM_SRC ${RG_CLUTTER_SRC})
 add_library(rg_sim STATIC ${RG_SIM_SRC})
 target_link_libraries(rg_sim PUBLIC rg_control rg_wire mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
                                      PkgConfig::CAIRO Threads::Threads)
@@ -71,6 +74,9 @@ else()
   target_link_libraries(rg_render INTERFACE rg_sim)
 endif()
 
+add_library(rg_clutter STATIC ${RG_CLUTTER_SRC})
+target_link_libraries(rg_clutter PUBLIC rg_render)
+
 # the hardware backend: the only code that includes linux/can.h
 file(GLOB RG_HW_SRC CONFIGURE_DEPENDS hw/*.cc)
 list(REMOVE_ITEM RG_HW_SRC ${RG_WIRE_SRC})
@@ -85,7 +91,7 @@ endif()
 
 file(GLOB RG_APP_SRC CONFIGURE_DEPENDS src/app/*.cc)
 add_executable(reflexgrasp ${RG_APP_SRC})
-target_link_libraries(reflexgrasp PRIVATE rg_render rg_hw CLI11::CLI11)
+target_link_libraries(reflexgrasp PRIVATE rg_clutter rg_hw CLI11::CLI11)
 
 if(RG_BUILD_TESTS)
   enable_testing()
@@ -94,7 +100,7 @@ if(RG_BUILD_TESTS)
   file(GLOB_RECURSE RG_TEST_SRC CONFIGURE_DEPENDS test/*_test.cc)
   add_executable(reflexgrasp_tests ${RG_TEST_SRC})
   target_include_directories(reflexgrasp_tests PRIVATE test)
-  target_link_libraries(reflexgrasp_tests PRIVATE rg_render rg_hw GTest::gtest GTest::gtest_main)
+  target_link_libraries(reflexgrasp_tests PRIVATE rg_clutter rg_hw GTest::gtest GTest::gtest_main)
   target_compile_definitions(reflexgrasp_tests PRIVATE
     RG_CLI_PATH="$<TARGET_FILE:reflexgrasp>")
   add_dependencies(reflexgrasp_tests reflexgrasp)

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   rg::app::add_keys_command(app, exit_code);
   rg::app::add_run_command(app, exit_code);
   rg::app::add_grid_command(app, exit_code);
+  rg::app::add_clutter_command(app, exit_code);
   rg::app::add_merge_command(app, exit_code);
   rg::app::add_emulate_command(app, exit_code);
   rg::app::add_render_command(app, exit_code);

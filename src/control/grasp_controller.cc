@@ -78,6 +78,7 @@ GraspController::GraspController(const PlatformGeometry& geometry,
     const double y = finger_side(f) * t.y;
     nominal_q_[f] = solve_finger_ik_within_limits(geometry_.finger, f, t.x, y, t.heading).q;
   }
+  open_q_ = nominal_q_;
 }
 
 void GraspController::start(const RobotState& state, const Goal& goal) {
@@ -94,8 +95,24 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   const double yaw0 = std::atan2(palm.R(1, 0), palm.R(0, 0));
   const Eigen::Vector3d axis = yaw_axis(goal.approach_yaw);
   const Eigen::Vector3d target(goal.target.data());
-  const Eigen::Vector3d palm_grasp = target - config_.task.grasp_depth * axis;
-  const Eigen::Vector3d pre = palm_grasp - config_.task.approach_distance * axis;
+  from_above_ = goal.approach == GraspApproach::kFromAbove;
+  grasp_depth_ = from_above_ && goal.palm_depth > 0 ? goal.palm_depth : config_.task.grasp_depth;
+  const Eigen::Vector3d palm_grasp = target - grasp_depth_ * axis;
+  // side: straight in along the heading; from above: straight down onto the object
+  const Eigen::Vector3d pre =
+      from_above_
+          ? Eigen::Vector3d(palm_grasp + Eigen::Vector3d(0, 0, config_.task.approach_distance))
+          : Eigen::Vector3d(palm_grasp - config_.task.approach_distance * axis);
+  open_q_ = nominal_q_;
+  if (from_above_) {
+    // the tips open around the object at its centre line, the gap the planner asked for
+    const double tip_y = 0.5 * goal.open_gap + geometry_.finger.tip_radius;
+    for (Finger f : {kLeft, kRight}) {
+      open_q_[f] = solve_finger_ik_within_limits(geometry_.finger, f, grasp_depth_,
+                                                 finger_side(f) * tip_y, 0.0)
+                       .q;
+    }
+  }
   trajectory_.reset({palm.p, yaw0});
   trajectory_.add({pre, goal.approach_yaw}, 0.0, config_.task.transport);
   const double approach_time = min_jerk_duration(
@@ -142,7 +159,7 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
   hold_arm(time);
   enter(GraspPhase::kClosing, time);
   aiming_ = false;
-  if (config_.reflexes.contour_following) {
+  if (config_.reflexes.contour_following && !from_above_) {
     // aim the close at the object the proximity sensors see: its near surface is d_palm ahead
     // of the palm, its radius is what the inward rays leave of the gap between the tips
     const ReflexParams& p = config_.reflex;
@@ -186,7 +203,7 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   const double elapsed = t - phase_start_;
   switch (status_.phase) {
     case GraspPhase::kApproach: {
-      if (on.triggering) {
+      if (on.triggering && !from_above_) {
         const TriggerCause cause = trigger_cause(trigger_conditions(sensors, q_tip_, p));
         if (cause != TriggerCause::kNone) {
           trigger(cause, sensors, t);
@@ -228,7 +245,7 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
         if (!touching && closed) {
           status_.failed_empty = true;
           begin_retract(t, true);
-        } else if (on.regrasp && status_.regrasps < config_.grasp.max_regrasps) {
+        } else if (on.regrasp && !from_above_ && status_.regrasps < config_.grasp.max_regrasps) {
           begin_regrasp(sensors, t);
         }
       }
@@ -336,7 +353,7 @@ void GraspController::begin_transport(double time) {
   const Eigen::Vector3d side(-axis.y(), axis.x(), 0.0);
   // where the object sits in the hand: the reflex controllers know it from their contacts,
   // the baseline assumes the commanded grasp depth
-  double depth = task.grasp_depth, lateral = 0.0;
+  double depth = grasp_depth_, lateral = 0.0;
   if (config_.reflexes.evaluation && have_object_) {
     depth = object_.centre.x();
     lateral = object_.centre.y();
@@ -393,9 +410,14 @@ void GraspController::fingers(const RobotState& state, const SensorFrame& sensor
                               JointCommand& cmd) {
   const ReflexSwitches& on = config_.reflexes;
   for (Finger f : {kLeft, kRight}) {
-    FingerVector q_des = nominal_q_[f];
+    FingerVector q_des = open_q_[f];
     switch (finger_mode_) {
       case FingerMode::kOpenWithFields: {
+        if (from_above_) {
+          // the fields would push the open hand off the object it straddles
+          finger_pose(f, q_des, 1.0, cmd);
+          break;
+        }
         const FingertipField field =
             potential_field(finger_proximity(sensors, f),
                             {-frames_[f].sensor_rotation.col(2), frames_[f].sensor_rotation.col(0),

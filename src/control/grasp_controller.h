@@ -78,6 +78,9 @@ class GraspController final : public Controller {
   std::array<double, 2> squeeze_heading_{};  // DIP holds this fingertip heading while squeezing
   std::array<Eigen::Vector3d, 2> squeeze_hold_{};   // tip position the squeeze line runs through
   std::array<Eigen::Vector3d, 2> squeeze_slide_{};  // how far that line slides (pull re-grasp)
+  bool from_above_ = false;                         // GraspApproach::kFromAbove
+  double grasp_depth_ = 0.0;                        // [m] palm -> object centre at the grasp
+  std::array<FingerVector, 2> open_q_{};            // the open hand of this approach
   bool have_object_ = false;                        // an object estimate from the contacts
   ObjectEstimate object_{};
 };

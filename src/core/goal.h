@@ -5,6 +5,12 @@
 
 namespace rg {
 
+enum class GraspApproach {
+  kSide,       // the paper's: horizontally along approach_yaw, then close
+  kFromAbove,  // down onto the object with the hand open around it, then close (wide, low
+               // objects such as a bowl, which a side approach pushes up and away)
+};
+
 struct Goal {
   // estimated object centre [m], world frame (the grid study commands the nominal location).
   std::array<double, 3> target{};
@@ -12,6 +18,11 @@ struct Goal {
   std::array<double, 3> place{};
   // gripper approach heading [rad] about world z; the gripper is held horizontal.
   double approach_yaw = 0.0;
+  GraspApproach approach = GraspApproach::kSide;
+  // kFromAbove: palm -> object centre along the heading [m], and the fingertips' surface gap
+  // while the hand comes down [m]; the tips then close at that depth.
+  double palm_depth = 0.0;
+  double open_gap = 0.0;
   // incremented by the planner for every new target; the controller restarts on a change.
   int id = 0;
 };

@@ -126,6 +126,32 @@ struct GridConfig {
   std::string controllers = "baseline,partial,full";
 };
 
+// Clutter clearing with the vision planner (Sec. V-B, Table II).
+struct ClutterConfig {
+  int count = 6;          // objects put on the shelf at the start and at each refill
+  int refill_below = 3;   // the "person" refills the shelf when fewer remain on it
+  int pool_per_kind = 3;  // copies of each kind in the model (on the shelf or parked)
+  std::string kinds = "apple,coffee,cup,can,bowl";  // the objects of Fig. 5b
+  std::array<double, 2> region_x = {0.44, 0.62};    // [m] where objects are put, world
+  std::array<double, 2> region_y = {-0.16, 0.16};   // [m]
+  double touch_probability = 0.7;                   // a new object is put against one already there
+  int attempts = 20;                                // per run (--attempts)
+  int episode_attempts = 10;     // attempts per seeded scene (the unit --jobs runs in parallel)
+  int max_object_failures = 3;   // the person takes away an object failed this often
+  int max_empty_captures = 3;    // images in a row with no detection end an episode
+  double miss_rate = 0.0;        // detector: a visible object is not reported
+  double false_positives = 0.0;  // detector: spurious boxes per image (Poisson mean)
+  double box_jitter_px = 2.0;    // detector: std of each box edge [px]
+  int min_pixels = 150;          // detector: fewer visible pixels are not detected
+  double depth_trim = 0.10;      // fraction of depth values dropped at each end
+  bool depth_noise = true;       // D435i-like depth noise
+  std::string camera = "d435i";  // model camera of the planner
+  bool top_down = true;          // wide, low objects: approach from above (beyond the paper)
+  std::string top_down_classes = "bowl";  // the classes it is used for
+  double top_down_depth = 0.02;           // [m] from above: the tips close this far below the top
+  double settle_time = 0.5;               // [s] simulated after each attempt and refill
+};
+
 struct Scenario {
   std::uint64_t seed = 1;
   ModelConfig model;
@@ -142,6 +168,7 @@ struct Scenario {
   PoseConfig pose;
   TaskConfig task;
   GridConfig grid;
+  ClutterConfig clutter;
 };
 
 }  // namespace rg

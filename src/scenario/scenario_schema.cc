@@ -270,6 +270,49 @@ Keys make_keys() {
              "[min, max] object offset along world y the grid spans [m]");
   add_string(k, "grid.controllers", RG_FIELD(grid.controllers), {},
              "comma-separated controllers of the study (baseline,partial,full)");
+
+  add_count(k, "clutter.count", RG_FIELD(clutter.count), {1, 15},
+            "objects put on the shelf at the start and at each refill");
+  add_count(k, "clutter.refill_below", RG_FIELD(clutter.refill_below), {0, 15},
+            "the shelf is refilled when fewer objects remain on it");
+  add_count(k, "clutter.pool_per_kind", RG_FIELD(clutter.pool_per_kind), {1, 8},
+            "copies of each object kind in the model");
+  add_string(k, "clutter.kinds", RG_FIELD(clutter.kinds), {},
+             "comma-separated object kinds put on the shelf (apple,coffee,cup,can,bowl)");
+  add_vector(k, "clutter.region_x", RG_FIELD(clutter.region_x), {-2, 2},
+             "[min, max] world x of the object centres on the shelf [m]");
+  add_vector(k, "clutter.region_y", RG_FIELD(clutter.region_y), {-2, 2},
+             "[min, max] world y of the object centres on the shelf [m]");
+  add_number(k, "clutter.touch_probability", RG_FIELD(clutter.touch_probability), {0, 1},
+             "probability a new object is put against one already on the shelf");
+  add_count(k, "clutter.attempts", RG_FIELD(clutter.attempts), {0, 100000},
+            "grasp attempts per run (--attempts)");
+  add_count(k, "clutter.episode_attempts", RG_FIELD(clutter.episode_attempts), {1, 100000},
+            "attempts per seeded scene; scenes are what --jobs runs in parallel");
+  add_count(k, "clutter.max_object_failures", RG_FIELD(clutter.max_object_failures), {1, 100},
+            "an object failed this often is taken off the shelf");
+  add_count(k, "clutter.max_empty_captures", RG_FIELD(clutter.max_empty_captures), {1, 100},
+            "images in a row without a detection end a scene");
+  add_number(k, "clutter.miss_rate", RG_FIELD(clutter.miss_rate), {0, 1},
+             "detector: probability a visible object is not reported");
+  add_number(k, "clutter.false_positives", RG_FIELD(clutter.false_positives), {0, 20},
+             "detector: mean spurious boxes per image");
+  add_number(k, "clutter.box_jitter_px", RG_FIELD(clutter.box_jitter_px), {0, 100},
+             "detector: std of each box edge [px]");
+  add_count(k, "clutter.min_pixels", RG_FIELD(clutter.min_pixels), {1, 1e6},
+            "detector: objects with fewer visible pixels are not detected");
+  add_number(k, "clutter.depth_trim", RG_FIELD(clutter.depth_trim), {0, 0.49},
+             "fraction of the box's depth values dropped at each end");
+  add_bool(k, "clutter.depth_noise", RG_FIELD(clutter.depth_noise), "D435i-like depth noise");
+  add_string(k, "clutter.camera", RG_FIELD(clutter.camera), {}, "model camera of the planner");
+  add_bool(k, "clutter.top_down", RG_FIELD(clutter.top_down),
+           "grasp the top_down_classes from above, closing under their rim (beyond the paper)");
+  add_string(k, "clutter.top_down_classes", RG_FIELD(clutter.top_down_classes), {},
+             "comma-separated classes grasped from above (wide, low objects)");
+  add_number(k, "clutter.top_down_depth", RG_FIELD(clutter.top_down_depth), {0, 0.1},
+             "from above: the tips close this far below the object's top [m]");
+  add_number(k, "clutter.settle_time", RG_FIELD(clutter.settle_time), {0, 10},
+             "simulated after each attempt and refill [s]");
   return k;
 }
 

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -20,7 +21,8 @@ void on_mujoco_error(const char* msg) { throw std::runtime_error(std::string("Mu
 // file up in the VFS by its name without directories. So the composed root document and every
 // file it may include (models/*.xml, models/objects/*.xml and the scene) go into one VFS by
 // base name, and relative include paths resolve however deep the including file sits.
-ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path) {
+ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path,
+                       const std::vector<std::pair<std::string, std::string>>& aliases) {
   namespace fs = std::filesystem;
   install_mujoco_handlers();
   auto vfs = std::make_unique<mjVFS>();
@@ -50,6 +52,14 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
   }
   if (mj_findFileVFS(vfs.get(), fs::path(scene_path).filename().c_str()) < 0) {
     add_file(scene_path);
+  }
+  // MuJoCo 2.2.2 includes a file once per model: further copies of an object get a copy of its
+  // file under another name
+  for (const auto& [alias, kind] : aliases) {
+    std::ifstream in(models / "objects" / (kind + ".xml"), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    add_text(alias, text.str(), kind);
   }
   const char* name = "reflexgrasp_scene.xml";
   add_text(name, top_xml, scene_path);
@@ -99,13 +109,21 @@ ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec
   xml << "<mujoco model=\"reflexgrasp\">\n  <include file=\"" << fs::path(scene).filename().string()
       << "\"/>\n";
   xml << "  <option timestep=\"" << timestep << "\"/>\n  <worldbody>\n";
+  std::vector<std::pair<std::string, std::string>> aliases;
+  std::map<std::string, int> copies;
   for (const auto& o : objects) {
     resolve_data_path("models/objects/" + o.kind + ".xml", "object.kind");  // exists?
+    const int copy = copies[o.kind]++;
+    std::string file = o.kind + ".xml";
+    if (copy > 0) {
+      file = o.kind + "__copy" + std::to_string(copy) + ".xml";
+      aliases.emplace_back(file, o.kind);
+    }
     xml << "    <body name=\"" << o.name << "\">\n      <freejoint name=\"" << o.name
-        << "_free\"/>\n      <include file=\"" << o.kind << ".xml\"/>\n    </body>\n";
+        << "_free\"/>\n      <include file=\"" << file << "\"/>\n    </body>\n";
   }
   xml << extra_worldbody << "  </worldbody>\n</mujoco>\n";
-  ModelPtr m = load_from_vfs(xml.str(), scene);
+  ModelPtr m = load_from_vfs(xml.str(), scene, aliases);
   for (const auto& o : objects) {
     const int body = mj_name2id(m.get(), mjOBJ_BODY, o.name.c_str());
     RG_CHECK(body >= 0, "object body missing after compile");

@@ -1,0 +1,38 @@
+# Autonomous clutter clearing (Sec. V-B, Table II): the vision planner takes one RGB-D image,
+# picks the closest detection and hands its target to the full reflex controller, which puts the
+# object in the bin; the shelf is refilled as the paper's person did.
+#   reflexgrasp clutter --scenario scenarios/clutter_shelf.yaml --attempts 117 --jobs 2 --out out/clutter
+# Every key and its unit: `reflexgrasp keys`.
+seed: 1
+model:
+  scene: models/scenes/shelf.xml
+  timestep: 0.001
+rates:
+  arm_pd_hz: 1000
+  finger_pd_hz: 500
+  sensor_hz: 200
+  controller_hz: 300
+sensors:
+  tof_max_range: 0.2
+scene:
+  surface_z: 0.70
+controller:
+  kind: full
+task:
+  place_tolerance: 0.03
+  time_limit: 15
+clutter:
+  count: 6
+  refill_below: 3
+  pool_per_kind: 3
+  kinds: apple,coffee,cup,can,bowl
+  region_x: [0.44, 0.62]
+  region_y: [-0.16, 0.16]
+  attempts: 117
+  episode_attempts: 10
+  miss_rate: 0.05
+  false_positives: 0.05
+  box_jitter_px: 2.0
+  depth_trim: 0.10
+  depth_noise: true
+  top_down: true

@@ -1,0 +1,71 @@
+#pragma once
+// One seeded clutter scene cleared attempt by attempt (Sec. V-B): capture an image, detect,
+// plan the closest detection's grasp, run the reflex controller from receiving the target until
+// it releases the object in the bin (or gives up), judge the attempt from the simulation's
+// ground truth, tidy up and refill the shelf. Attempts in a scene share one simulation: what an
+// attempt knocks over stays for the next.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "control/grasp_controller.h"
+#include "render/gl_context.h"
+#include "scenario/scenario.h"
+#include "sim/sim_backend.h"
+
+namespace rg {
+
+enum class ClutterOutcome {
+  kSuccess,        // the targeted object ended in the bin
+  kDropped,        // grasped, but not in the bin at the end
+  kMissed,         // the controller gave up without lifting it
+  kFalsePositive,  // the target was a detection of nothing
+  kTimeout,        // task.time_limit ran out
+  kSimFault,       // MuJoCo warned: the scene ends there
+};
+const char* to_string(ClutterOutcome outcome);
+
+struct ClutterAttempt {
+  int episode = 0;
+  int attempt = 0;                 // within the episode
+  std::string object = "none";     // the targeted object's true class; "none" for a false positive
+  std::string label;               // the detected class
+  std::string strategy = "side";   // side | from_above
+  int detections = 0;              // in the image the target came from
+  std::array<double, 3> target{};  // [m] the planner's target
+  std::array<double, 3> truth{};   // [m] the object's true centre when the image was taken
+  double target_error = -1.0;      // [m] horizontal |target - truth|; -1 for a false positive
+  ClutterOutcome outcome = ClutterOutcome::kMissed;
+  bool success = false;
+  double pick_time = -1.0;   // [s] target received -> grasp (lift starts); -1 if never
+  double place_time = -1.0;  // [s] grasp -> release; -1 if never
+  int regrasps = 0;
+  std::string trigger;
+  std::string fault;
+};
+
+struct ClutterEpisode {
+  std::vector<ClutterAttempt> attempts;
+  std::string end;         // why it ended before its attempts ran out (empty: it did not)
+  double simulated = 0.0;  // [s]
+};
+
+// Optional per-attempt observation (videos): called before an attempt's controller runs (with
+// its live status) and after it ends.
+struct ClutterHooks {
+  std::function<void(int attempt, SimBackend&, const GraspStatus&)> begin;
+  std::function<void(int attempt, SimBackend&)> end;
+  std::function<void(const ClutterAttempt&)> done;  // progress
+};
+
+// `model`: build_clutter_model(scenario). Makes its own GL context for the camera on the calling
+// thread. Throws ConfigError for a bad camera or pool.
+ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& scenario,
+                                   ControllerKind kind, int episode, int attempts, GlBackend gl,
+                                   const ClutterHooks& hooks = {});
+
+}  // namespace rg

@@ -1,0 +1,267 @@
+#include "experiment/clutter_study.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "core/error.h"
+#include "experiment/clutter_scene.h"
+#include "experiment/controller_factory.h"
+#include "experiment/progress_bar.h"
+#include "render/controller_overlay.h"
+#include "render/video_recorder.h"
+#include "scenario/scenario_loader.h"
+
+namespace rg {
+namespace {
+
+// Table II of the paper (117 attempts with the full reflex controller)
+struct PaperRow {
+  const char* object;
+  int trials, successes;
+};
+constexpr PaperRow kPaper[] = {
+    {"apple", 26, 25}, {"coffee", 25, 24}, {"cup", 26, 24}, {"can", 24, 22}, {"bowl", 16, 11}};
+constexpr double kPaperTime = 7.1, kPaperPick = 4.5, kPaperPlace = 2.6;
+
+std::string fmt(double v, int digits = 4) {
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.*f", digits, v);
+  return b;
+}
+
+void write_summary(const std::string& path, const ClutterSummary& s, const std::string& scenario,
+                   int requested) {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario;
+  j["controller"] = s.controller;
+  j["attempts_requested"] = requested;
+  j["attempts"] = s.attempts;
+  j["successes"] = s.successes;
+  j["success_rate"] = s.attempts ? static_cast<double>(s.successes) / s.attempts : 0.0;
+  j["mean_time_s"] = s.mean_time;
+  j["mean_pick_s"] = s.mean_pick;
+  j["mean_place_s"] = s.mean_place;
+  j["mean_target_error_m"] = s.mean_target_error;
+  for (const auto& [name, t] : s.per_object) {
+    j["per_object"][name] = {
+        {"attempts", t.attempts},
+        {"successes", t.successes},
+        {"rate", t.attempts ? static_cast<double>(t.successes) / t.attempts : 0.0}};
+  }
+  for (const auto& [name, n] : s.outcomes) j["outcomes"][name] = n;
+  j["scene_ends"] = s.scene_ends;
+  nlohmann::ordered_json paper;
+  paper["attempts"] = 117;
+  paper["successes"] = 106;
+  paper["success_rate"] = 106.0 / 117.0;
+  paper["mean_time_s"] = kPaperTime;
+  paper["mean_pick_s"] = kPaperPick;
+  paper["mean_place_s"] = kPaperPlace;
+  for (const PaperRow& r : kPaper) {
+    paper["per_object"][r.object] = {{"attempts", r.trials}, {"successes", r.successes}};
+  }
+  j["paper"] = paper;
+  j["speed"] = {{"simulated_s", s.simulated}, {"wall_s", s.wall}};
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+const char* const kClutterCsvHeader =
+    "scene,attempt,object,label,strategy,detections,target_x,target_y,target_z,true_x,true_y,"
+    "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault";
+
+std::string clutter_csv_row(const ClutterAttempt& a) {
+  std::ostringstream r;
+  r << a.episode << ',' << a.attempt << ',' << a.object << ',' << a.label << ',' << a.strategy
+    << ',' << a.detections;
+  for (double v : a.target) r << ',' << fmt(v);
+  for (double v : a.truth) r << ',' << fmt(v);
+  r << ',' << (a.target_error >= 0 ? fmt(a.target_error * 1e3, 1) : "") << ','
+    << to_string(a.outcome) << ',' << (a.success ? 1 : 0) << ','
+    << (a.pick_time >= 0 ? fmt(a.pick_time, 3) : "") << ','
+    << (a.place_time >= 0 ? fmt(a.place_time, 3) : "") << ',' << a.regrasps << ',' << a.trigger
+    << ',' << a.fault;
+  return r.str();
+}
+
+ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
+  ClutterSummary s;
+  double time = 0, pick = 0, place = 0, error = 0;
+  int timed = 0, located = 0;
+  for (const ClutterAttempt& a : attempts) {
+    ++s.attempts;
+    s.successes += a.success;
+    ClutterTally& t = s.per_object[a.object];
+    ++t.attempts;
+    t.successes += a.success;
+    ++s.outcomes[to_string(a.outcome)];
+    if (a.target_error >= 0) {
+      error += a.target_error;
+      ++located;
+    }
+    if (a.success && a.pick_time >= 0 && a.place_time >= 0) {
+      pick += a.pick_time;
+      place += a.place_time;
+      time += a.pick_time + a.place_time;
+      ++timed;
+    }
+  }
+  if (timed) {
+    s.mean_time = time / timed;
+    s.mean_pick = pick / timed;
+    s.mean_place = place / timed;
+  }
+  if (located) s.mean_target_error = error / located;
+  return s;
+}
+
+ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o) {
+  namespace fs = std::filesystem;
+  const ControllerKind kind = controller_kind(s.controller.kind);
+  const int total = o.attempts >= 0 ? o.attempts : s.clutter.attempts;
+  const int per_scene = s.clutter.episode_attempts;
+  const int scenes = (total + per_scene - 1) / per_scene;
+  const GlBackend gl = select_gl_backend(o.gl);
+  const ModelPtr model = build_clutter_model(s);
+  // fail on a bad camera or pool before any thread starts
+  ClutterScene check(model.get(), s.clutter, s.scene.surface_z);
+  if (mj_name2id(model.get(), mjOBJ_CAMERA, s.clutter.camera.c_str()) < 0) {
+    throw ConfigError("clutter.camera: the model has no camera '" + s.clutter.camera +
+                      "'; name one of the scene's cameras (models/scenes/shelf.xml: d435i)");
+  }
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec)
+    throw ConfigError("--out " + o.out_dir + ": cannot create the directory: " + ec.message());
+  if (!o.video_dir.empty()) {
+    fs::create_directories(o.video_dir, ec);
+    if (ec) throw ConfigError("--video " + o.video_dir + ": cannot create the directory");
+  }
+  {
+    std::ofstream y(o.out_dir + "/scenario.yaml");
+    y << scenario_to_yaml(s);
+  }
+  std::ofstream csv(o.out_dir + "/trials.csv");
+  if (!csv) throw ConfigError("--out " + o.out_dir + ": cannot write trials.csv");
+  csv << kClutterCsvHeader << "\n" << std::flush;
+
+  ProgressBar progress(total, "clutter", 0, stderr,
+                       o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
+  std::vector<ClutterEpisode> results(scenes);
+  std::vector<bool> finished(scenes, false);
+  std::vector<std::string> errors(scenes);
+  std::mutex mutex;
+  int next_to_write = 0;
+  std::atomic<int> next_scene{0};
+  const auto start = std::chrono::steady_clock::now();
+
+  auto worker = [&] {
+    for (int e; (e = next_scene.fetch_add(1)) < scenes;) {
+      const int attempts = std::min(per_scene, total - e * per_scene);
+      ClutterHooks hooks;
+      GraspStatus live;
+      std::unique_ptr<VideoRecorder> recorder;
+      if (!o.video_dir.empty()) {
+        hooks.begin = [&](int attempt, SimBackend& backend, const GraspStatus& status) {
+          if (o.video_attempts >= 0 && attempt >= o.video_attempts) return;
+          VideoOptions v;
+          char name[64];
+          std::snprintf(name, sizeof(name), "/attempt_%03d_%02d.mp4", e, attempt);
+          v.out = o.video_dir + name;
+          v.gl = o.gl;
+          v.view.camera = "overview";
+          v.tof_max_range = s.sensors.tof_max_range;
+          recorder = std::make_unique<VideoRecorder>(v, overlay_from(status));
+          recorder->attach(backend);
+        };
+        hooks.end = [&](int, SimBackend& backend) {
+          if (!recorder) return;
+          backend.set_observer(0.0, {});
+          recorder->finish();
+          recorder.reset();
+        };
+      }
+      hooks.done = [&](const ClutterAttempt& a) {
+        progress.advance(1, std::string(a.object) + " " + to_string(a.outcome));
+      };
+      ClutterEpisode episode;
+      try {
+        episode = run_clutter_episode(model.get(), s, kind, e, attempts, gl, hooks);
+      } catch (const std::exception& ex) {
+        episode.end = std::string("error: ") + ex.what();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      progress.advance(attempts - static_cast<int>(episode.attempts.size()));
+      results[e] = std::move(episode);
+      finished[e] = true;
+      while (next_to_write < scenes && finished[next_to_write]) {
+        for (const ClutterAttempt& a : results[next_to_write].attempts) {
+          csv << clutter_csv_row(a) << "\n";
+        }
+        csv << std::flush;
+        ++next_to_write;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, std::min(o.jobs, scenes)); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  progress.finish();
+
+  std::vector<ClutterAttempt> all;
+  double simulated = 0;
+  std::vector<std::string> ends;
+  for (int e = 0; e < scenes; ++e) {
+    all.insert(all.end(), results[e].attempts.begin(), results[e].attempts.end());
+    simulated += results[e].simulated;
+    if (!results[e].end.empty())
+      ends.push_back("scene " + std::to_string(e) + ": " + results[e].end);
+  }
+  ClutterSummary summary = summarize_clutter(all);
+  summary.controller = s.controller.kind;
+  summary.scene_ends = ends;
+  summary.simulated = simulated;
+  summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_summary(o.out_dir + "/summary.json", summary, o.scenario_name, total);
+  return summary;
+}
+
+void print_clutter_table(std::FILE* out, const ClutterSummary& s) {
+  std::fprintf(out, "Table II: clutter clearing, %s controller (ours | paper)\n",
+               s.controller.c_str());
+  std::fprintf(out, "  %-8s %8s %9s %7s   | %6s %9s %7s\n", "object", "trials", "successes", "rate",
+               "trials", "successes", "rate");
+  auto rate = [](int n, int k) { return n ? 100.0 * k / n : 0.0; };
+  for (const PaperRow& p : kPaper) {
+    const auto it = s.per_object.find(p.object);
+    const ClutterTally t = it == s.per_object.end() ? ClutterTally{} : it->second;
+    std::fprintf(out, "  %-8s %8d %9d %6.1f%%   | %6d %9d %6.1f%%\n", p.object, t.attempts,
+                 t.successes, rate(t.attempts, t.successes), p.trials, p.successes,
+                 rate(p.trials, p.successes));
+  }
+  const auto none = s.per_object.find("none");
+  if (none != s.per_object.end()) {
+    std::fprintf(out, "  %-8s %8d %9d %7s   |\n", "false+", none->second.attempts, 0, "");
+  }
+  std::fprintf(out, "  %-8s %8d %9d %6.1f%%   | %6d %9d %6.1f%%\n", "total", s.attempts,
+               s.successes, rate(s.attempts, s.successes), 117, 106, rate(117, 106));
+  std::fprintf(out,
+               "  time per grasp (target -> release, successes): %.1f s = %.1f s pick + %.1f s "
+               "place | paper %.1f s = %.1f + %.1f\n",
+               s.mean_time, s.mean_pick, s.mean_place, kPaperTime, kPaperPick, kPaperPlace);
+  std::fprintf(out, "  mean target error (horizontal, vs the true centre): %.1f mm\n",
+               s.mean_target_error * 1e3);
+  for (const std::string& e : s.scene_ends) std::fprintf(out, "  %s\n", e.c_str());
+}
+
+}  // namespace rg
