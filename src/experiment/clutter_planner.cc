@@ -1,5 +1,6 @@
 #include "experiment/clutter_planner.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace rg {
@@ -7,6 +8,8 @@ namespace {
 
 constexpr double kOpenMargin = 0.008;     // [m] between the open tips/palm and the object
 constexpr double kPlaceClearance = 0.01;  // [m] the object is let go this far above the bin
+constexpr double kTopBand = 0.003;  // [m] points this close to the highest are the top surface
+constexpr double kTopPercentile = 0.98;
 
 bool listed(const std::string& csv, const std::string& label) {
   std::stringstream in(csv);
@@ -20,6 +23,40 @@ bool listed(const std::string& csv, const std::string& label) {
 }
 
 }  // namespace
+
+Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
+                                const TargetEstimate& estimate, const ClassShape& shape) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  // the object's own points: near the trimmed mean (neighbours in the box lie farther off)
+  const double reach = std::hypot(shape.radius, 0.5 * shape.height) + 0.03;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> heights;
+  for (int v = std::max(box.v0, 0); v <= std::min(box.v1, k.height - 1); ++v) {
+    for (int u = std::max(box.u0, 0); u <= std::min(box.u1, k.width - 1); ++u) {
+      const float z = frame.depth[frame.index(u, v)];
+      if (!(z > 0.0f)) continue;
+      const Eigen::Vector3d p = back_project(k, frame.pose, u, v, z);
+      if ((p - estimate.point).norm() > reach) continue;
+      points.push_back(p);
+      heights.push_back(p.z());
+    }
+  }
+  if (points.empty()) return estimate.point;
+  // the top: a high percentile, so a stem or a stray pixel does not count
+  auto nth = heights.begin() + static_cast<long>(kTopPercentile * (heights.size() - 1));
+  std::nth_element(heights.begin(), nth, heights.end());
+  const double top = *nth;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const Eigen::Vector3d& p : points) {
+    if (p.z() < top - kTopBand) continue;
+    sum += p;
+    ++n;
+  }
+  Eigen::Vector3d c = sum / n;
+  c.z() = top - 0.5 * shape.height;
+  return c;
+}
 
 ClassShape class_shape(const std::string& label) {
   // models/objects/*.xml
@@ -44,7 +81,11 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
   Goal& g = plan.goal;
   g.id = goal_id;
   g.approach_yaw = 0.0;  // the gripper stays horizontal, facing into the shelf
-  const Eigen::Vector3d& p = plan.estimate.point;
+  plan.centre = plan.estimate.point;
+  if (config.centre_from_top) {
+    plan.centre = centre_from_top(frame, d.box, plan.estimate, class_shape(d.label));
+  }
+  const Eigen::Vector3d& p = plan.centre;
   g.target = {p.x(), p.y(), p.z()};
   plan.from_above = config.top_down && listed(config.top_down_classes, d.label);
   if (plan.from_above) {

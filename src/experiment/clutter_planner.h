@@ -28,8 +28,16 @@ struct PlannedGrasp {
   int detection = -1;  // index into the detections
   Goal goal;
   TargetEstimate estimate;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // [m] refined centre (see below)
   bool from_above = false;
 };
+
+// The paper sends the trimmed mean, which lies on the object's visible surface (towards the
+// camera and up). With clutter.centre_from_top the planner instead takes x, y from the centroid
+// of the object's top surface (its kept points within 3 mm of the highest, near the mean) and z
+// half the class height below that top: a centre a horizontal grasp can aim at.
+Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
+                                const TargetEstimate& estimate, const ClassShape& shape);
 
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
                                 const ClutterConfig& config, const BinGeometry& bin, double shelf_z,

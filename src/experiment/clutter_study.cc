@@ -179,7 +179,7 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
           std::snprintf(name, sizeof(name), "/attempt_%03d_%02d.mp4", e, attempt);
           v.out = o.video_dir + name;
           v.gl = o.gl;
-          v.view.camera = "overview";
+          v.view.camera = "front";  // models/scenes/shelf.xml: robot, shelf and bin in view
           v.tof_max_range = s.sensors.tof_max_range;
           recorder = std::make_unique<VideoRecorder>(v, overlay_from(status));
           recorder->attach(backend);

@@ -144,6 +144,7 @@ struct ClutterConfig {
   double box_jitter_px = 2.0;    // detector: std of each box edge [px]
   int min_pixels = 150;          // detector: fewer visible pixels are not detected
   double depth_trim = 0.10;      // fraction of depth values dropped at each end
+  bool centre_from_top = true;   // planner: the top surface's centroid, not the paper's mean
   bool depth_noise = true;       // D435i-like depth noise
   std::string camera = "d435i";  // model camera of the planner
   bool top_down = true;          // wide, low objects: approach from above (beyond the paper)

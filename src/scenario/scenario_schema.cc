@@ -303,6 +303,8 @@ Keys make_keys() {
             "detector: objects with fewer visible pixels are not detected");
   add_number(k, "clutter.depth_trim", RG_FIELD(clutter.depth_trim), {0, 0.49},
              "fraction of the box's depth values dropped at each end");
+  add_bool(k, "clutter.centre_from_top", RG_FIELD(clutter.centre_from_top),
+           "target x, y from the top surface's centroid instead of the paper's mean (planner)");
   add_bool(k, "clutter.depth_noise", RG_FIELD(clutter.depth_noise), "D435i-like depth noise");
   add_string(k, "clutter.camera", RG_FIELD(clutter.camera), {}, "model camera of the planner");
   add_bool(k, "clutter.top_down", RG_FIELD(clutter.top_down),
