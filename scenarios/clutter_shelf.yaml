@@ -16,6 +16,8 @@ sensors:
   tof_max_range: 0.2
 scene:
   surface_z: 0.70
+arm:
+  home_palm: [0.20, -0.30, 0.90]   # waits by the bin, out of the camera's view
 controller:
   kind: full
 task:

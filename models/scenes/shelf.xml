@@ -4,8 +4,9 @@
   Place bin: open box 0.25 x 0.25 m, walls 0.08 m, bottom surface z = 0.71, centred at
   (0.17, -0.40) on a stand (moved from the nominal x = 0.25 so it does not intersect the
   shelf's side wall at x >= 0.30); site "place_bin" marks its centre.
-  Camera "d435i": above the shelf's left front corner looking at (0.56, 0, 0.70), fovy 42 (D435i
-  colour VFOV), so the arm, which works from -x and rests by the bin at -y, rarely hides the shelf.
+  Camera "d435i": behind and above the robot's left shoulder looking at (0.55, 0, 0.70), fovy 42
+  (D435i colour VFOV): the closest detection is the front-most object on the approach, and the
+  arm, which waits by the bin (scenarios/clutter_shelf.yaml arm.home_palm), does not hide it.
 -->
 <mujoco model="shelf">
   <include file="../platform.xml"/>
@@ -44,7 +45,7 @@
     <geom name="bin_wall_yn" type="box" size="0.115 0.005 0.04" pos="0.17 -0.52 0.74" material="bin_mat"/>
     <site name="place_bin" pos="0.17 -0.40 0.71" size="0.005" rgba="0 0.6 1 0.5" group="4"/>
 
-    <camera name="d435i" pos="0.30 0.42 1.30" xyaxes="-0.8503 -0.5263 0 0.4063 -0.6564 0.6355" fovy="42"/>
+    <camera name="d435i" pos="-0.05 0.20 1.40" xyaxes="-0.3162 -0.9487 0 0.7039 -0.2346 0.6704" fovy="42"/>
     <camera name="front" pos="-0.30 0.80 1.50" xyaxes="-0.7282 -0.6853 0 0.3705 -0.3937 0.8413" fovy="45"/>
     <camera name="overview" pos="1.5 -1.2 1.7" xyaxes="0.7234 0.6905 0 -0.3517 0.3684 0.8606" fovy="45"/>
   </worldbody>

@@ -69,8 +69,8 @@ TEST_F(ClutterVisionTest, TargetOfAnObjectAloneIsItsCentre) {
   std::array<double, kArmJoints> home_q{};
   for (int j = 0; j < kArmJoints; ++j) home_q[j] = home.q[j];
   for (std::size_t i = 0; i < scene.objects().size(); ++i) {
-    // (the arm waits in its home pose, as for a scene's first image)
-    for (const auto& xy : {std::array<double, 2>{0.50, 0.0}, {0.58, 0.10}, {0.52, -0.10}}) {
+    // (the arm waits in its home pose by the bin, as for every image)
+    for (const auto& xy : {std::array<double, 2>{0.50, 0.0}, {0.58, 0.10}, {0.46, -0.12}}) {
       SimBackend backend(model.get(), s, 1);
       backend.reset(home_q, {});
       scene.park_all(backend.mutable_data());
