@@ -37,4 +37,4 @@ clutter:
   box_jitter_px: 2.0
   depth_trim: 0.10
   depth_noise: true
-  top_down: true
+  top_down: false          # the from-above grasp of the bowl (README: it does worse here)

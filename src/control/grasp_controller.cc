@@ -223,8 +223,9 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
         }
         break;
       }
-      if (!on.evaluation) {
-        // the baseline: no feedback, lift after a fixed closing time
+      if (!on.evaluation || from_above_) {
+        // the baseline: no feedback, lift after a fixed closing time (and the from-above close:
+        // eq. (10) expects the side contacts of a horizontal grasp, not a flared wall's)
         if (elapsed >= config_.grasp.baseline_close_time) {
           status_.grasp_time = t;
           begin_transport(t);
