@@ -5,6 +5,7 @@
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_schema.h"
 #include "sim/data_paths.h"
+#include "sim/model_export.h"
 #include "sim/platform_map.h"
 #include "sim/scene_builder.h"
 
@@ -29,7 +30,7 @@ const char* name_of(const mjModel* m, int type, int id) {
   return n ? n : "(unnamed)";
 }
 
-int run_info(const std::string& model_path, const ScenarioArgs& args) {
+int run_info(const std::string& model_path, const ScenarioArgs& args, const std::string& save_xml) {
   Scenario s;
   if (!args.scenario.empty()) s = load_scenario(args.scenario, args.overrides);
   ModelPtr model = model_path.empty() ? build_model(s) : load_model_file(model_path);
@@ -77,6 +78,10 @@ int run_info(const std::string& model_path, const ScenarioArgs& args) {
       "controller %.0f Hz\n",
       1.0 / s.model.timestep, s.rates.arm_pd_hz, s.rates.finger_pd_hz, s.rates.sensor_hz,
       s.rates.controller_hz);
+  if (!save_xml.empty()) {
+    save_composed_model(m, s, save_xml);
+    std::printf("\nwrote the composed model to %s\n", save_xml.c_str());
+  }
   return 0;
 }
 
@@ -91,12 +96,17 @@ void add_info_command(CLI::App& app, int& exit_code) {
   struct Args {
     std::string model;
     ScenarioArgs scenario;
+    std::string save_xml;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("info", "joints, actuators, cables, sensors and rates of a model");
   cmd->add_option("--model", args->model, "MJCF file (default: the scenario's scene)");
   add_scenario_options(cmd, args->scenario, false);
-  cmd->callback([args, &exit_code] { exit_code = run_info(args->model, args->scenario); });
+  cmd->add_option("--save-xml", args->save_xml,
+                  "write the composed model (scene + object on the table) to one MJCF file, e.g. "
+                  "for mujoco-testspeed");
+  cmd->callback(
+      [args, &exit_code] { exit_code = run_info(args->model, args->scenario, args->save_xml); });
 }
 
 void add_keys_command(CLI::App& app, int& exit_code) {

@@ -18,6 +18,7 @@
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
+#include "experiment/peak_memory.h"
 #include "experiment/progress_bar.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
@@ -273,6 +274,8 @@ void print_speed_report(std::FILE* out, const GridStudyReport& r, int jobs) {
                "per wall s (%.1f per core, %d jobs)\n",
                r.trials_run, r.wall_s, r.trials_resumed, r.trials_run / r.wall_s, sim_rate,
                sim_rate / std::max(1, jobs), std::max(1, jobs));
+  std::fprintf(out, "memory: %.1f MB peak resident (whole process, getrusage)\n",
+               peak_resident_mb());
 }
 
 }  // namespace rg

@@ -54,7 +54,8 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
                                 const std::string& out_dir);
 // "K/N" -> (K, N); throws ConfigError naming --shard.
 std::pair<int, int> parse_shard(const std::string& text);
-// The study's speed, for the terminal (never in summary.json: results stay byte-identical).
+// The study's speed and the process's peak memory, for the terminal (never in summary.json:
+// results stay byte-identical).
 void print_speed_report(std::FILE* out, const GridStudyReport& report, int jobs);
 
 }  // namespace rg
