@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "control/arm_ik.h"
+#include "experiment/grasp_trial.h"
 #include "sim/sim_backend.h"
 
 namespace rg {
@@ -46,6 +47,48 @@ TEST(TofSensor, AMissReadsMaxRange) {
 
 TEST(TofSensor, HitBeyondMaxRangeReadsMaxRange) {
   EXPECT_EQ(sense_with_plate_ahead(0.25).proximity[kPalm], SensorConfig{}.tof_max_range);
+}
+
+// What measure_tof computed before it skipped out-of-reach geoms: mj_ray over every geom.
+std::array<double, kNumProximity> tof_by_mj_ray(const mjModel* m, const mjData* d,
+                                                const PlatformMap& map, double max_range) {
+  std::array<double, kNumProximity> out{};
+  for (int i = 0; i < kNumProximity; ++i) {
+    const int site = map.tof_site[i];
+    const mjtNum* mat = d->site_xmat + 9 * site;
+    const mjtNum dir[3] = {mat[2], mat[5], mat[8]};
+    int geom = -1;
+    const mjtNum hit =
+        mj_ray(m, d, d->site_xpos + 3 * site, dir, nullptr, 1, m->site_bodyid[site], &geom);
+    out[i] = (hit < 0 || hit > max_range) ? max_range : hit;
+  }
+  return out;
+}
+
+TEST(TofSensor, ReadsBitwiseWhatMjRayReadsThroughWholeTrials) {
+  Scenario s;
+  const ModelPtr m = build_model(s);
+  const GraspTrialRunner runner(m.get(), s);
+  int compared = 0, hits = 0;
+  // grasps, re-grasps and a knocked-over cup: the fingers, the cup and the table in every pose
+  for (const std::array<double, 2> offset :
+       {std::array<double, 2>{0.0, 0.0}, {0.03, 0.02}, {-0.1, 0.0}, {0.05, -0.05}}) {
+    runner.run(ControllerKind::kFull, offset, 1, [&](const TrialTick& t) {
+      const mjData* d = t.backend.data();
+      for (double range : {0.2, 1.5}) {  // 1.5 m: the table and floor are in range too
+        std::array<double, kNumProximity> fast{};
+        measure_tof(m.get(), d, t.backend.map(), range, fast);
+        const auto reference = tof_by_mj_ray(m.get(), d, t.backend.map(), range);
+        for (int i = 0; i < kNumProximity; ++i) {
+          ASSERT_EQ(fast[i], reference[i]) << "channel " << i << " at t=" << t.state.time;
+          hits += fast[i] < range;
+        }
+        ++compared;
+      }
+    });
+  }
+  EXPECT_GT(compared, 4000);
+  EXPECT_GT(hits, compared);  // most frames see something: the comparison is not of misses
 }
 
 }  // namespace
