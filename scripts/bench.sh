@@ -2,37 +2,70 @@
 # Speed figures and goals of reflexgrasp (issue 7): builds Release into build-bench/, runs the
 # benchmarks in bench/, Debian's mujoco-testspeed on the composed model, a callgrind profile of
 # one trial and (unless --no-study) the full 12.5 mm grid study once, then writes
-# bench/RESULTS.md: machine, commit, every figure and the goals reached or not.
+# bench/RESULTS.md: machine, commit, every figure and the goals reached or not, followed by
+# bench/speed_notes.md (the hand-written reading of the figures and what was changed for speed).
 #
 #   scripts/bench.sh [--no-study] [extra cmake args, e.g. -DCMAKE_CXX_COMPILER_LAUNCHER=ccache]
+#   scripts/bench.sh --report-only   # rewrite RESULTS.md from the last run's raw outputs
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${RG_BENCH_BUILD_DIR:-$root/build-bench}"
+work="$build/bench-results"
 study=1
-if [ "${1:-}" = "--no-study" ]; then
-  study=0
-  shift
-fi
+measure=1
+case "${1:-}" in
+  --no-study) study=0 && shift ;;
+  --report-only) measure=0 && shift ;;
+esac
 cd "$root"
 
-RG_BUILD_DIR="$build" RG_BUILD_TYPE=Release scripts/build.sh -DRG_BUILD_TESTS=OFF "$@"
-work="$build/bench-results"
-rm -rf "$work"
-mkdir -p "$work"
-load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
+# builds, runs everything and leaves the raw outputs in $work
+measure_all() {
+  RG_BUILD_DIR="$build" RG_BUILD_TYPE=Release scripts/build.sh -DRG_BUILD_TESTS=OFF "$@"
+  rm -rf "$work"
+  mkdir -p "$work"
+  cut -d' ' -f1-3 /proc/loadavg >"$work/load_start"
+  git rev-parse --short HEAD >"$work/commit"
+  git diff --quiet HEAD -- src hw CMakeLists.txt bench/CMakeLists.txt 'bench/*.cc' ||
+    echo "(with uncommitted changes)" >>"$work/commit"
+  date -u '+%Y-%m-%d %H:%M UTC' >"$work/date"
 
-bench() {  # name, args...: JSON to $work/name.json, console to $work/name.txt
-  local name="$1"
-  shift
-  echo "bench.sh: $name" >&2
-  "$build/bench/$name" --benchmark_out="$work/$name.json" --benchmark_out_format=json "$@" \
-    >"$work/$name.txt"
+  bench() {  # name, args...: JSON to $work/name.json, console to $work/name.txt
+    local name="$1"
+    shift
+    echo "bench.sh: $name" >&2
+    "$build/bench/$name" --benchmark_out="$work/$name.json" --benchmark_out_format=json "$@" \
+      >"$work/$name.txt"
+  }
+  bench controller_update_bench --benchmark_min_time=2
+  bench backend_step_bench --benchmark_min_time=2
+  bench grid_bench --benchmark_min_time=0.5
+  bench study_throughput_bench --benchmark_min_time=0.001 --benchmark_repetitions=2 \
+    --benchmark_report_aggregates_only=true
+
+  # Debian's mujoco-testspeed on the composed model (cup on the table, robot at qpos0)
+  echo "bench.sh: mujoco-testspeed" >&2
+  "$build/reflexgrasp" info --scenario scenarios/grid_cup.yaml --save-xml "$work/composed.xml" \
+    >/dev/null
+  mujoco-testspeed "$work/composed.xml" 5000 1 0.01 >"$work/testspeed.txt"
+
+  # callgrind: one full-controller trial at the nominal location (instruction counts)
+  echo "bench.sh: callgrind" >&2
+  valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" "$build/reflexgrasp" run \
+    --scenario scenarios/grid_cup.yaml --set controller.kind=full >/dev/null 2>"$work/callgrind.log"
+  callgrind_annotate --inclusive=yes --threshold=100 "$work/callgrind.out" >"$work/callgrind.txt" \
+    2>/dev/null
+
+  # the full study, once
+  if [ "$study" = 1 ]; then
+    echo "bench.sh: the full grid study (12.5 mm, 3 controllers, --jobs 2)" >&2
+    TIMEFORMAT="%R %U %S"
+    { time "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --jobs 2 \
+      --out "$work/study" --quiet >"$work/study.txt"; } 2>"$work/study.time"
+  fi
+  cut -d' ' -f1-3 /proc/loadavg >"$work/load_end"
 }
-bench controller_update_bench --benchmark_min_time=2
-bench backend_step_bench --benchmark_min_time=2
-bench grid_bench --benchmark_min_time=0.5
-bench study_throughput_bench --benchmark_min_time=0.001 --benchmark_repetitions=2 \
-  --benchmark_report_aggregates_only=true
+if [ "$measure" = 1 ]; then measure_all "$@"; fi
 
 # jq helpers: a counter of the benchmark named exactly $1 (for repetitions: the mean aggregate)
 counter() { jq -r --arg n "$1" --arg c "$2" \
@@ -40,46 +73,32 @@ counter() { jq -r --arg n "$1" --arg c "$2" \
   "$work/$3.json"; }
 fmt() { printf "%.${2:-0}f" "$1"; }
 
-# --- Debian's mujoco-testspeed on the composed model (cup on the table, robot at qpos0) ---
-echo "bench.sh: mujoco-testspeed" >&2
-"$build/reflexgrasp" info --scenario scenarios/grid_cup.yaml --save-xml "$work/composed.xml" \
-  >/dev/null
-mujoco-testspeed "$work/composed.xml" 5000 1 0.01 >"$work/testspeed.txt"
+# --- the raw outputs -> figures ---
+load_start="$(cat "$work/load_start")"
+load_end="$(cat "$work/load_end")"
+commit="$(tr '\n' ' ' <"$work/commit")"
 ts_ms="$(awk -F: '/Time per step/ {gsub(/[ ms]/, "", $2); print $2}' "$work/testspeed.txt")"
 ts_contacts="$(awk -F: '/Contacts per step/ {gsub(/ /, "", $2); print $2}' "$work/testspeed.txt")"
-
-# --- callgrind: one full-controller trial at the nominal location (instruction counts) ---
-echo "bench.sh: callgrind" >&2
-valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" "$build/reflexgrasp" run \
-  --scenario scenarios/grid_cup.yaml --set controller.kind=full >/dev/null 2>"$work/callgrind.log"
-callgrind_annotate --inclusive=yes --threshold=100 "$work/callgrind.out" >"$work/callgrind.txt" \
-  2>/dev/null
 # inclusive instructions of the function whose symbol matches $1 (first match)
 ir() { awk -v f="$1" 'index($0, f) && /\(/ {gsub(",", "", $1); print $1; exit}' \
   "$work/callgrind.txt"; }
 ir_total="$(awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}' "$work/callgrind.txt")"
 ir_trial="$(ir 'rg::GraspTrialRunner::run(')"
 ir_step="$(($(ir ':mj_step1 ') + $(ir ':mj_step2 ')))"
-
-# --- the full study, once ---
 study_line="(not run: --no-study)"
 memory_line=""
 study_wall=""
 study_cpu=""
-if [ "$study" = 1 ]; then
-  echo "bench.sh: the full grid study (12.5 mm, 3 controllers, --jobs 2)" >&2
-  rm -rf "$work/study"
-  TIMEFORMAT="%R %U %S"
-  { time "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --jobs 2 \
-    --out "$work/study" --quiet >"$work/study.txt"; } 2>"$work/study.time"
+if [ -f "$work/study.txt" ]; then
+  study=1
   study_line="$(grep '^speed:' "$work/study.txt")"
   memory_line="$(grep '^memory:' "$work/study.txt")"
   study_wall="$(tail -1 "$work/study.time" | awk '{print $1}')"
   study_cpu="$(tail -1 "$work/study.time" | awk '{print $2 + $3}')"
+else
+  study=0
 fi
-load_end="$(cut -d' ' -f1-3 /proc/loadavg)"
 
-# --- figures ---
 cu_b_med="$(counter BM_ControllerUpdate/0/manual_time median_ns controller_update_bench)"
 cu_b_p99="$(counter BM_ControllerUpdate/0/manual_time p99_ns controller_update_bench)"
 cu_b_alloc="$(counter BM_ControllerUpdate/0/manual_time allocs_per_call controller_update_bench)"
@@ -121,12 +140,10 @@ profile_row() {  # label, symbol
   fi
 }
 
-commit="$(git rev-parse --short HEAD)"
-git diff --quiet HEAD -- src hw CMakeLists.txt bench/CMakeLists.txt 'bench/*.cc' || commit="$commit (with uncommitted changes)"
 {
   echo "# Benchmarks and speed goals"
   echo
-  echo "Written by \`scripts/bench.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'); raw outputs in"
+  echo "Written by \`scripts/bench.sh\` on $(cat "$work/date"); raw outputs in"
   echo "\`build-bench/bench-results/\`. Re-run it to refresh this file."
   echo
   echo "## Machine and build"
@@ -253,6 +270,8 @@ git diff --quiet HEAD -- src hw CMakeLists.txt bench/CMakeLists.txt 'bench/*.cc'
   echo "Everything in the trial loop outside mj_step1/mj_step2 (sensor synthesis, PD, the"
   echo "controller, per-trial set-up, outcome checks) costs $(awk -v t="$ir_trial" -v s="$ir_step" 'BEGIN {printf "%.1f", 100 * (t - s) / s}') % on top of the physics."
   echo "\`build-bench/bench-results/callgrind.txt\` has the whole table."
+  echo
+  cat "$root/bench/speed_notes.md"
 } >"$root/bench/RESULTS.md.new"
 mv "$root/bench/RESULTS.md.new" "$root/bench/RESULTS.md"
 echo "bench.sh: wrote bench/RESULTS.md" >&2

@@ -67,6 +67,21 @@ TEST(Cli, InfoListsTheBoundary) {
   }
 }
 
+TEST(Cli, InfoSavesTheComposedModelForMujocosTools) {
+  const std::string path = rg::testing::test_temp_path(".xml");
+  std::filesystem::remove(path);
+  const CliResult r = run_cli("info --scenario " + std::string(RG_SOURCE_DIR) +
+                              "/scenarios/grid_cup.yaml --save-xml " + path);
+  EXPECT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(path));
+  // the saved file is a model `info --model` (any MuJoCo tool) loads on its own
+  const CliResult again = run_cli("info --model " + path);
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("object_free"), std::string::npos);
+  expect_one_line_error(run_cli("info --save-xml /nonexistent_dir/x.xml"),
+                        "/nonexistent_dir/x.xml");
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"info", "keys", "run"}) {
     const CliResult r = run_cli(std::string(sub) + " --help");
