@@ -7,9 +7,8 @@ packages=(
   libmujoco-dev libmujoco-samples     # MuJoCo 2.2.2 and its viewer (mujoco-simulate)
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  jq valgrind                         # scripts/bench.sh: benchmark JSON, callgrind profile
+  jq valgrind                         # bench.sh, robustness.sh: JSON; bench.sh: callgrind
   libosmesa6-dev libcairo2-dev libpng-dev ffmpeg
-  jq                                  # scripts/robustness.sh reads summary.json
 )
 
 missing=()
