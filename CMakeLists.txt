@@ -13,9 +13,24 @@ option(RG_WERROR "Treat warnings as errors (CI)" OFF)
 option(RG_BUILD_TESTS "Build the tests" ON)
 option(RG_BUILD_BENCH "Build the benchmarks" ON)
 
+option(RG_FUZZ "Build only the libFuzzer targets of test/fuzz (clang; scripts/fuzz.sh)" OFF)
+option(RG_SANITIZE "Build everything with AddressSanitizer + UBSan (scripts/test.sh: build-asan)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(RG_WERROR)
   add_compile_options(-Werror)
+endif()
+
+if(RG_FUZZ)
+  add_subdirectory(test/fuzz)
+  return()
+endif()
+
+if(RG_SANITIZE)
+  # UBSan findings abort like ASan's (no recover), so ctest sees them as failures
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Debian's mujocoConfig.cmake points at a qhull include directory no package installs, so the
@@ -92,7 +107,11 @@ if(RG_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE RG_TEST_SRC CONFIGURE_DEPENDS test/*_test.cc)
-  add_executable(reflexgrasp_tests ${RG_TEST_SRC})
+  # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
+  file(GLOB RG_FUZZ_TARGET_SRC CONFIGURE_DEPENDS test/fuzz/*_fuzz.cc)
+  file(GLOB RG_TEST_SUPPORT_SRC CONFIGURE_DEPENDS test/support/*.cc)
+  add_executable(reflexgrasp_tests ${RG_TEST_SRC} ${RG_FUZZ_TARGET_SRC} ${RG_TEST_SUPPORT_SRC})
+
   target_include_directories(reflexgrasp_tests PRIVATE test)
   target_link_libraries(reflexgrasp_tests PRIVATE rg_render rg_hw GTest::gtest GTest::gtest_main)
   target_compile_definitions(reflexgrasp_tests PRIVATE

@@ -12,11 +12,16 @@ struct Range {
   double max = 0.0;
 };
 
+// Truncation forgives a millionth of a code: a decoded value lands a few ulps below its code
+// (u (max - min) / top + min is rounded), and must encode back to that code (fuzzing found
+// decode -> encode dropping a code, e.g. 12 -> 11 for t in [-18, 18]).
+inline constexpr double kCodeSlack = 1e-6;
+
 inline std::uint32_t float_to_uint(double x, Range r, int bits) {
   const double top = static_cast<double>((1u << bits) - 1);
   if (!(x >= r.min)) x = r.min;
   if (x > r.max) x = r.max;
-  const double u = (x - r.min) * top / (r.max - r.min);
+  const double u = (x - r.min) * top / (r.max - r.min) + kCodeSlack;
   return u >= top ? (1u << bits) - 1 : static_cast<std::uint32_t>(u);
 }
 

@@ -72,7 +72,11 @@ double min_jerk(double s) {
 
 GraspController::GraspController(const PlatformGeometry& geometry,
                                  const GraspControllerConfig& config)
-    : geometry_(geometry), config_(config), tracker_(geometry.arm, config.arm) {
+    : geometry_(geometry),
+      config_(config),
+      tracker_(geometry.arm, config.arm),
+      input_guard_(geometry),
+      bounds_(geometry) {
   for (Finger f : {kLeft, kRight}) {
     const TipTarget& t = config_.nominal_tip;
     const double y = finger_side(f) * t.y;
@@ -116,8 +120,11 @@ void GraspController::hold_arm(double time) {
   trajectory_t0_ = time;
 }
 
-JointCommand GraspController::update(const RobotState& state, const SensorFrame& sensors,
-                                     const Goal& goal) {
+JointCommand GraspController::update(const RobotState& measured,
+                                     const SensorFrame& measured_sensors, const Goal& goal) {
+  // bad readings never reach the state machine, bad commands never leave it
+  const RobotState& state = input_guard_.state(measured);
+  const SensorFrame& sensors = input_guard_.sensors(measured_sensors);
   if (!started_ || goal.id != goal_id_) start(state, goal);
   for (Finger f : {kLeft, kRight}) {
     q_[f] = finger_joints(state.finger_q, f);
@@ -133,6 +140,7 @@ JointCommand GraspController::update(const RobotState& state, const SensorFrame&
   arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
   tracker_.track(arm_sample_, state.arm_q, {}, cmd);
   fingers(state, sensors, cmd);
+  bounds_.apply(cmd, state);
   return cmd;
 }
 

@@ -10,12 +10,17 @@
 // The baseline runs the same machine with every reflex off: it approaches in its nominal pose,
 // closes when it reaches the target, waits a fixed time and lifts.
 //
+// Inputs pass InputGuard, commands CommandBounds: NaN, inf, time going backwards and the like
+// never produce a non-finite or out-of-limit command.
+//
 // Pure: update() reads only its arguments, never allocates and never blocks; the only clock is
 // RobotState::time. A new Goal (a different id) restarts the machine.
 
+#include "control/command_bounds.h"
 #include "control/finger_kinematics.h"
 #include "control/grasp_controller_config.h"
 #include "control/grasp_phase.h"
+#include "control/input_guard.h"
 #include "core/controller.h"
 
 namespace rg {
@@ -28,6 +33,8 @@ class GraspController final : public Controller {
                       const Goal& goal) override;
   const GraspStatus& status() const { return status_; }
   const GraspControllerConfig& config() const { return config_; }
+  // command fields CommandBounds clamped or replaced so far (0 in a plausible run)
+  long command_corrections() const { return bounds_.corrections(); }
 
  private:
   enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove };
@@ -50,6 +57,8 @@ class GraspController final : public Controller {
   PlatformGeometry geometry_;
   GraspControllerConfig config_;
   ArmTracker tracker_;
+  InputGuard input_guard_;
+  CommandBounds bounds_;
   GraspStatus status_;
 
   // per-tick kinematics of the measured fingers (gripper frame)

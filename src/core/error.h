@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace rg {
 
@@ -14,6 +15,10 @@ class ConfigError : public std::runtime_error {
 };
 
 [[noreturn]] void check_failed(const char* expr, const char* file, int line, const char* msg);
+
+// User text quoted in a ConfigError: control characters escaped (\n, \x01) and cut after
+// `max_chars`, so that a multi-line YAML scalar still makes a one-line message.
+std::string printable(std::string_view text, std::size_t max_chars = 80);
 
 }  // namespace rg
 

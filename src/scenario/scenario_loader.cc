@@ -22,7 +22,13 @@ std::string where(const std::string& origin, const YAML::Node& node) {
 void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
                const std::string& origin) {
   for (const auto& item : map) {
-    const std::string name = prefix + item.first.as<std::string>();
+    if (!item.first.IsScalar()) {
+      throw ConfigError(where(origin, item.first) + ": " + prefix +
+                        "<key>: a key must be a plain name, not a list or map (see `reflexgrasp "
+                        "keys`)");
+    }
+    const std::string name = prefix + item.first.Scalar();
+
     const YAML::Node& value = item.second;
     if (const ScenarioKey* key = find_scenario_key(name)) {
       try {
@@ -30,7 +36,7 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
       } catch (const ConfigError& e) {
         throw ConfigError(where(origin, value) + ": " + name + ": " + e.what());
       } catch (const YAML::Exception& e) {
-        throw ConfigError(where(origin, value) + ": " + name + ": " + e.msg);
+        throw ConfigError(where(origin, value) + ": " + name + ": " + printable(e.msg, 200));
       }
     } else if (is_scenario_section(name)) {
       if (!value.IsMap()) {
@@ -39,7 +45,7 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
       }
       apply_map(s, value, name + ".", origin);
     } else {
-      throw ConfigError(where(origin, item.first) + ": " + name +
+      throw ConfigError(where(origin, item.first) + ": " + printable(name) +
                         ": unknown key (see `reflexgrasp keys` for the valid ones)");
     }
   }
@@ -53,7 +59,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin)
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) +
-                      ": malformed YAML: " + e.msg);
+                      ": malformed YAML: " + printable(e.msg, 200));
   }
   Scenario s;
   if (root.IsNull()) return s;
@@ -80,13 +86,13 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 void apply_override(Scenario& s, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw ConfigError("--set " + assignment +
+    throw ConfigError("--set " + printable(assignment) +
                       ": expected key=value, e.g. --set rates.controller_hz=1000");
   }
   const std::string name = assignment.substr(0, eq);
   const ScenarioKey* key = find_scenario_key(name);
   if (!key) {
-    throw ConfigError("--set " + name +
+    throw ConfigError("--set " + printable(name) +
                       ": unknown key (see `reflexgrasp keys` for the valid ones)");
   }
   try {
@@ -94,7 +100,7 @@ void apply_override(Scenario& s, const std::string& assignment) {
   } catch (const ConfigError& e) {
     throw ConfigError("--set " + name + ": " + e.what());
   } catch (const YAML::Exception& e) {
-    throw ConfigError("--set " + name + ": malformed value: " + e.msg);
+    throw ConfigError("--set " + name + ": malformed value: " + printable(e.msg, 200));
   }
 }
 

@@ -28,11 +28,11 @@ double to_number(const YAML::Node& node, Range r) {
   double v = 0.0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, v)) {
     throw ConfigError("expected a number, got '" +
-                      (node.IsScalar() ? node.Scalar() : "a list/map") + "'");
+                      (node.IsScalar() ? printable(node.Scalar()) : "a list/map") + "'");
   }
   if (!std::isfinite(v)) throw ConfigError("value must be finite");
   if (v < r.lo || v > r.hi) {
-    throw ConfigError("value " + node.Scalar() + " is out of range " + range_text(r));
+    throw ConfigError("value " + printable(node.Scalar()) + " is out of range " + range_text(r));
   }
   return v;
 }
@@ -88,7 +88,8 @@ void add_string(Keys& keys, const char* name, Get get, std::vector<std::string> 
            bool ok = false;
            for (const auto& a : allowed) ok = ok || a == v;
            if (!ok) {
-             throw ConfigError("unknown value '" + v + "' (expected " + allowed_text + ")");
+             throw ConfigError("unknown value '" + printable(v) + "' (expected " + allowed_text +
+                               ")");
            }
          }
          get(s) = v;

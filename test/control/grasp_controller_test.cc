@@ -2,27 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include "control/arm_ik.h"
 #include "control/grasp_controller_config.h"
-
-// Counts heap allocations while armed, to prove update() never allocates.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.h"
 
 namespace rg {
 namespace {
@@ -66,8 +50,7 @@ TEST(GraspController, UpdateNeverAllocates) {
     RobotState s = at_home();
     SensorFrame f = empty_frame();
     c.update(s, f, nominal_goal());  // the first call plans the approach
-    g_allocations = 0;
-    g_counting = true;
+    const test::CountAllocations allocations;
     for (int i = 0; i < 3000; ++i) {
       s.time = i / 300.0;
       // something near the hand now and then, so fields, triggers and re-grasps all run
@@ -77,8 +60,7 @@ TEST(GraspController, UpdateNeverAllocates) {
       f.tip[0].force = {0, 0, i > 1600 ? 1.0 : 0.0};
       c.update(s, f, nominal_goal());
     }
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << to_string(kind);
+    EXPECT_EQ(allocations.count(), 0) << to_string(kind);
   }
 }
 

@@ -1,0 +1,3 @@
+object:
+  ? [kind, mass]
+  : 1

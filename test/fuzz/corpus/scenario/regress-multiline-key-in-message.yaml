@@ -1,0 +1,5 @@
+seed: 7
+reflex: {k_in: 12, d_near: 0.05}
+grid: {step: 0.025, x_range: [-0.05, 0], y_range: [0, 0.05], controllers: "full"}
+#--sqet
+model.scene="modeÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿls/scenes/shelf.xml"sim.wire_codecs=true

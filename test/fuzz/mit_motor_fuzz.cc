@@ -1,0 +1,77 @@
+// Fuzz target: the MIT motor frame decoders (hw/mit_motor_codec.*), both sides of the bus.
+//
+// Input: a CAN frame (can_frame_input.h). Properties, for the DESIGN.md §11 ranges and for the
+// widened kd range hw/can_config.cc uses:
+//  - a rejected frame leaves the output untouched, and every frame is counted once;
+//  - an accepted command or reply has every field finite and in range, and encodes back to the
+//    very bytes it was decoded from (decoding loses nothing the wire carries).
+
+#include <string>
+
+#include "can_frame_input.h"
+#include "fuzz_check.h"
+#include "hw/mit_motor_codec.h"
+
+namespace rg::fuzz {
+namespace {
+
+constexpr std::uint32_t kMotorId = 1, kMasterId = 0;
+
+void check_driver_side(const hw::CanFrame& f, const hw::MotorRanges& r) {
+  hw::DecodeStats stats;
+  hw::MotorFrameKind kind = hw::MotorFrameKind::kExit;
+  hw::MotorCommand c{-1e300, -1e300, -1e300, -1e300, -1e300};  // a sentinel no decode yields
+  const hw::DecodeResult result = hw::decode_motor_frame(f, kMotorId, r, kind, c, stats);
+  RG_FUZZ_CHECK(stats.accepted + stats.rejected() == 1, "one frame, one count");
+  RG_FUZZ_CHECK((result == hw::DecodeResult::kOk) == (stats.accepted == 1), "stats match");
+  if (result != hw::DecodeResult::kOk || kind != hw::MotorFrameKind::kCommand) {
+    RG_FUZZ_CHECK(c.p == -1e300 && c.t == -1e300, "a rejected or special frame leaves out alone");
+  }
+  if (result != hw::DecodeResult::kOk) return;
+  RG_FUZZ_CHECK(f.id == kMotorId && f.len == 8 && !f.fd(), "accepted only what is addressed");
+  if (kind != hw::MotorFrameKind::kCommand) {
+    RG_FUZZ_CHECK(same_payload(hw::encode_motor_special(kMotorId, kind), f), "special frame");
+    return;
+  }
+  RG_FUZZ_CHECK(in_range(c.p, r.p) && in_range(c.v, r.v) && in_range(c.kp, r.kp) &&
+                    in_range(c.kd, r.kd) && in_range(c.t, r.t),
+                "command fields in range");
+  RG_FUZZ_CHECK(same_payload(hw::encode_motor_command(kMotorId, c, r), f),
+                "command decode -> encode is lossless");
+}
+
+void check_controller_side(const hw::CanFrame& f, const hw::MotorRanges& r) {
+  hw::DecodeStats stats;
+  hw::MotorReply reply{7, -1e300, -1e300, -1e300};
+  const int named = hw::motor_reply_id(f);
+  RG_FUZZ_CHECK(named >= -1 && named <= 255, "a reply names a byte or nothing");
+  const hw::DecodeResult result =
+      hw::decode_motor_reply(f, kMasterId, static_cast<int>(kMotorId), r, reply, stats);
+  RG_FUZZ_CHECK(stats.accepted + stats.rejected() == 1, "one frame, one count");
+  if (result != hw::DecodeResult::kOk) {
+    RG_FUZZ_CHECK(reply.id == 7 && reply.p == -1e300, "a rejected reply leaves out alone");
+    return;
+  }
+  RG_FUZZ_CHECK(f.id == kMasterId && f.len == 6 && f.data[0] == kMotorId, "ours only");
+  RG_FUZZ_CHECK(in_range(reply.p, r.p) && in_range(reply.v, r.v) && in_range(reply.i, r.i),
+                "reply fields in range");
+  RG_FUZZ_CHECK(same_payload(hw::encode_motor_reply(kMasterId, reply, r), f),
+                "reply decode -> encode is lossless");
+}
+
+}  // namespace
+
+int mit_motor_one_input(const std::uint8_t* data, std::size_t size) {
+  const hw::CanFrame f = can_frame_of(data, size);
+  hw::MotorRanges wide_kd;
+  wide_kd.kd = {0.0, 12.0};  // hw/can_config.cc widens kd to carry j1, j2 damping of 12
+  for (const hw::MotorRanges& r : {hw::MotorRanges{}, wide_kd}) {
+    check_driver_side(f, r);
+    check_controller_side(f, r);
+  }
+  return 0;
+}
+
+}  // namespace rg::fuzz
+
+RG_FUZZ_TARGET(rg::fuzz::mit_motor_one_input)
