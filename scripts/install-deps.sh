@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libcairo2-dev libpng-dev ffmpeg
+  clang-14 libclang-rt-14-dev         # libFuzzer and the sanitizers (scripts/fuzz.sh)
 )
 
 missing=()
