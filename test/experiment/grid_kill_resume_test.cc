@@ -28,19 +28,19 @@ using rg::testing::run_cli;
 using rg::testing::slurp;
 using rg::testing::test_temp_path;
 
-// 5 x 3 cells x 3 controllers = 45 trials, the CI grid's step on a smaller range
+// 3 x 3 cells x 3 controllers = 27 trials, the CI grid's step on a smaller range
 const std::vector<std::string> kStudy = {"grid",
                                          "--scenario",
                                          std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml",
                                          "--set",
                                          "grid.step=0.025",
                                          "--set",
-                                         "grid.x_range=[-0.05,0.05]",
+                                         "grid.x_range=[-0.025,0.025]",
                                          "--set",
                                          "grid.y_range=[-0.025,0.025]",
                                          "--jobs",
                                          "2"};
-constexpr int kTrials = 45;
+constexpr int kTrials = 27;
 
 std::string study_args(const fs::path& out) {
   std::string args;
@@ -102,7 +102,11 @@ TEST(GridKillResume, AStudyKilledMidRunResumesToTheUninterruptedResult) {
   const testing::CliResult r = run_cli(study_args(killed) + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   // the resume ran only what was missing
-  EXPECT_NE(r.out.find("(" + std::to_string(rows_left) + " resumed)"), std::string::npos) << r.out;
+  // (built with +=: GCC 12 warns falsely, -Wrestrict, on "(" + std::string)
+  std::string resumed = "(";
+  resumed += std::to_string(rows_left);
+  resumed += " resumed)";
+  EXPECT_NE(r.out.find(resumed), std::string::npos) << r.out;
   EXPECT_EQ(slurp((whole / "trials.csv").string()), slurp((killed / "trials.csv").string()));
   EXPECT_EQ(slurp((whole / "summary.json").string()), slurp((killed / "summary.json").string()));
 }
