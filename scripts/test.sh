@@ -19,5 +19,4 @@ RG_BUILD_DIR="$asan" RG_BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" -DRG_
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizer/lsan.supp:print_suppressions=0"
-export RG_SANITIZED=1
 ctest --test-dir "$asan" --output-on-failure -j"$(nproc)"
