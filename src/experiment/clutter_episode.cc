@@ -189,7 +189,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     GraspController controller(geometry, config);
     if (hooks.begin) hooks.begin(a.attempt, backend, controller.status());
     const double t0 = state.time;
-    double release_at = -1.0, finished_at = -1.0;
+    double release_at = -1.0;
     Status status = Status::kOk;
     while (status == Status::kOk && state.time - t0 < s.task.time_limit) {
       const JointCommand cmd = controller.update(state, sensors, plan.goal);
@@ -198,10 +198,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
       status = backend.write(cmd);
       if (status != Status::kOk) break;
       status = backend.read(state, sensors);
-      if (controller.status().finished()) {
-        if (finished_at < 0) finished_at = state.time;
-        break;
-      }
+      if (controller.status().finished()) break;
     }
     const GraspStatus& g = controller.status();
     if (status == Status::kOk)
