@@ -11,17 +11,6 @@ constexpr double kPlaceClearance = 0.01;  // [m] the object is let go this far a
 constexpr double kTopBand = 0.003;  // [m] points this close to the highest are the top surface
 constexpr double kTopPercentile = 0.98;
 
-bool listed(const std::string& csv, const std::string& label) {
-  std::stringstream in(csv);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    item.erase(0, item.find_first_not_of(' '));
-    item.erase(item.find_last_not_of(' ') + 1);
-    if (item == label) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
@@ -87,7 +76,10 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
   }
   const Eigen::Vector3d& p = plan.centre;
   g.target = {p.x(), p.y(), p.z()};
-  plan.from_above = config.top_down && listed(config.top_down_classes, d.label);
+  plan.from_above = config.top_down && [&] {
+    const auto classes = split_list(config.top_down_classes);
+    return std::find(classes.begin(), classes.end(), d.label) != classes.end();
+  }();
   if (plan.from_above) {
     const ClassShape shape = class_shape(d.label);
     g.approach = GraspApproach::kFromAbove;

@@ -66,14 +66,20 @@ const char* to_string(ObjectPlace place) {
   return "parked";
 }
 
+std::vector<std::string> split_list(const std::string& csv) {
+  std::vector<std::string> items;
+  std::stringstream in(csv);
+  for (std::string item; std::getline(in, item, ',');) {
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
 std::vector<std::string> clutter_kinds(const ClutterConfig& config) {
   std::vector<std::string> kinds;
-  std::stringstream in(config.kinds);
-  std::string kind;
-  while (std::getline(in, kind, ',')) {
-    kind.erase(0, kind.find_first_not_of(' '));
-    kind.erase(kind.find_last_not_of(' ') + 1);
-    if (kind.empty()) continue;
+  for (const std::string& kind : split_list(config.kinds)) {
     if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) {
       throw ConfigError("clutter.kinds: '" + kind + "' is listed twice");
     }
@@ -180,7 +186,6 @@ void ClutterScene::park(mjData* d, int i) const {
 
 void ClutterScene::park_all(mjData* d) const {
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) park(d, i);
-  mj_kinematics(m_, d);
 }
 
 bool ClutterScene::free_spot(const mjData* d, int i, double x, double y) const {
