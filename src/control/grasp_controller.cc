@@ -328,6 +328,7 @@ void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
       plan_regrasp(object_, {frames_[kLeft].tip, frames_[kRight].tip}, p, config_.regrasp_geometry);
   if (plan_.kind == RegraspKind::kNone) return;
   status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = plan_.kind;
+  status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = plan_.reason;
   ++status_.regrasps;
   plan_waypoint_ = 0;
   start_move(0, time);

@@ -30,6 +30,10 @@ struct GraspStatus {
   double grasp_time = -1.0;    // [s] when the grasp was declared (or the baseline lifted)
   int regrasps = 0;
   std::array<RegraspKind, 8> regrasp_kinds{};
+  std::array<RegraspReason, 8> regrasp_reasons{};  // which branch of eqs. (7)-(9) chose each
+  // finger IK targets outside the finger's reach or joint limits, replaced by the nearest
+  // reachable tip position (finger_ik.h); counted, never clamped in silence
+  int ik_unreachable = 0;
   std::array<std::array<bool, 3>, 2> field_active{};  // per finger: out, forward, in
   bool failed_empty = false;                          // gave up because the hand closed on nothing
   bool finished() const { return phase == GraspPhase::kDone || phase == GraspPhase::kFailed; }

@@ -18,13 +18,52 @@ const char* to_string(RegraspKind kind) {
   return "none";
 }
 
+const char* to_string(RegraspReason reason) {
+  switch (reason) {
+    case RegraspReason::kBeyondTips:
+      return "beyond_tips";
+    case RegraspReason::kBehindSmall:
+      return "behind_small";
+    case RegraspReason::kBehindLarge:
+      return "behind_large";
+    case RegraspReason::kStraddle:
+      return "straddle";
+    case RegraspReason::kNone:
+      break;
+  }
+  return "none";
+}
+
+RegraspReason classify_regrasp_reason(const ObjectEstimate& o, const std::array<double, 2>& tip_x,
+                                      const ReflexParams& p) {
+  if (!o.valid) return RegraspReason::kNone;
+  const double x = o.centre.x();
+  if (x > tip_x[0] && x > tip_x[1]) return RegraspReason::kBeyondTips;  // (7)
+  if (x < tip_x[0] && x < tip_x[1]) {
+    return o.radius < p.r_power ? RegraspReason::kBehindSmall   // (8)
+                                : RegraspReason::kBehindLarge;  // (9)
+  }
+  return RegraspReason::kStraddle;  // (9)
+}
+
+RegraspKind regrasp_kind_of(RegraspReason reason) {
+  switch (reason) {
+    case RegraspReason::kBeyondTips:
+      return RegraspKind::kPull;
+    case RegraspReason::kBehindSmall:
+      return RegraspKind::kPinch;
+    case RegraspReason::kBehindLarge:
+    case RegraspReason::kStraddle:
+      return RegraspKind::kPower;
+    case RegraspReason::kNone:
+      break;
+  }
+  return RegraspKind::kNone;
+}
+
 RegraspKind classify_regrasp(const ObjectEstimate& o, const std::array<double, 2>& tip_x,
                              const ReflexParams& p) {
-  if (!o.valid) return RegraspKind::kNone;
-  const double x = o.centre.x();
-  if (x > tip_x[0] && x > tip_x[1]) return RegraspKind::kPull;                           // (7)
-  if (x < tip_x[0] && x < tip_x[1] && o.radius < p.r_power) return RegraspKind::kPinch;  // (8)
-  return RegraspKind::kPower;                                                            // (9)
+  return regrasp_kind_of(classify_regrasp_reason(o, tip_x, p));
 }
 
 namespace {
@@ -42,7 +81,8 @@ std::array<TipTarget, 2> pinch_targets(const Eigen::Vector3d& c, double r,
 RegraspPlan plan_regrasp(const ObjectEstimate& o, const std::array<Eigen::Vector3d, 2>& tip,
                          const ReflexParams& p, const RegraspGeometry& g) {
   RegraspPlan plan;
-  plan.kind = classify_regrasp(o, {tip[0].x(), tip[1].x()}, p);
+  plan.reason = classify_regrasp_reason(o, {tip[0].x(), tip[1].x()}, p);
+  plan.kind = regrasp_kind_of(plan.reason);
   if (plan.kind == RegraspKind::kNone) return plan;
   const Eigen::Vector3d& c = o.centre;
   // open sideways where the tips are, wide of the object

@@ -19,6 +19,16 @@ namespace rg {
 enum class RegraspKind { kNone, kPull, kPinch, kPower };
 const char* to_string(RegraspKind kind);
 
+// Which branch of eqs. (7)-(9) chose the plan (trials.csv `regrasp_reasons`).
+enum class RegraspReason {
+  kNone,
+  kBeyondTips,   // (7) x_obj beyond both tips
+  kBehindSmall,  // (8) behind both tips, r_obj < r_power
+  kBehindLarge,  // (9) behind both tips, r_obj >= r_power
+  kStraddle,     // (9) the tips straddle x_obj
+};
+const char* to_string(RegraspReason reason);
+
 struct TipTarget {
   double x = 0, y = 0;  // fingertip centre [m], gripper frame
   double heading = 0;   // [rad], positive towards the other finger (finger_ik.h)
@@ -27,6 +37,7 @@ struct TipTarget {
 struct RegraspPlan {
   static constexpr int kMaxWaypoints = 3;
   RegraspKind kind = RegraspKind::kNone;
+  RegraspReason reason = RegraspReason::kNone;
   int waypoints = 0;
   std::array<std::array<TipTarget, 2>, kMaxWaypoints> target{};  // [waypoint][finger]
   // the waypoint (or -1) that is a squeeze whose hold line slides to the target: the pull
@@ -41,6 +52,9 @@ struct RegraspGeometry {
   double power_wrap = 50.0 * kDeg;  // angle past the object's widest point the tips wrap to
 };
 
+RegraspReason classify_regrasp_reason(const ObjectEstimate& object,
+                                      const std::array<double, 2>& tip_x, const ReflexParams& p);
+RegraspKind regrasp_kind_of(RegraspReason reason);
 RegraspKind classify_regrasp(const ObjectEstimate& object, const std::array<double, 2>& tip_x,
                              const ReflexParams& p);
 RegraspPlan plan_regrasp(const ObjectEstimate& object,
