@@ -12,11 +12,17 @@
 -->
 <mujoco>
   <site name="palm" pos="0.097 0 0" size="0.005" rgba="1 1 0 0.8"/>
-  <site name="tof_palm" class="tof" pos="0.097 0 0" zaxis="1 0 0"/>
+  <!-- palm ToF on the palm sensor block's face, 21 mm ahead of the abduction axes (the group's
+       public hand model: palm_tof at x = 0.118 against finger bases at x = 0.097) -->
+  <site name="tof_palm" class="tof" pos="0.118 0 0" zaxis="1 0 0"/>
   <geom name="wrist_roll_motor" class="arm_housing" type="cylinder" size="0.026 0.021"
         pos="0.046 0 0" zaxis="1 0 0"/>
   <!-- palm plate: x in [0.067, 0.097] (wrist frame) = [-0.03, 0] in the palm frame -->
   <geom name="palm_plate" type="box" size="0.015 0.07 0.03" pos="0.082 0 0" rgba="0.30 0.32 0.36 1"/>
+  <!-- palm sensor block between the finger bases: x in [0, 0.021] (palm frame), 59 mm wide, 30 mm
+       tall (the public model's two palm FSR pads, 29.3 mm x 29.6 mm each, side by side) -->
+  <geom name="palm_sensor_block" type="box" size="0.0105 0.0295 0.015" pos="0.1075 0 0"
+        rgba="0.45 0.47 0.52 1"/>
 
   <!-- ============================ LEFT finger (+y) ============================ -->
   <body name="l_base" pos="0.097 0.0565 0" childclass="finger">

@@ -31,14 +31,14 @@
 
     <!-- shelf: cabinet below the board, board, back wall, side walls -->
     <geom name="shelf_cabinet" type="box" size="0.225 0.45 0.335" pos="0.525 0 0.335" material="shelf_mat"/>
-    <geom name="shelf_board" type="box" size="0.225 0.45 0.015" pos="0.525 0 0.685" material="shelf_mat" friction="0.5 0.005 0.0001"/>
+    <geom name="shelf_board" type="box" size="0.225 0.45 0.015" pos="0.525 0 0.685" material="shelf_mat" friction="0.4 0.005 0.0001" priority="2"/>
     <geom name="shelf_back" type="box" size="0.01 0.47 0.215" pos="0.76 0 0.885" material="shelf_mat"/>
     <geom name="shelf_side_l" type="box" size="0.235 0.01 0.215" pos="0.535 0.46 0.885" material="shelf_mat"/>
     <geom name="shelf_side_r" type="box" size="0.235 0.01 0.215" pos="0.535 -0.46 0.885" material="shelf_mat"/>
 
     <!-- place bin on its stand -->
     <geom name="bin_stand" type="box" size="0.09 0.09 0.35" pos="0.17 -0.40 0.35" material="shelf_mat"/>
-    <geom name="bin_bottom" type="box" size="0.125 0.125 0.005" pos="0.17 -0.40 0.705" material="bin_mat" friction="0.5 0.005 0.0001"/>
+    <geom name="bin_bottom" type="box" size="0.125 0.125 0.005" pos="0.17 -0.40 0.705" material="bin_mat" friction="0.4 0.005 0.0001" priority="2"/>
     <geom name="bin_wall_xp" type="box" size="0.005 0.125 0.04" pos="0.29 -0.40 0.74" material="bin_mat"/>
     <geom name="bin_wall_xn" type="box" size="0.005 0.125 0.04" pos="0.05 -0.40 0.74" material="bin_mat"/>
     <geom name="bin_wall_yp" type="box" size="0.115 0.005 0.04" pos="0.17 -0.28 0.74" material="bin_mat"/>

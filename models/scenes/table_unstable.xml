@@ -26,7 +26,7 @@
            specular="0 0 0" castshadow="false"/>
     <geom name="floor" type="plane" size="3 3 0.05" material="floor_mat"/>
 
-    <geom name="table_top" type="box" size="0.40 0.50 0.025" pos="0.55 0 0.675" material="wood" friction="0.5 0.005 0.0001"/>
+    <geom name="table_top" type="box" size="0.40 0.50 0.025" pos="0.55 0 0.675" material="wood" friction="0.4 0.005 0.0001" priority="2"/>
     <geom name="table_leg1" type="box" size="0.025 0.025 0.325" pos="0.19 0.46 0.325" material="wood"/>
     <geom name="table_leg2" type="box" size="0.025 0.025 0.325" pos="0.19 -0.46 0.325" material="wood"/>
     <geom name="table_leg3" type="box" size="0.025 0.025 0.325" pos="0.91 0.46 0.325" material="wood"/>

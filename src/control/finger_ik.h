@@ -14,13 +14,16 @@ namespace rg {
 struct FingerIkResult {
   FingerVector q = FingerVector::Zero();
   bool reachable = false;  // false: the closest reachable point along the same direction
+  double miss = 0.0;       // [m] tip distance from the target when it was not reachable
 };
 
 FingerIkResult solve_finger_ik(const FingerGeometry& g, Finger finger, double tip_x, double tip_y,
                                double heading);
 // As solve_finger_ik, with the heading closest to `preferred` (scanned in 0.01 rad steps up to
-// 1 rad either way) whose solution keeps every joint inside the finger's limits; the preferred
-// heading's solution when none does.
+// 1 rad either way) whose solution keeps every joint inside the finger's limits. When none does,
+// the target is out of reach: the result is the nearest tip position inside the limits, with
+// reachable = false and `miss` its distance from the target, so that the caller counts it and
+// no backend ever has to clamp a command.
 FingerIkResult solve_finger_ik_within_limits(const FingerGeometry& g, Finger finger, double tip_x,
                                              double tip_y, double preferred);
 // The heading h of a finger's distal link for joint angles q (inverse of the above's h).

@@ -80,7 +80,9 @@ GraspController::GraspController(const PlatformGeometry& geometry,
   for (Finger f : {kLeft, kRight}) {
     const TipTarget& t = config_.nominal_tip;
     const double y = finger_side(f) * t.y;
-    nominal_q_[f] = solve_finger_ik_within_limits(geometry_.finger, f, t.x, y, t.heading).q;
+    const FingerIkResult r = solve_finger_ik_within_limits(geometry_.finger, f, t.x, y, t.heading);
+    nominal_q_[f] = r.q;
+    if (!r.reachable) ++nominal_unreachable_;
   }
   open_q_ = nominal_q_;
 }
@@ -90,6 +92,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   goal_id_ = goal.id;
   goal_ = goal;
   status_ = GraspStatus{};
+  status_.ik_unreachable = nominal_unreachable_;
   tracker_.reset();
   have_object_ = false;
   retract_failed_ = false;
@@ -112,9 +115,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
     // the tips open around the object at its centre line, the gap the planner asked for
     const double tip_y = 0.5 * goal.open_gap + geometry_.finger.tip_radius;
     for (Finger f : {kLeft, kRight}) {
-      open_q_[f] = solve_finger_ik_within_limits(geometry_.finger, f, grasp_depth_,
-                                                 finger_side(f) * tip_y, 0.0)
-                       .q;
+      open_q_[f] = reach(f, grasp_depth_, finger_side(f) * tip_y, 0.0);
     }
   }
   trajectory_.reset({palm.p, yaw0});
@@ -169,7 +170,7 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
   aiming_ = false;
   if (config_.reflexes.contour_following && !from_above_) {
     // aim the close at the object the proximity sensors see: its near surface is d_palm ahead
-    // of the palm, its radius is what the inward rays leave of the gap between the tips
+    // of the palm ToF, its radius is what the inward rays leave of the gap between the tips
     const ReflexParams& p = config_.reflex;
     const double d_palm = sensors.proximity[kPalm];
     if (d_palm < p.d_far) {
@@ -180,11 +181,10 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
       if (d_l < p.d_in_thresh && d_r < p.d_in_thresh) {
         radius = std::clamp(0.5 * (gap - d_l - d_r), 0.01, 0.08);
       }
-      const double x_aim = d_palm + radius;
+      const double x_aim = geometry_.palm.tof_x + d_palm + radius;
       for (Finger f : {kLeft, kRight}) {
         move_from_[f] = q_[f];
-        move_to_[f] =
-            solve_finger_ik_within_limits(geometry_.finger, f, x_aim, frames_[f].tip.y(), 0.0).q;
+        move_to_[f] = reach(f, x_aim, frames_[f].tip.y(), 0.0);
       }
       move_t0_ = time;
       finger_mode_ = FingerMode::kMove;
@@ -192,7 +192,28 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
       return;
     }
   }
+  if (!config_.reflexes.evaluation && !from_above_) {
+    // the baseline: a simple closing maneuver without feedback (Sec. V-A), every flexion joint
+    // driven towards the closed pose; the object stops the fingers and the position error
+    // under kp_flex is the grip
+    for (Finger f : {kLeft, kRight}) {
+      move_from_[f] = q_[f];
+      move_to_[f] = q_[f];
+      for (int j : {static_cast<int>(kMcp), static_cast<int>(kPip), static_cast<int>(kDip)}) {
+        move_to_[f][j] = std::min(q_[f][j] + config_.grasp.flex_close, geometry_.finger.q_max[j]);
+      }
+    }
+    move_t0_ = time;
+    finger_mode_ = FingerMode::kFlexClose;
+    return;
+  }
   start_squeeze();
+}
+
+FingerVector GraspController::reach(Finger f, double x, double y, double heading) {
+  const FingerIkResult r = solve_finger_ik_within_limits(geometry_.finger, f, x, y, heading);
+  if (!r.reachable) ++status_.ik_unreachable;
+  return r.q;
 }
 
 void GraspController::start_squeeze() {
@@ -351,8 +372,7 @@ void GraspController::start_move(int waypoint, double time) {
   for (Finger f : {kLeft, kRight}) {
     const TipTarget& target = plan_.target[waypoint][f];
     move_from_[f] = q_[f];
-    move_to_[f] =
-        solve_finger_ik_within_limits(geometry_.finger, f, target.x, target.y, target.heading).q;
+    move_to_[f] = reach(f, target.x, target.y, target.heading);
   }
   finger_mode_ = FingerMode::kMove;
 }
@@ -467,6 +487,12 @@ void GraspController::fingers(const RobotState& state, const SensorFrame& sensor
             config_.grasp.hold_stiffness * (hold_point - frames_[f].tip).dot(across) -
             config_.grasp.hold_damping * v_tip.dot(across);
         add_force(f, config_.grasp.squeeze_force * dir + hold * across, cmd);
+        break;
+      }
+      case FingerMode::kFlexClose: {
+        const double s = min_jerk((state.time - move_t0_) / config_.grasp.flex_close_time);
+        q_des = move_from_[f] + s * (move_to_[f] - move_from_[f]);
+        finger_pose(f, q_des, 1.0, cmd);
         break;
       }
       case FingerMode::kMove: {

@@ -37,7 +37,9 @@ class GraspController final : public Controller {
   long command_corrections() const { return bounds_.corrections(); }
 
  private:
-  enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove };
+  // kFlexClose: the baseline's closing maneuver, a flexion of every finger joint towards a
+  // closed pose under the position gains, without feedback
+  enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove, kFlexClose };
 
   void start(const RobotState& state, const Goal& goal);
   void enter(GraspPhase phase, double time);
@@ -46,6 +48,9 @@ class GraspController final : public Controller {
   void begin_regrasp(const SensorFrame& sensors, double time);
   void start_move(int waypoint, double time);
   void start_squeeze();
+  // joint angles that put finger f's tip at (x, y) with the heading nearest `heading`; a target
+  // out of reach gives the nearest reachable pose and is counted in status_.ik_unreachable
+  FingerVector reach(Finger f, double x, double y, double heading);
   void begin_transport(double time);
   void begin_retract(double time, bool failed);
   void hold_arm(double time);
@@ -77,6 +82,7 @@ class GraspController final : public Controller {
 
   FingerMode finger_mode_ = FingerMode::kOpenWithFields;
   std::array<FingerVector, 2> nominal_q_{};
+  int nominal_unreachable_ = 0;  // nominal tips out of reach (counted into every trial)
   // re-grasp execution
   RegraspPlan plan_{};
   int plan_waypoint_ = 0;

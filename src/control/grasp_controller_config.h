@@ -45,6 +45,8 @@ struct GraspParams {
   double hold_damping = 2.0;         // [N s/m]
   double min_close_time = 0.25;      // [s] closing before a re-grasp may be planned
   double baseline_close_time = 0.8;  // [s] the baseline's closing time before it lifts
+  double flex_close = 1.0;           // [rad] the baseline's closing: added to MCP, PIP and DIP
+  double flex_close_time = 0.4;      // [s] over which the closing flexion is commanded
   int max_regrasps = 3;
   double regrasp_move_time = 0.35;  // [s] per re-grasp waypoint
   double empty_q_tip = 0.35;        // [rad] tips this far closed with no contact: empty hand

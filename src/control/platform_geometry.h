@@ -62,9 +62,17 @@ struct FingerGeometry {
   double qd_max = 8.0;
 };
 
+// The palm between the finger bases (gripper frame, origin on the abduction axes' line).
+struct PalmGeometry {
+  // palm ToF origin ahead of the abduction axes, on the palm sensor block's face: the group's
+  // public hand model has palm_tof at x = 0.118 m and the finger bases at x = 0.097 m
+  double tof_x = 0.021;
+};
+
 struct PlatformGeometry {
   ArmGeometry arm;
   FingerGeometry finger;
+  PalmGeometry palm;
 };
 
 }  // namespace rg

@@ -243,7 +243,8 @@ int ClutterScene::fill(const mjModel* m, mjData* d, std::mt19937_64& rng) {
 namespace rg {
 
 ModelPtr build_clutter_model(const Scenario& s) {
-  ModelPtr m = build_model(s.model.scene, clutter_pool(s.clutter), s.model.timestep);
+  ModelPtr m = build_model(s.model.scene, clutter_pool(s.clutter), s.model.timestep, "",
+                           s.scene.surface_friction);
   // a shelf of objects touching each other, and the rest parked on the floor, need more contact
   // and constraint rows than MuJoCo sizes for by default
   m->nconmax = std::max(m->nconmax, 1500);

@@ -63,6 +63,9 @@ struct ObjectConfig {
 
 struct SceneConfig {
   double surface_z = 0.70;  // [m] height of the support surface the object rests on
+  // sliding friction of the support surfaces against every object (world geoms of priority 2,
+  // which MuJoCo lets set the pair's friction); 0 keeps the model file's
+  double surface_friction = 0.4;
 };
 
 struct ArmConfig {
@@ -118,17 +121,20 @@ struct TaskConfig {
   std::array<double, 2> target_xy = {0.55, 0.0};   // [m] nominal grasp location, world
   std::array<double, 2> place_xy = {0.45, -0.25};  // [m] where the object is set down
   double approach_yaw = 0.0;                       // [rad]
-  double grasp_depth = 0.115;                      // [m] palm -> object centre at the target
-  double approach_distance = 0.20;                 // [m]
-  double approach_speed = 0.25;                    // [m/s]
-  double speed = 0.5;                              // [m/s] peak palm speed elsewhere
-  double acceleration = 2.0;                       // [m/s^2]
-  double lift_height = 0.10;                       // [m]
-  double release_time = 0.4;                       // [s]
-  double retract_distance = 0.08;                  // [m]
-  double place_tolerance = 0.03;                   // [m] success: left within this of place_xy
-  double upright_tolerance_deg = 20.0;             // success: left standing within this tilt
-  double time_limit = 15.0;                        // [s] simulated, per trial
+  // [m] palm (abduction axes) -> object centre at the target: the palm ToF offset (21 mm) +
+  // d_near (50 mm) + the cup's radius (32.5 mm), so that the hand arrives at the nominal location
+  // as beta_near would stop it there (README, "Nominal grasp depth")
+  double grasp_depth = 0.1035;
+  double approach_distance = 0.20;      // [m]
+  double approach_speed = 0.25;         // [m/s]
+  double speed = 0.5;                   // [m/s] peak palm speed elsewhere
+  double acceleration = 2.0;            // [m/s^2]
+  double lift_height = 0.10;            // [m]
+  double release_time = 0.4;            // [s]
+  double retract_distance = 0.08;       // [m]
+  double place_tolerance = 0.03;        // [m] success: left within this of place_xy
+  double upright_tolerance_deg = 20.0;  // success: left standing within this tilt
+  double time_limit = 15.0;             // [s] simulated, per trial
 };
 
 struct GridConfig {

@@ -169,6 +169,10 @@ Keys make_keys() {
 
   add_number(k, "scene.surface_z", RG_FIELD(scene.surface_z), {-10, 10},
              "height of the surface the object rests on [m]");
+  add_number(
+      k, "scene.surface_friction", RG_FIELD(scene.surface_friction), {0, 2},
+      "sliding friction of the support surfaces (world geoms of priority 2: table top, shelf "
+      "board, bin) against every object; 0 keeps the model's");
 
   add_string(k, "object.kind", RG_FIELD(object.kind), {"cup", "apple", "can", "bowl", "coffee"},
              "object model, models/objects/<kind>.xml");

@@ -70,6 +70,14 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
   return ModelPtr(m);
 }
 
+// The support surfaces are the world body's geoms of priority 2 (models/README.md): their
+// friction, not the object's, is the pair's.
+void set_surface_friction(mjModel* m, double friction) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == 0 && m->geom_priority[g] == 2) m->geom_friction[3 * g] = friction;
+  }
+}
+
 void scale_object(mjModel* m, int body, const ObjectSpec& spec) {
   const double s = spec.scale;
   double mass_ratio = s * s * s;
@@ -102,7 +110,7 @@ void install_mujoco_handlers() {
 }
 
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
-                     double timestep, const std::string& extra_worldbody) {
+                     double timestep, const std::string& extra_worldbody, double surface_friction) {
   const std::string scene = resolve_data_path(scene_path, "model.scene");
   std::ostringstream xml;
   namespace fs = std::filesystem;
@@ -132,6 +140,7 @@ ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec
   // ToF and fingertip sensing is synthesized by the backend at the sensor rate; MuJoCo's own
   // sensors (kept in the MJCF for the viewer) would cost a ray cast per step.
   m->opt.disableflags |= mjDSBL_SENSOR;
+  if (surface_friction > 0) set_surface_friction(m.get(), surface_friction);
   // recompute the constants that depend on masses (invweight, dof_M0) after the edits
   DataPtr d(mj_makeData(m.get()));
   mj_setConst(m.get(), d.get());
@@ -140,7 +149,7 @@ ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec
 
 ModelPtr build_model(const Scenario& s) {
   ObjectSpec object{"object", s.object.kind, s.object.scale, s.object.mass, s.object.friction};
-  return build_model(s.model.scene, {object}, s.model.timestep);
+  return build_model(s.model.scene, {object}, s.model.timestep, "", s.scene.surface_friction);
 }
 
 double object_bottom_depth(const mjModel* m, int body_id) {

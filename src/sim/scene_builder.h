@@ -34,9 +34,11 @@ struct ObjectSpec {
 };
 
 // Compiles the scene with `objects` added; throws ConfigError naming the file and the fix.
-// `extra_worldbody` is MJCF inserted into <worldbody> (fixtures for tests, props).
+// `extra_worldbody` is MJCF inserted into <worldbody> (fixtures for tests, props);
+// `surface_friction` > 0 replaces the support surfaces' friction (scene.surface_friction).
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
-                     double timestep, const std::string& extra_worldbody = "");
+                     double timestep, const std::string& extra_worldbody = "",
+                     double surface_friction = 0.0);
 // The scenario's scene with its one object (body "object").
 ModelPtr build_model(const Scenario& scenario);
 

@@ -122,6 +122,56 @@ TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
   EXPECT_EQ(c.status().trigger, TriggerCause::kTarget);
 }
 
+TEST(GraspController, AnUnreachableFingerTargetIsCountedNeverClamped) {
+  GraspControllerConfig cfg = config_of(ControllerKind::kFull);
+  cfg.nominal_tip = {0.20, 0.08, 0.0};  // 20 cm ahead of the palm: beyond either finger
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  const JointCommand cmd = c.update(s, empty_frame(), nominal_goal());
+  EXPECT_EQ(c.status().ik_unreachable, 2);  // both fingers
+  const FingerGeometry g;
+  for (int i = 0; i < kFingerJoints; ++i) {
+    EXPECT_GE(cmd.finger[i].q_des, g.q_min[i % kFingerJointsPerFinger]) << i;
+    EXPECT_LE(cmd.finger[i].q_des, g.q_max[i % kFingerJointsPerFinger]) << i;
+  }
+  EXPECT_EQ(c.command_corrections(), 0) << "the controller itself kept the command in range";
+  // a new goal restarts the count from the nominal pose's own
+  Goal again = nominal_goal();
+  again.id = 2;
+  c.update(s, empty_frame(), again);
+  EXPECT_EQ(c.status().ik_unreachable, 2);
+}
+
+TEST(GraspController, TheBaselineClosesByFlexionWithoutFeedback) {
+  const GraspControllerConfig cfg = config_of(ControllerKind::kBaseline);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  const SensorFrame f = empty_frame();
+  JointCommand cmd;
+  int i = 0;
+  for (; i < 6000 && c.status().phase == GraspPhase::kApproach; ++i) {
+    s.time = i / 300.0;
+    cmd = c.update(s, f, nominal_goal());
+  }
+  ASSERT_EQ(c.status().phase, GraspPhase::kClosing);
+  const JointCommand open = cmd;
+  for (int k = 0; k < 300 * cfg.grasp.flex_close_time + 3; ++k, ++i) {
+    s.time = i / 300.0;
+    cmd = c.update(s, f, nominal_goal());
+  }
+  for (int fi = 0; fi < 2; ++fi) {
+    for (int j : {1, 2, 3}) {
+      const int k = fi * kFingerJointsPerFinger + j;
+      // s.finger_q stays at zero here, so the closed pose is zero + flex_close (within limits)
+      EXPECT_NEAR(cmd.finger[k].q_des, std::min(cfg.grasp.flex_close, FingerGeometry{}.q_max[j]),
+                  1e-9)
+          << k;
+      EXPECT_GE(cmd.finger[k].q_des, open.finger[k].q_des - 1e-12) << k;
+      EXPECT_EQ(cmd.finger[k].tau_ff, 0.0) << "no force control in the baseline's close";
+    }
+  }
+}
+
 TEST(GraspController, GivesUpAfterTFailWithoutAGrasp) {
   GraspControllerConfig cfg = config_of(ControllerKind::kPartial);
   GraspController c(PlatformGeometry{}, cfg);
