@@ -217,6 +217,7 @@ FingerVector GraspController::reach(Finger f, double x, double y, double heading
 }
 
 void GraspController::start_squeeze() {
+  still_since_ = -1.0;
   for (Finger f : {kLeft, kRight}) {
     squeeze_heading_[f] = finger_heading(q_[f]);
     squeeze_hold_[f] = frames_[f].tip;
@@ -262,13 +263,21 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
         break;
       }
       const GraspEvaluation eval = evaluate_grasp(sensors, tip_speed_, p);
+      // an attempt has ended when the tips have stayed below gamma_v for settle_time: gamma_v
+      // alone is met while they are still closing
+      if (!eval.tips_still) {
+        still_since_ = -1.0;
+      } else if (still_since_ < 0) {
+        still_since_ = t;
+      }
+      const bool settled = still_since_ >= 0 && t - still_since_ >= config_.grasp.settle_time;
       const bool accept = eval.success();  // eq. (10), as the paper
       if (accept && elapsed >= config_.grasp.min_close_time) {
         status_.grasp_time = t;
         begin_transport(t);
       } else if (t - status_.trigger_time > p.t_fail) {
         begin_retract(t, true);
-      } else if (elapsed >= config_.grasp.min_close_time && eval.tips_still) {
+      } else if (elapsed >= config_.grasp.min_close_time && settled) {
         const bool touching = sensors.tip[0].in_contact || sensors.tip[1].in_contact;
         const bool closed =
             q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;

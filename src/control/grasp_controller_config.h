@@ -44,9 +44,12 @@ struct GraspParams {
   double hold_stiffness = 200.0;     // [N/m] holds the tip on its closing line
   double hold_damping = 2.0;         // [N s/m]
   double min_close_time = 0.25;      // [s] closing before a re-grasp may be planned
+  double settle_time = 0.15;         // [s] the tips below gamma_v this long: the attempt has ended
   double baseline_close_time = 0.8;  // [s] the baseline's closing time before it lifts
-  double flex_close = 1.0;           // [rad] the baseline's closing: added to MCP, PIP and DIP
-  double flex_close_time = 0.4;      // [s] over which the closing flexion is commanded
+  // [rad] the baseline's closing, added to MCP, PIP and DIP: at kp_flex (2.5 N m/rad) a stalled
+  // joint squeezes with at most 1.5 N m, about a third of the XM430's stall torque
+  double flex_close = 0.6;
+  double flex_close_time = 0.4;  // [s] over which the closing flexion is commanded
   int max_regrasps = 3;
   double regrasp_move_time = 0.35;  // [s] per re-grasp waypoint
   double empty_q_tip = 0.35;        // [rad] tips this far closed with no contact: empty hand

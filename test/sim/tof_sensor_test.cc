@@ -9,10 +9,11 @@
 namespace rg {
 namespace {
 
-// The hand held level with its palm at (0.45, 0, 0.85); a thin plate stands `gap` ahead of it.
+// The hand held level with its palm at (0.45, 0, 0.85); a thin plate stands `gap` ahead of the
+// palm ToF, which sits on the palm block 21 mm ahead of the palm origin (the finger bases' line).
 SensorFrame sense_with_plate_ahead(double gap) {
   Scenario s;
-  const double face = 0.45 + gap;
+  const double face = 0.45 + PlatformGeometry{}.palm.tof_x + gap;
   const std::string plate =
       "<geom type=\"box\" contype=\"0\" conaffinity=\"0\" size=\"0.005 0.02 "
       "0.02\" pos=\"" +
