@@ -88,6 +88,7 @@ void SimBackend::reset(const std::array<double, kArmJoints>& arm_q,
   fault_.clear();
   peak_tip_force_ = 0.0;
   peak_grip_force_ = 0.0;
+  first_finger_contact_time_ = -1.0;
   motor_tau_.fill(0.0);
   // hold the initial pose until the first command arrives
   for (int i = 0; i < kArmJoints; ++i) command_.arm[i] = {arm_q[i], 0, 0, 0, 0};
@@ -199,7 +200,7 @@ Status SimBackend::write(const JointCommand& command) {
       if (finger_pd_.due(step_)) apply_finger_pd();
     }
     mj_step2(m_, d_.get());
-    track_grip_force();
+    track_object_contacts(t0);
     // efc forces and contacts now describe the step's start: sample them with that time
     if (sensors_.due(step_)) sample_sensors(t0);
     if (observer_ && observer_schedule_.due(step_)) observer_(m_, d_.get());
@@ -251,23 +252,38 @@ void SimBackend::sample_sensors(double time) {
   pipeline_.push(time, ideal_);
 }
 
-void SimBackend::track_grip_force() {
+int SimBackend::object_contact_part(const mjContact& c) const {
+  const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+  return b1 == object_body_ ? grip_part_[b2] : b2 == object_body_ ? grip_part_[b1] : -1;
+}
+
+int SimBackend::finger_object_contacts() const {
+  if (object_body_ < 0) return 0;
+  int n = 0;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const int part = object_contact_part(d_->contact[i]);
+    if (part == 0 || part == 1) ++n;
+  }
+  return n;
+}
+
+void SimBackend::track_object_contacts(double time) {
   if (object_body_ < 0) return;
   // after mj_step2 the contacts and their efc forces belong to the same step
   mjtNum total[3][3] = {};
   bool touching = false;
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];
-    const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
-    const int part = b1 == object_body_ ? grip_part_[b2] : b2 == object_body_ ? grip_part_[b1] : -1;
+    const int part = object_contact_part(c);
     if (part < 0) continue;
     mjtNum local[6], world[3];
     mj_contactForce(m_, d_.get(), i, local);
     mju_mulMatTVec(world, c.frame, local, 3, 3);
     // sum per part in one sign convention: the force on geom2
-    const mjtNum sign = b2 == object_body_ ? 1.0 : -1.0;
+    const mjtNum sign = m_->geom_bodyid[c.geom2] == object_body_ ? 1.0 : -1.0;
     for (int k = 0; k < 3; ++k) total[part][k] += sign * world[k];
     touching = true;
+    if (part != 2 && first_finger_contact_time_ < 0) first_finger_contact_time_ = time;
   }
   if (!touching) return;
   for (const auto& f : total) peak_grip_force_ = std::max(peak_grip_force_, mju_norm3(f));

@@ -61,6 +61,12 @@ class SimBackend final : public Backend {
   // [N] the largest force one finger (or the palm) has exerted on body "object", over every
   // physics step since reset (ground truth, for the safety bound; 0 without an object).
   double peak_grip_force() const { return peak_grip_force_; }
+  // [s] start of the first physics step since reset with a contact between a finger geom (a body
+  // under l_base or r_base) and body "object"; -1 while there has been none (ground truth).
+  double first_finger_contact_time() const { return first_finger_contact_time_; }
+  // Contacts between a finger geom and body "object" in the current contact list (the last
+  // physics step's): the hand holds the object, ground truth.
+  int finger_object_contacts() const;
   const PlatformMap& map() const { return map_; }
   const mjModel* model() const { return m_; }
   const mjData* data() const { return d_.get(); }
@@ -75,7 +81,9 @@ class SimBackend final : public Backend {
   void apply_finger_pd();
   void sample_sensors(double time);  // `time`: when the data in mjData was valid
   bool check_warnings();
-  void track_grip_force();
+  void track_object_contacts(double time);  // `time`: the step's start, when they were found
+  // grip_part_ of the body an object contact touches (-1: not the object, or not the hand)
+  int object_contact_part(const mjContact& c) const;
 
   const mjModel* m_;
   DataPtr d_;
@@ -92,6 +100,7 @@ class SimBackend final : public Backend {
   std::string fault_;
   double peak_tip_force_ = 0.0;
   double peak_grip_force_ = 0.0;
+  double first_finger_contact_time_ = -1.0;
   int object_body_ = -1;
   std::vector<int> grip_part_;  // per body: 0 left finger, 1 right finger, 2 palm, -1 other
   SensorFrame ideal_{};
