@@ -21,7 +21,6 @@ arm:
 controller:
   kind: full
 task:
-  place_tolerance: 0.03
   time_limit: 15
 clutter:
   count: 6

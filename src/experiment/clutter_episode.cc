@@ -215,6 +215,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     } else if (target_index < 0) {
       a.outcome = ClutterOutcome::kFalsePositive;
     } else if (scene.where(backend.data(), target_index) == ObjectPlace::kBin) {
+      // the bin is the place here: not the grid trial's set-down rule (task.set_down_tolerance)
       a.outcome = ClutterOutcome::kSuccess;
     } else if (g.grasp_time >= 0) {
       a.outcome = ClutterOutcome::kDropped;

@@ -23,6 +23,26 @@ double tilt_of(const Pose3& p) {
   return std::acos(std::clamp(up_z, -1.0, 1.0));
 }
 
+double yaw_of(const Pose3& p) {
+  // heading of the body's x axis about world z
+  const auto& q = p.quat;
+  return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+}
+
+// The object's centre in the gripper frame (site "palm"), ground truth [m].
+std::array<double, 3> in_palm_frame(const SimBackend& backend, int object_body) {
+  const mjData* d = backend.data();
+  const int site = backend.map().palm_site;
+  const mjtNum* origin = d->site_xpos + 3 * site;
+  const mjtNum* R = d->site_xmat + 9 * site;  // palm frame -> world, row-major
+  const mjtNum* p = d->xpos + 3 * object_body;
+  std::array<double, 3> local{};
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) local[i] += R[3 * k + i] * (p[k] - origin[k]);
+  }
+  return local;
+}
+
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -87,7 +107,11 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   rec.controller = to_string(kind);
   rec.dx_mm = offset[0] * 1e3;
   rec.dy_mm = offset[1] * 1e3;
+  rec.obj_start_x_mm = start.pos[0] * 1e3;
+  rec.obj_start_y_mm = start.pos[1] * 1e3;
   bool lifted = false, fell_before_lift = false;
+  bool lift_seen = false, release_seen = false;
+  Pose3 at_release;
   double finished_at = -1.0;
   RobotState state;
   SensorFrame sensors;
@@ -96,6 +120,22 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   while (status == Status::kOk && state.time < s.task.time_limit) {
     const JointCommand cmd = controller.update(state, sensors, goal_);
     command_check.check(cmd, state.time);
+    // the physics still holds the state the controller just decided on: look before it acts
+    const GraspPhase phase = controller.status().phase;
+    if (!lift_seen && phase == GraspPhase::kLift) {
+      lift_seen = true;
+      const std::array<double, 3> in_hand = in_palm_frame(backend, object_body);
+      rec.grasp_dx_mm = in_hand[0] * 1e3;
+      rec.grasp_dy_mm = in_hand[1] * 1e3;
+      rec.grasp_dz_mm = in_hand[2] * 1e3;
+    }
+    if (!release_seen && phase == GraspPhase::kRelease) {
+      release_seen = true;
+      // "still in the hand" is the contact test (any finger geom touching the object), not the
+      // in-hand offset at lift: contacts are exact in the simulation and need no tolerance
+      rec.release_contacts = backend.finger_object_contacts();
+      at_release = backend.body_pose(object_body);
+    }
     if (observer) observer({state, sensors, controller.status(), backend});
     status = backend.write(cmd);
     if (status != Status::kOk) break;
@@ -122,25 +162,49 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
     if (i) rec.regrasp_kinds += "+";
     rec.regrasp_kinds += to_string(result.status.regrasp_kinds[i]);
   }
+  for (int i = 0; i < std::min<int>(result.status.regrasps, result.status.regrasp_reasons.size());
+       ++i) {
+    if (i) rec.regrasp_reasons += "+";
+    rec.regrasp_reasons += to_string(result.status.regrasp_reasons[i]);
+  }
+  rec.ik_unreachable = result.status.ik_unreachable;
+  rec.first_contact_time = backend.first_finger_contact_time();
   rec.peak_force = backend.peak_tip_force();
   rec.peak_grip_force = backend.peak_grip_force();
   rec.command_violations = command_check.violations();
   result.first_command_violation = command_check.first();
 
   const Pose3 end = backend.body_pose(object_body);
-  const double place_error = std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]);
+  rec.obj_end_x_mm = end.pos[0] * 1e3;
+  rec.obj_end_y_mm = end.pos[1] * 1e3;
+  rec.obj_end_z_mm = end.pos[2] * 1e3;
+  rec.obj_end_tilt_deg = tilt_of(end) / kDeg;
+  rec.obj_end_yaw_deg = yaw_of(end) / kDeg;
+  rec.place_error_mm = std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]) * 1e3;
+  if (release_seen) {
+    rec.set_down_mm =
+        std::hypot(end.pos[0] - at_release.pos[0], end.pos[1] - at_release.pos[1]) * 1e3;
+  }
+  // The paper's success: grasped, then transported to the place position. Here: carried (lifted),
+  // still in the hand when the release began, and set down there: resting, standing, and no
+  // further than set_down_tolerance from where the release began (not dropped from height, not
+  // knocked away by the retracting hand). Where the place position ends up relative to
+  // task.place_xy depends on how well the controller knows the object in its hand, so
+  // place_error_mm is recorded, not gated.
   const bool resting = std::abs(end.pos[2] - start.pos[2]) < 0.01;
   const bool upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
+  const bool in_hand_at_release = rec.release_contacts > 0;
+  const bool set_down = release_seen && rec.set_down_mm <= s.task.set_down_tolerance * 1e3;
   if (!backend.fault().empty()) {
     rec.outcome = TrialOutcome::kSimFault;
     rec.fault = backend.fault();
   } else if (fell_before_lift) {
     rec.outcome = TrialOutcome::kKnockedOver;
-  } else if (result.status.phase == GraspPhase::kDone && lifted && resting && upright &&
-             place_error <= s.task.place_tolerance) {
+  } else if (result.status.phase == GraspPhase::kDone && lifted && in_hand_at_release && resting &&
+             upright && set_down) {
     rec.outcome = TrialOutcome::kSuccess;
   } else if (lifted || result.status.grasp_time >= 0) {
-    // carried, or held and lifting when it slipped out
+    // carried, or held and lifting when it slipped out; lost before the release, or not set down
     rec.outcome = TrialOutcome::kDropped;
   } else if (!result.status.finished()) {
     rec.outcome = TrialOutcome::kTimeout;

@@ -4,11 +4,13 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 #include "core/error.h"
@@ -19,16 +21,29 @@ namespace {
 
 constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
                                          "dropped", "timeout", "sim_fault"};
-constexpr int kColumns = 17;
+constexpr int kColumns = 33;
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
 // to_chars is locale-independent, unlike printf's %f.
 void append_fixed(std::string& out, double v, int precision) {
-  if (v == 0.0) v = 0.0;  // no "-0.0" for a value that rounds to zero exactly
   char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, precision);
-  out.append(buf, res.ptr);
+  auto res = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, precision);
+  // a value too large for the buffer (a diverged simulation): the shortest exact form instead
+  if (res.ec != std::errc()) res = std::to_chars(buf, buf + sizeof(buf), v);
+  // no "-0.00" for a value that rounds to zero: it would read back as 0 and print without the
+  // sign, and merge must write the rows it reads byte for byte
+  const char* begin = buf;
+  if (buf[0] == '-' && std::string_view(buf + 1, res.ptr - buf - 1).find_first_not_of("0.") ==
+                           std::string_view::npos) {
+    ++begin;
+  }
+  out.append(begin, static_cast<std::size_t>(res.ptr - begin));
+}
+
+// The columns a trial may not have measured: empty for NaN (kNotMeasured) or any non-finite value.
+void append_measured(std::string& out, double v, int precision) {
+  if (std::isfinite(v)) append_fixed(out, v, precision);
 }
 
 void append_string(std::string& out, const std::string& s) {
@@ -105,6 +120,10 @@ double parse_double(const std::string& s, const char* column, const std::string&
   return v;
 }
 
+double parse_measured(const std::string& s, const char* column, const std::string& where) {
+  return s.empty() ? kNotMeasured : parse_double(s, column, where);
+}
+
 std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open for reading; fix: check the --out directory");
@@ -130,13 +149,16 @@ TrialOutcome outcome_from_string(const std::string& name) {
 const std::string& trial_csv_header() {
   static const std::string header =
       "controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,"
-      "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations";
+      "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,"
+      "obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,"
+      "obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,"
+      "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm";
   return header;
 }
 
 std::string format_trial_row(const TrialRecord& r) {
   std::string out;
-  out.reserve(160);
+  out.reserve(320);
   append_string(out, r.controller);
   out += ',' + std::to_string(r.cell) + ',' + std::to_string(r.ix) + ',' + std::to_string(r.iy);
   out += ',';
@@ -160,7 +182,23 @@ std::string format_trial_row(const TrialRecord& r) {
   out += ',';
   append_fixed(out, r.peak_grip_force, 3);
   out += ',' + std::to_string(r.command_violations);
+  for (double mm : {r.obj_start_x_mm, r.obj_start_y_mm, r.obj_end_x_mm, r.obj_end_y_mm,
+                    r.obj_end_z_mm, r.obj_end_tilt_deg, r.obj_end_yaw_deg, r.place_error_mm,
+                    r.grasp_dx_mm, r.grasp_dy_mm, r.grasp_dz_mm}) {
+    out += ',';
+    append_measured(out, mm, 2);  // mm and degrees alike: 0.01
+  }
+  out += ',';
+  append_fixed(out, r.first_contact_time, 4);
+  out += ',' + std::to_string(r.ik_unreachable) + ',';
+  append_string(out, r.regrasp_reasons);
+  out += ',' + std::to_string(r.release_contacts) + ',';
+  append_measured(out, r.set_down_mm, 2);
   return out;
+}
+
+std::vector<std::string> split_trial_row(const std::string& line, const std::string& where) {
+  return split_fields(line, where);
 }
 
 TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
@@ -195,6 +233,22 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
   r.fault = f[14];
   r.peak_grip_force = parse_double(f[15], "peak_grip_force_n", where);
   r.command_violations = parse_int(f[16], "command_violations", where);
+  r.obj_start_x_mm = parse_measured(f[17], "obj_start_x_mm", where);
+  r.obj_start_y_mm = parse_measured(f[18], "obj_start_y_mm", where);
+  r.obj_end_x_mm = parse_measured(f[19], "obj_end_x_mm", where);
+  r.obj_end_y_mm = parse_measured(f[20], "obj_end_y_mm", where);
+  r.obj_end_z_mm = parse_measured(f[21], "obj_end_z_mm", where);
+  r.obj_end_tilt_deg = parse_measured(f[22], "obj_end_tilt_deg", where);
+  r.obj_end_yaw_deg = parse_measured(f[23], "obj_end_yaw_deg", where);
+  r.place_error_mm = parse_measured(f[24], "place_error_mm", where);
+  r.grasp_dx_mm = parse_measured(f[25], "grasp_dx_mm", where);
+  r.grasp_dy_mm = parse_measured(f[26], "grasp_dy_mm", where);
+  r.grasp_dz_mm = parse_measured(f[27], "grasp_dz_mm", where);
+  r.first_contact_time = parse_double(f[28], "first_contact_time_s", where);
+  r.ik_unreachable = parse_int(f[29], "ik_unreachable", where);
+  r.regrasp_reasons = f[30];
+  r.release_contacts = parse_int(f[31], "release_contacts", where);
+  r.set_down_mm = parse_measured(f[32], "set_down_mm", where);
   return r;
 }
 

@@ -1,14 +1,22 @@
 #pragma once
 // trials.csv (DESIGN.md §9): one row per finished trial, appended and flushed as trials finish so
 // a killed study loses nothing it already wrote and can resume. Numbers are printed with fixed,
-// locale-independent formats: offsets "%.2f" mm, times "%.4f" s, forces "%.3f" N. peak_grip_force_n
-// is the largest force one finger (or the palm) exerted on the object; command_violations counts
-// the controller ticks whose command broke a joint or torque limit (command_check.h).
+// locale-independent formats: offsets and positions "%.2f" mm, angles "%.2f" deg, times "%.4f" s,
+// forces "%.3f" N. peak_grip_force_n is the largest force one finger (or the palm) exerted on the
+// object; command_violations counts the controller ticks whose command broke a joint or torque
+// limit (command_check.h). The object columns are simulation ground truth (trial_record.h).
 //
 // Columns, in order:
 //   controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,
-//   regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations
+//   regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,
+//   obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,
+//   obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,
+//   ik_unreachable,regrasp_reasons,release_contacts,set_down_mm
 // success is 0|1; outcome is one of success|missed|knocked_over|dropped|timeout|sim_fault.
+// Sentinels: time_to_grasp_s and first_contact_time_s are -1 when it never happened,
+// release_contacts is -1 when the controller never released; the mm/deg columns from obj_start_x_mm
+// on, and set_down_mm, are empty when not measured (grasp_d*_mm without a lift, set_down_mm
+// without a release) or not finite, and read back as NaN.
 // Strings are quoted (RFC 4180, "" for a quote) when they hold a comma or a quote; line breaks
 // and other control characters in strings are written as spaces so one row is one line.
 
@@ -30,6 +38,10 @@ std::string format_trial_row(const TrialRecord& record);
 
 // Parses one row (no newline). Throws ConfigError "where: reason; fix" for a malformed row.
 TrialRecord parse_trial_row(const std::string& line, const std::string& where);
+
+// Splits one row into its fields (quotes undone), without checking them. Throws ConfigError for
+// a malformed quote.
+std::vector<std::string> split_trial_row(const std::string& line, const std::string& where);
 
 // A last line without its newline: the row a killed run was writing.
 struct TornTail {

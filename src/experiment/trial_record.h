@@ -2,15 +2,19 @@
 // One finished trial of a study: a row of trials.csv. Offsets in millimetres (DESIGN.md §5),
 // times in simulated seconds.
 
+#include <limits>
 #include <string>
 
 namespace rg {
+
+// A quantity a trial did not measure (no lift, no release): NaN, an empty field in trials.csv.
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
 enum class TrialOutcome {
   kSuccess,
   kMissed,       // never held the object (it stayed on the table, standing)
   kKnockedOver,  // the object fell over before it was lifted
-  kDropped,      // lifted, then lost, or not left standing at the place position
+  kDropped,      // lifted (or held), then lost, or not set down standing where it was released
   kTimeout,      // the controller did not finish within the trial's time limit
   kSimFault,     // MuJoCo raised a warning (the trial's physics is not trustworthy)
 };
@@ -39,6 +43,24 @@ struct TrialRecord {
   // (experiment/command_check.h)
   double peak_grip_force = 0.0;
   int command_violations = 0;
+  // Where the object was and went (simulation ground truth, world frame [mm], angles [deg]):
+  // its centre at the start and after the settle time, its tilt from upright and its yaw about
+  // world z at the end, and the end's xy distance from task.place_xy (recorded, not a gate).
+  double obj_start_x_mm = 0.0, obj_start_y_mm = 0.0;
+  double obj_end_x_mm = 0.0, obj_end_y_mm = 0.0, obj_end_z_mm = 0.0;
+  double obj_end_tilt_deg = 0.0, obj_end_yaw_deg = 0.0;
+  double place_error_mm = 0.0;
+  // The object's centre in the gripper frame (site "palm": x forward, y towards the left finger,
+  // z up) when the lift began [mm]; NaN when there was no lift.
+  double grasp_dx_mm = kNotMeasured, grasp_dy_mm = kNotMeasured, grasp_dz_mm = kNotMeasured;
+  double first_contact_time = -1.0;  // [s] first finger-object contact (-1: none)
+  int ik_unreachable = 0;            // finger IK targets replaced by the nearest reachable one
+  std::string regrasp_reasons;       // e.g. "beyond_tips+straddle", one per re-grasp
+  // The release (the success rule's "set down"): finger-object contacts when the controller
+  // entered kRelease (-1: it never did), and the xy distance [mm] the object moved from there to
+  // its end position (NaN without a release).
+  int release_contacts = -1;
+  double set_down_mm = kNotMeasured;
 };
 
 }  // namespace rg

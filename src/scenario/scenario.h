@@ -126,9 +126,9 @@ struct TaskConfig {
   double lift_height = 0.10;                       // [m]
   double release_time = 0.4;                       // [s]
   double retract_distance = 0.08;                  // [m]
-  double place_tolerance = 0.03;                   // [m] success: left within this of place_xy
-  double upright_tolerance_deg = 20.0;             // success: left standing within this tilt
-  double time_limit = 15.0;                        // [s] simulated, per trial
+  double set_down_tolerance = 0.02;     // [m] success: xy moved at most this from release to rest
+  double upright_tolerance_deg = 20.0;  // success: left standing within this tilt
+  double time_limit = 15.0;             // [s] simulated, per trial
 };
 
 struct GridConfig {

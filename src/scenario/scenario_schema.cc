@@ -276,8 +276,8 @@ Keys make_keys() {
              "hand opening time at the place location [s]");
   add_number(k, "task.retract_distance", RG_FIELD(task.retract_distance), {0, 1},
              "withdrawal after release [m]");
-  add_number(k, "task.place_tolerance", RG_FIELD(task.place_tolerance), {0, 1},
-             "success: object left within this of place_xy [m]");
+  add_number(k, "task.set_down_tolerance", RG_FIELD(task.set_down_tolerance), {0, 1},
+             "success: object rests within this (xy) of where the release began [m]");
   add_number(k, "task.upright_tolerance_deg", RG_FIELD(task.upright_tolerance_deg), {0, 90},
              "success: object left standing within this tilt [deg]");
   add_number(k, "task.time_limit", RG_FIELD(task.time_limit), {0.1, 600},

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "scenario/scenario_loader.h"
 
 namespace rg {
@@ -39,6 +42,104 @@ TEST_F(GraspTrialTest, AMujocoWarningIsRecordedAsASimulationFault) {
                                     [](SimBackend& b) { b.mutable_data()->qvel[0] = 1e300; });
   EXPECT_EQ(r.record.outcome, TrialOutcome::kSimFault);
   EXPECT_NE(r.record.fault.find("mjWARN_"), std::string::npos) << r.record.fault;
+}
+
+// The nominal cell of the grid study as the study runs it (its seed), with the full controller:
+// the new columns tell one consistent story.
+TEST_F(GraspTrialTest, NominalCellColumnsAreConsistentWithTheSuccessRule) {
+  const TrialResult r =
+      runner_.run(ControllerKind::kFull, {0.0, 0.0}, trial_seed(s_.seed, ControllerKind::kFull, 0));
+  const TrialRecord& rec = r.record;
+  ASSERT_TRUE(rec.success) << to_string(rec.outcome);
+  EXPECT_NEAR(rec.obj_start_x_mm, s_.task.target_xy[0] * 1e3, 1e-6);
+  EXPECT_NEAR(rec.obj_start_y_mm, s_.task.target_xy[1] * 1e3, 1e-6);
+  // touched before the grasp was declared, and before the trial ended
+  EXPECT_GE(rec.first_contact_time, 0.0);
+  EXPECT_LE(rec.first_contact_time, rec.time_to_grasp);
+  // the cup ahead of the palm, between the fingers, at the lift
+  ASSERT_TRUE(std::isfinite(rec.grasp_dx_mm) && std::isfinite(rec.grasp_dy_mm) &&
+              std::isfinite(rec.grasp_dz_mm));
+  EXPECT_GT(rec.grasp_dx_mm, 0.0);
+  EXPECT_LT(rec.grasp_dx_mm, 200.0);
+  EXPECT_LT(std::abs(rec.grasp_dy_mm), 60.0);
+  EXPECT_LT(std::abs(rec.grasp_dz_mm), 60.0);
+  // in the hand at the release, set down where the release began, standing
+  EXPECT_GT(rec.release_contacts, 0);
+  EXPECT_LE(rec.set_down_mm, s_.task.set_down_tolerance * 1e3);
+  EXPECT_LT(rec.obj_end_tilt_deg, s_.task.upright_tolerance_deg);
+  EXPECT_NEAR(rec.place_error_mm,
+              std::hypot(rec.obj_end_x_mm - s_.task.place_xy[0] * 1e3,
+                         rec.obj_end_y_mm - s_.task.place_xy[1] * 1e3),
+              1e-6);
+  EXPECT_EQ(rec.ik_unreachable, r.status.ik_unreachable);
+  const auto reasons = std::count(rec.regrasp_reasons.begin(), rec.regrasp_reasons.end(), '+');
+  EXPECT_EQ(rec.regrasps == 0 ? 0 : reasons + 1, rec.regrasps) << rec.regrasp_reasons;
+}
+
+// The rule's gates one at a time: the nominal full-controller trial, with the simulation's object
+// moved by hand at one moment (observer + on_backend give the backend; the change acts from the
+// next step).
+class GraspTrialTamperTest : public GraspTrialTest {
+ protected:
+  TrialResult run_tampered(GraspPhase when, const std::array<double, 3>& move_to_xyz_offset,
+                           bool to_start) {
+    SimBackend* backend = nullptr;
+    bool done = false;
+    const auto tamper = [&](const TrialTick& t) {
+      if (done || t.status.phase != when) return;
+      done = true;
+      mjData* d = backend->mutable_data();
+      const int body = mj_name2id(model_.get(), mjOBJ_BODY, "object");
+      const int joint = model_->body_jntadr[body];
+      mjtNum* q = d->qpos + model_->jnt_qposadr[joint];
+      if (to_start) {
+        q[0] = s_.task.target_xy[0];
+        q[1] = s_.task.target_xy[1];
+        q[2] = start_z_;
+      }
+      for (int i = 0; i < 3; ++i) q[i] += move_to_xyz_offset[i];
+      q[3] = 1;  // standing
+      q[4] = q[5] = q[6] = 0;
+      mju_zero(d->qvel + model_->jnt_dofadr[joint], 6);
+    };
+    const TrialResult r =
+        runner_.run(ControllerKind::kFull, {0.0, 0.0}, 1, tamper, [&](SimBackend& b) {
+          backend = &b;
+          start_z_ = b.body_pose("object").pos[2];
+        });
+    EXPECT_TRUE(done) << "never reached " << to_string(when);
+    return r;
+  }
+  double start_z_ = 0.0;
+};
+
+TEST_F(GraspTrialTamperTest, TakenOutOfTheHandBeforeTheReleaseIsDropped) {
+  // during transport the cup is put back where it stood: standing, resting, but not carried
+  const TrialResult r = run_tampered(GraspPhase::kTransport, {0.0, 0.0, 0.0}, true);
+  EXPECT_EQ(r.status.phase, GraspPhase::kDone);
+  EXPECT_EQ(r.record.release_contacts, 0);
+  EXPECT_LT(r.record.obj_end_tilt_deg, s_.task.upright_tolerance_deg);
+  EXPECT_FALSE(r.record.success);
+  EXPECT_EQ(r.record.outcome, TrialOutcome::kDropped);
+}
+
+TEST_F(GraspTrialTamperTest, MovedAwayAfterTheReleaseIsDropped) {
+  // once the hand has withdrawn the cup is shifted 5 cm along +x (away from the hand): it stands
+  // and rests, 5 cm from where it was released
+  const TrialResult r = run_tampered(GraspPhase::kDone, {0.05, 0.0, 0.0}, false);
+  EXPECT_GT(r.record.release_contacts, 0);
+  EXPECT_GT(r.record.set_down_mm, s_.task.set_down_tolerance * 1e3);
+  EXPECT_LT(r.record.obj_end_tilt_deg, s_.task.upright_tolerance_deg);
+  EXPECT_FALSE(r.record.success);
+  EXPECT_EQ(r.record.outcome, TrialOutcome::kDropped);
+}
+
+TEST_F(GraspTrialTamperTest, KnockedOffTheTableAfterTheReleaseIsNotASuccess) {
+  // pushed over the table's edge (y = -0.5 m) onto the floor
+  const TrialResult r = run_tampered(GraspPhase::kDone, {0.0, -0.30, 0.0}, false);
+  EXPECT_FALSE(r.record.success);
+  EXPECT_EQ(r.record.outcome, TrialOutcome::kDropped);
+  EXPECT_LT(r.record.obj_end_z_mm, s_.scene.surface_z * 1e3);
 }
 
 TEST(TrialSeed, DependsOnSeedControllerAndCellOnly) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -51,6 +52,22 @@ TrialRecord awkward(int cell) {
   r.fault = "mjWARN_BADQACC, time = 1.2, \"nan\" in qacc";
   r.peak_grip_force = 31.25;
   r.command_violations = cell;
+  r.obj_start_x_mm = 550.0 + r.dx_mm;
+  r.obj_start_y_mm = r.dy_mm;
+  r.obj_end_x_mm = 431.07;
+  r.obj_end_y_mm = -262.5;
+  r.obj_end_z_mm = 754.99;
+  r.obj_end_tilt_deg = 3.25;
+  r.obj_end_yaw_deg = -179.5;
+  r.place_error_mm = 22.61;
+  r.grasp_dx_mm = 118.25;
+  r.grasp_dy_mm = -31.5;
+  r.grasp_dz_mm = 0.75;
+  r.first_contact_time = 1.234;
+  r.ik_unreachable = cell + 1;
+  r.regrasp_reasons = "beyond_tips+straddle";
+  r.release_contacts = 3;
+  r.set_down_mm = 4.5;
   return r;
 }
 
@@ -72,6 +89,26 @@ void expect_same(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.command_violations, b.command_violations);
   EXPECT_EQ(a.trigger, b.trigger);
   EXPECT_EQ(a.fault, b.fault);
+  // NaN (not measured) reads back as NaN
+  auto same_or_both_nan = [](double x, double y) {
+    return (std::isnan(x) && std::isnan(y)) || x == y;
+  };
+  EXPECT_PRED2(same_or_both_nan, a.obj_start_x_mm, b.obj_start_x_mm);
+  EXPECT_PRED2(same_or_both_nan, a.obj_start_y_mm, b.obj_start_y_mm);
+  EXPECT_PRED2(same_or_both_nan, a.obj_end_x_mm, b.obj_end_x_mm);
+  EXPECT_PRED2(same_or_both_nan, a.obj_end_y_mm, b.obj_end_y_mm);
+  EXPECT_PRED2(same_or_both_nan, a.obj_end_z_mm, b.obj_end_z_mm);
+  EXPECT_PRED2(same_or_both_nan, a.obj_end_tilt_deg, b.obj_end_tilt_deg);
+  EXPECT_PRED2(same_or_both_nan, a.obj_end_yaw_deg, b.obj_end_yaw_deg);
+  EXPECT_PRED2(same_or_both_nan, a.place_error_mm, b.place_error_mm);
+  EXPECT_PRED2(same_or_both_nan, a.grasp_dx_mm, b.grasp_dx_mm);
+  EXPECT_PRED2(same_or_both_nan, a.grasp_dy_mm, b.grasp_dy_mm);
+  EXPECT_PRED2(same_or_both_nan, a.grasp_dz_mm, b.grasp_dz_mm);
+  EXPECT_DOUBLE_EQ(a.first_contact_time, b.first_contact_time);
+  EXPECT_EQ(a.ik_unreachable, b.ik_unreachable);
+  EXPECT_EQ(a.regrasp_reasons, b.regrasp_reasons);
+  EXPECT_EQ(a.release_contacts, b.release_contacts);
+  EXPECT_PRED2(same_or_both_nan, a.set_down_mm, b.set_down_mm);
 }
 
 TEST(TrialCsv, OutcomeNamesRoundTrip) {
@@ -99,8 +136,31 @@ TEST(TrialCsv, RowUsesFixedFormats) {
   r.trigger = "near";
   r.peak_grip_force = 12.34567;
   r.command_violations = 3;
+  r.obj_start_x_mm = 512.5;
+  r.obj_start_y_mm = 50.0;
+  r.obj_end_x_mm = 448.123;
+  r.obj_end_y_mm = -251.0;
+  r.obj_end_z_mm = 755.0049;
+  r.obj_end_tilt_deg = 1.5;
+  r.obj_end_yaw_deg = -0.004;
+  r.place_error_mm = 2.2;
+  r.grasp_dx_mm = 120.0;
+  r.grasp_dy_mm = 3.456;
+  r.grasp_dz_mm = -1.0;
+  r.first_contact_time = 0.95;
+  r.ik_unreachable = 2;
+  r.regrasp_reasons = "";
+  r.release_contacts = 4;
+  r.set_down_mm = 1.25;
   EXPECT_EQ(format_trial_row(r),
-            "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3");
+            "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3,"
+            "512.50,50.00,448.12,-251.00,755.00,1.50,0.00,2.20,120.00,3.46,-1.00,0.9500,2,,4,1.25");
+  // the sentinels: never lifted, never released, never touched
+  TrialRecord none;
+  none.controller = "partial";
+  EXPECT_EQ(format_trial_row(none),
+            "partial,0,0,0,0.00,0.00,0,missed,-1.0000,0.0000,0,,0.000,,,0.000,0,"
+            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,");
 }
 
 TEST(TrialCsv, RoundTripsAwkwardStrings) {
@@ -112,6 +172,12 @@ TEST(TrialCsv, RoundTripsAwkwardStrings) {
       TrialRecord r = awkward(i);
       if (i == 1) r.trigger = "\"";
       if (i == 2) r.fault = ",,,";
+      if (i == 2) {  // the sentinels of a trial without lift, release or contact
+        r.grasp_dx_mm = r.grasp_dy_mm = r.grasp_dz_mm = kNotMeasured;
+        r.first_contact_time = -1.0;
+        r.release_contacts = -1;
+        r.set_down_mm = kNotMeasured;
+      }
       if (i == 3) {
         r.success = true;
         r.outcome = TrialOutcome::kSuccess;
@@ -133,6 +199,31 @@ TEST(TrialCsv, RoundTripsAwkwardStrings) {
   }
   EXPECT_EQ(read_trials_csv((dir / "trials.csv").string()).size(), 5u);
   fs::remove_all(dir);
+}
+
+TEST(TrialCsv, ParsedRowsFormatToTheSameBytes) {
+  // what resume and merge rely on: a row read back writes out byte for byte as it was
+  TrialRecord sentinel = awkward(3);
+  sentinel.grasp_dx_mm = sentinel.grasp_dy_mm = sentinel.grasp_dz_mm = kNotMeasured;
+  sentinel.first_contact_time = -1.0;
+  sentinel.release_contacts = -1;
+  sentinel.set_down_mm = kNotMeasured;
+  sentinel.regrasp_reasons.clear();
+  TrialRecord diverged = awkward(4);
+  diverged.obj_end_x_mm = std::nan("");
+  diverged.obj_end_y_mm = 1e300;      // a simulation that blew up: too wide for "%.2f"
+  diverged.obj_end_yaw_deg = -0.004;  // rounds to "0.00", never "-0.00"
+  for (const TrialRecord& r : {awkward(1), sentinel, diverged}) {
+    const std::string row = format_trial_row(r);
+    EXPECT_EQ(format_trial_row(parse_trial_row(row, "x")), row);
+  }
+  const TrialRecord back = parse_trial_row(format_trial_row(sentinel), "x");
+  expect_same(back, sentinel);
+  EXPECT_TRUE(std::isnan(back.grasp_dx_mm));
+  EXPECT_TRUE(std::isnan(back.set_down_mm));
+  EXPECT_EQ(back.release_contacts, -1);
+  EXPECT_TRUE(std::isnan(parse_trial_row(format_trial_row(diverged), "x").obj_end_x_mm));
+  EXPECT_EQ(parse_trial_row(format_trial_row(diverged), "x").obj_end_y_mm, 1e300);
 }
 
 TEST(TrialCsv, LineBreaksInStringsBecomeSpaces) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "emulated_robot.h"
@@ -40,10 +41,19 @@ TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
   // the serving thread owns the simulation; its stop check is where it is safe to look at it
   std::atomic<bool> stop{false};
   double peak_z = start.pos[2];
+  // this thread cannot see the controller's phase: the release is where the fingers last touch
+  // the cup after carrying it (the hand opens, then withdraws)
+  bool carried = false;
+  std::optional<Pose3> last_touch;
   Status served = Status::kOk;
   std::thread serving([&] {
     served = emulator.serve([&] {
-      peak_z = std::max(peak_z, emulator.sim().body_pose("object").pos[2]);
+      const Pose3 p = emulator.sim().body_pose("object");
+      peak_z = std::max(peak_z, p.pos[2]);
+      if (emulator.sim().finger_object_contacts() > 0) {
+        if (p.pos[2] > start.pos[2] + 0.03) carried = true;
+        if (carried) last_touch = p;
+      }
       return stop.load();
     });
   });
@@ -67,13 +77,17 @@ TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
 
   const Pose3 end = emulator.sim().body_pose("object");
   SCOPED_TRACE(transcript + report);
-  const double place_error =
-      std::hypot(end.pos[0] - s.task.place_xy[0], end.pos[1] - s.task.place_xy[1]);
   EXPECT_EQ(r.status.phase, GraspPhase::kDone) << to_string(r.status.phase);
   EXPECT_FALSE(r.timed_out);
   EXPECT_GT(peak_z, start.pos[2] + 0.03) << "never lifted";
-  EXPECT_LE(place_error, s.task.place_tolerance)
-      << "set down at (" << end.pos[0] << ", " << end.pos[1] << ")";
+  EXPECT_TRUE(carried) << "lifted, but not in the fingers";
+  ASSERT_TRUE(last_touch.has_value());
+  // let go on the table, not dropped from height, and not pushed away afterwards
+  EXPECT_NEAR(last_touch->pos[2], start.pos[2], 0.01) << "let go above the table";
+  EXPECT_LE(std::hypot(end.pos[0] - last_touch->pos[0], end.pos[1] - last_touch->pos[1]),
+            s.task.set_down_tolerance)
+      << "let go at (" << last_touch->pos[0] << ", " << last_touch->pos[1] << "), came to rest at ("
+      << end.pos[0] << ", " << end.pos[1] << ")";
   EXPECT_NEAR(end.pos[2], start.pos[2], 0.01) << "not resting on the table";
   EXPECT_LT(tilt(end), s.task.upright_tolerance_deg * kDeg) << "not standing";
   EXPECT_EQ(emulator.decode_stats().rejected(), 0u) << emulator.summary();

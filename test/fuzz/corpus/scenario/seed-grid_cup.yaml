@@ -23,7 +23,6 @@ object:
 task:
   target_xy: [0.55, 0.0]
   place_xy: [0.45, -0.25]
-  place_tolerance: 0.03
 grid:
   step: 0.0125
   x_range: [-0.20, 0.10]   # wider towards the robot: beta_near makes those offsets alike
