@@ -1,5 +1,7 @@
 #include "experiment/grasp_run.h"
 
+#include <cmath>
+
 #include "experiment/controller_factory.h"
 
 namespace rg {
@@ -18,15 +20,14 @@ void print_sensors(std::FILE* log, const TrialTick& t) {
 
 }  // namespace
 
-TrialResult run_grasp(const Scenario& s, std::FILE* log,
+TrialResult run_grasp(const Scenario& s, const GraspRunSpec& spec, std::FILE* log,
                       const std::function<void(SimBackend&)>& attach, GraspStatus* live) {
   const ModelPtr model = build_model(s);
   const GraspTrialRunner runner(model.get(), s);
-  const ControllerKind kind = controller_kind(s.controller.kind);
   if (log) {
     std::fprintf(log, "%s controller, %s displaced (%.1f, %.1f) mm from the nominal location\n",
-                 s.controller.kind.c_str(), s.object.kind.c_str(), s.object.offset[0] * 1e3,
-                 s.object.offset[1] * 1e3);
+                 to_string(spec.kind), s.object.kind.c_str(), spec.offset[0] * 1e3,
+                 spec.offset[1] * 1e3);
     std::fprintf(log, "proximity order: out_l fwd_l in_l palm in_r fwd_r out_r\n");
   }
   GraspPhase last = GraspPhase::kDone;
@@ -50,7 +51,13 @@ TrialResult run_grasp(const Scenario& s, std::FILE* log,
       next_print += 0.25;
     }
   };
-  return runner.run(kind, s.object.offset, s.seed, observe, attach);
+  return runner.run(spec.kind, spec.offset, spec.seed, observe, attach);
+}
+
+TrialResult run_grasp(const Scenario& s, std::FILE* log,
+                      const std::function<void(SimBackend&)>& attach, GraspStatus* live) {
+  return run_grasp(s, {controller_kind(s.controller.kind), s.object.offset, s.seed}, log, attach,
+                   live);
 }
 
 void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
@@ -62,6 +69,30 @@ void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
                rec.regrasp_kinds.empty() ? "" : ": ", rec.regrasp_kinds.c_str(), rec.time_to_grasp,
                rec.peak_force, rec.trial_time,
                rec.fault.empty() ? "" : " fault: ", rec.fault.c_str());
+  // what the success rule looked at (grasp_trial.cc), for explaining the outcome
+  std::fprintf(out, "object: first finger contact ");
+  if (rec.first_contact_time < 0) {
+    std::fprintf(out, "never");
+  } else {
+    std::fprintf(out, "at %.3f s", rec.first_contact_time);
+  }
+  if (std::isfinite(rec.grasp_dx_mm)) {
+    std::fprintf(out, "; at lift (%.1f, %.1f, %.1f) mm from the palm", rec.grasp_dx_mm,
+                 rec.grasp_dy_mm, rec.grasp_dz_mm);
+  } else {
+    std::fprintf(out, "; no lift");
+  }
+  if (rec.release_contacts >= 0) {
+    std::fprintf(out, "; %d finger contacts at release, then moved %.1f mm", rec.release_contacts,
+                 rec.set_down_mm);
+  }
+  std::fprintf(out, "; ended %.1f mm from the place position, tilted %.1f deg\n",
+               rec.place_error_mm, rec.obj_end_tilt_deg);
+  if (rec.regrasps > 0) std::fprintf(out, "re-grasp reasons: %s\n", rec.regrasp_reasons.c_str());
+  if (rec.ik_unreachable > 0) {
+    std::fprintf(out, "finger IK targets out of reach (nearest reachable used instead): %d\n",
+                 rec.ik_unreachable);
+  }
   if (rec.command_violations > 0) {
     std::fprintf(out, "commands outside joint or torque limits: %d (first at %s)\n",
                  rec.command_violations, r.first_command_violation.c_str());
