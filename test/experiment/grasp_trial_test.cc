@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "scenario/scenario_loader.h"
 
@@ -74,6 +75,23 @@ TEST_F(GraspTrialTest, NominalCellColumnsAreConsistentWithTheSuccessRule) {
   EXPECT_EQ(rec.ik_unreachable, r.status.ik_unreachable);
   const auto reasons = std::count(rec.regrasp_reasons.begin(), rec.regrasp_reasons.end(), '+');
   EXPECT_EQ(rec.regrasps == 0 ? 0 : reasons + 1, rec.regrasps) << rec.regrasp_reasons;
+}
+
+// The paper's success does not ask where on the table the object ends: the baseline carries a cup
+// displaced towards it and sideways off-centre, places it as if it sat at the commanded depth, and
+// sets it down standing more than 3 cm (the removed task.place_tolerance) from task.place_xy.
+// These cells were found in the 25 mm study's trials.csv (place_error_mm 31-33 mm); if the model or
+// controller changes so that none of them does this any more, pick others from there.
+TEST_F(GraspTrialTest, SetDownOffThePlacePointStillSucceeds) {
+  int off_but_successful = 0;
+  std::ostringstream seen;
+  for (const std::array<double, 2> offset :
+       {std::array<double, 2>{-0.050, -0.025}, {-0.075, -0.025}, {-0.075, 0.025}}) {
+    const TrialResult r = runner_.run(ControllerKind::kBaseline, offset, 1);
+    seen << " " << to_string(r.record.outcome) << " at " << r.record.place_error_mm << " mm";
+    if (r.record.success && r.record.place_error_mm > 30.0) ++off_but_successful;
+  }
+  EXPECT_GT(off_but_successful, 0) << seen.str();
 }
 
 // The rule's gates one at a time: the nominal full-controller trial, with the simulation's object
