@@ -132,7 +132,9 @@ struct TaskConfig {
   double lift_height = 0.10;            // [m]
   double release_time = 0.4;            // [s]
   double retract_distance = 0.08;       // [m]
-  double set_down_tolerance = 0.02;     // [m] success: xy moved at most this from release to rest
+  // [m] success: xy moved at most this from release to rest; it tells a cup set down (the opening
+  // fingers nudge it 1-4 cm) from one dropped from height or knocked away
+  double set_down_tolerance = 0.05;
   double upright_tolerance_deg = 20.0;  // success: left standing within this tilt
   double time_limit = 15.0;             // [s] simulated, per trial
 };

@@ -142,9 +142,9 @@ TEST_F(GraspTrialTamperTest, TakenOutOfTheHandBeforeTheReleaseIsDropped) {
 }
 
 TEST_F(GraspTrialTamperTest, MovedAwayAfterTheReleaseIsDropped) {
-  // once the hand has withdrawn the cup is shifted 5 cm along +x (away from the hand): it stands
-  // and rests, 5 cm from where it was released
-  const TrialResult r = run_tampered(GraspPhase::kDone, {0.05, 0.0, 0.0}, false);
+  // once the hand has withdrawn the cup is shifted 8 cm along +x (away from the hand): it stands
+  // and rests, 8 cm from where it was released
+  const TrialResult r = run_tampered(GraspPhase::kDone, {0.08, 0.0, 0.0}, false);
   EXPECT_GT(r.record.release_contacts, 0);
   EXPECT_GT(r.record.set_down_mm, s_.task.set_down_tolerance * 1e3);
   EXPECT_LT(r.record.obj_end_tilt_deg, s_.task.upright_tolerance_deg);
