@@ -125,13 +125,13 @@ struct TaskConfig {
   // d_near (50 mm) + the cup's radius (32.5 mm), so that the hand arrives at the nominal location
   // as beta_near would stop it there (README, "Nominal grasp depth")
   double grasp_depth = 0.1035;
-  double approach_distance = 0.20;      // [m]
-  double approach_speed = 0.25;         // [m/s]
-  double speed = 0.5;                   // [m/s] peak palm speed elsewhere
-  double acceleration = 2.0;            // [m/s^2]
-  double lift_height = 0.10;            // [m]
-  double release_time = 0.4;            // [s]
-  double retract_distance = 0.08;       // [m]
+  double approach_distance = 0.20;  // [m]
+  double approach_speed = 0.25;     // [m/s]
+  double speed = 0.5;               // [m/s] peak palm speed elsewhere
+  double acceleration = 2.0;        // [m/s^2]
+  double lift_height = 0.10;        // [m]
+  double release_time = 0.4;        // [s]
+  double retract_distance = 0.08;   // [m]
   // [m] success: xy moved at most this from release to rest; it tells a cup set down (the opening
   // fingers nudge it 1-4 cm) from one dropped from height or knocked away
   double set_down_tolerance = 0.05;

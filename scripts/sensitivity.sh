@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The README's sensitivity table: the grid study at each unknown parameter's low and high
+# plausible value (everything else at its default), one after another, then a markdown table of
+# the three areas and their ordering, written to OUT/sensitivity.md and printed.
+#
+#   scripts/sensitivity.sh [OUT] [STEP] [JOBS]      defaults: out/sensitivity 0.025 2
+#
+# The unknowns are those of the README's "Parameters the paper leaves open" table. Each study goes
+# to OUT/<name>; a killed study resumes there. The 25 mm grid takes about a minute per row.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${RG_BUILD_DIR:-$root/build}"
+out="${1:-$root/out/sensitivity}"
+step="${2:-0.025}"
+jobs="${3:-2}"
+"$root/scripts/build.sh"
+cd "$root"
+
+# name | what it is | the --set overrides (empty: the defaults)
+rows=(
+  "default|defaults|"
+  "surface_mu_lo|object-table friction 0.3|scene.surface_friction=0.3"
+  "surface_mu_hi|object-table friction 0.5|scene.surface_friction=0.5"
+  "finger_mu_lo|cup-finger friction 0.6|object.friction=0.6"
+  "finger_mu_hi|cup-finger friction 1.0|object.friction=1.0"
+  "depth_lo|nominal grasp depth 95 mm|task.grasp_depth=0.095"
+  "depth_hi|nominal grasp depth 112 mm|task.grasp_depth=0.112"
+  "set_down_lo|set-down tolerance 3 cm|task.set_down_tolerance=0.03"
+  "set_down_hi|set-down tolerance 8 cm|task.set_down_tolerance=0.08"
+  "table1_k10|field stiffnesses 10x Table I|reflex.k_out=200 reflex.k_fwd=300 reflex.k_in=120"
+)
+
+table="$out/sensitivity.md"
+mkdir -p "$out"
+{
+  echo "| varied | baseline [mm²] | partial [mm²] | full [mm²] | partial/baseline | full/baseline | order |"
+  echo "|---|---|---|---|---|---|---|"
+} >"$table.tmp"
+for entry in "${rows[@]}"; do
+  IFS='|' read -r name what sets <<<"$entry"
+  args=()
+  for s in $sets; do args+=(--set "$s"); done
+  echo "sensitivity: $name ($what)" >&2
+  "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --set grid.step="$step" \
+    "${args[@]}" --jobs "$jobs" --out "$out/$name" >"$out/$name.log"
+  summary="$out/$name/summary.json"
+  area() { jq -r ".controllers.$1.area_mm2" "$summary"; }
+  b=$(area baseline) p=$(area partial) f=$(area full)
+  rel() { jq -nr --argjson a "$1" --argjson b "$2" 'if $b > 0 then (($a / $b - 1) * 1000 | round / 10 | tostring) + " %" else "—" end'; }
+  order=$(jq -nr --argjson b "$b" --argjson p "$p" --argjson f "$f" '
+    [(if $f > $p then "full > partial" elif $f == $p then "full = partial" else "full < partial" end),
+     (if $p > $b then "partial > baseline" elif $p == $b then "partial = baseline" else "partial < baseline" end)]
+    | join(", ")')
+  echo "| $what | $b | $p | $f | $(rel "$p" "$b") | $(rel "$f" "$b") | $order |" >>"$table.tmp"
+done
+mv "$table.tmp" "$table"
+cat "$table"
