@@ -123,7 +123,7 @@ struct TaskConfig {
   double approach_yaw = 0.0;                       // [rad]
   // [m] palm (abduction axes) -> object centre at the target: the palm ToF offset (21 mm) +
   // d_near (50 mm) + the cup's radius (32.5 mm), so that the hand arrives at the nominal location
-  // as beta_near would stop it there (README, "Nominal grasp depth")
+  // as beta_near would stop it there (README, "What was changed in the simulated platform")
   double grasp_depth = 0.1035;
   double approach_distance = 0.20;  // [m]
   double approach_speed = 0.25;     // [m/s]
