@@ -15,6 +15,8 @@ step="${2:-0.025}"
 jobs="${3:-2}"
 "$root/scripts/build.sh"
 cd "$root"
+# shellcheck source=scripts/grid_row.sh
+source "$root/scripts/grid_row.sh"
 
 # name | what it is | the --set overrides
 faults=(
@@ -37,13 +39,8 @@ mkdir -p "$out"
 } >"$table.tmp"
 for entry in "${faults[@]}"; do
   IFS='|' read -r name what sets <<<"$entry"
-  args=()
-  for s in $sets; do args+=(--set "$s"); done
   echo "robustness: $name ($what)" >&2
-  "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --set grid.step="$step" \
-    "${args[@]}" --jobs "$jobs" --out "$out/$name" >"$out/$name.log"
-  summary="$out/$name/summary.json"
-  area() { jq -r ".controllers.$1.area_mm2" "$summary"; }
+  run_grid_row "$build" "$out" "$name" "$step" "$jobs" "$sets"
   outcomes=$(jq -r '.controllers.full.outcomes | [.success, .missed, .knocked_over, .dropped,
     .timeout, .sim_fault] | map(tostring) | join("/")' "$summary")
   force=$(jq -r '[.controllers[].peak_grip_force_max_n | . * 10 | round / 10 | tostring] | join("/")' \

@@ -15,6 +15,8 @@ step="${2:-0.025}"
 jobs="${3:-2}"
 "$root/scripts/build.sh"
 cd "$root"
+# shellcheck source=scripts/grid_row.sh
+source "$root/scripts/grid_row.sh"
 
 # name | what it is | the --set overrides (empty: the defaults)
 rows=(
@@ -38,13 +40,8 @@ mkdir -p "$out"
 } >"$table.tmp"
 for entry in "${rows[@]}"; do
   IFS='|' read -r name what sets <<<"$entry"
-  args=()
-  for s in $sets; do args+=(--set "$s"); done
   echo "sensitivity: $name ($what)" >&2
-  "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --set grid.step="$step" \
-    "${args[@]}" --jobs "$jobs" --out "$out/$name" >"$out/$name.log"
-  summary="$out/$name/summary.json"
-  area() { jq -r ".controllers.$1.area_mm2" "$summary"; }
+  run_grid_row "$build" "$out" "$name" "$step" "$jobs" "$sets"
   b=$(area baseline) p=$(area partial) f=$(area full)
   rel() { jq -nr --argjson a "$1" --argjson b "$2" 'if $b > 0 then (($a / $b - 1) * 1000 | round / 10 | tostring) + " %" else "—" end'; }
   order=$(jq -nr --argjson b "$b" --argjson p "$p" --argjson f "$f" '
