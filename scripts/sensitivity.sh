@@ -5,7 +5,8 @@
 #
 #   scripts/sensitivity.sh [OUT] [STEP] [JOBS]      defaults: out/sensitivity 0.025 2
 #
-# The unknowns are those of the README's "Parameters the paper leaves open" table. Each study goes
+# The unknowns are those of the README's "Parameters the paper leaves open" table; the last rows
+# vary the object instead. Each study goes
 # to OUT/<name>; a killed study resumes there. The 25 mm grid takes about a minute per row.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -30,6 +31,14 @@ rows=(
   "set_down_lo|set-down tolerance 3 cm|task.set_down_tolerance=0.03"
   "set_down_hi|set-down tolerance 8 cm|task.set_down_tolerance=0.08"
   "table1_k10|field stiffnesses 10x Table I|reflex.k_out=200 reflex.k_fwd=300 reflex.k_in=120"
+  # variations of the object (not unknowns: other objects); the planner hands the baseline the
+  # object's width, as the paper's does
+  "scale_0.9|object: cup 58.5 mm (scale 0.9)|object.scale=0.9 pose.baseline_object_width=0.0585"
+  "scale_1.15|object: cup 75 mm (scale 1.15)|object.scale=1.15 pose.baseline_object_width=0.07475"
+  "mass_0.3|object: cup 0.3 kg|object.mass=0.3"
+  "mu_0.4|object: cup-finger friction 0.4|object.friction=0.4"
+  "can|object: can|object.kind=can pose.baseline_object_width=0.066"
+  "apple|object: apple|object.kind=apple pose.baseline_object_width=0.08"
 )
 
 table="$out/sensitivity.md"
