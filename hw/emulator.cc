@@ -1,5 +1,6 @@
 #include "hw/emulator.h"
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -144,11 +145,12 @@ void Emulator::reply_drive(int i) {
   d.replied = {state_.arm_q[i], state_.arm_qd[i], state_.arm_tau[i]};
   MotorReply r = joint_to_reply(d.replied, m);
   r.p -= zero_offset_[i];
-  if (i == faults_.wrong_id_drive && sim_->now() >= faults_.after) {
+  const bool misnamed = i == faults_.wrong_id_drive && sim_->now() >= faults_.after;
+  if (misnamed) {
     r.id = static_cast<std::uint8_t>(faults_.wrong_id);
     ++misnamed_;
   }
-  send_reply(encode_motor_reply(config_.master_id, r, m.ranges), i);
+  send_reply(encode_motor_reply(config_.master_id, r, m.ranges), i, misnamed);
 }
 
 void Emulator::reply_board() {
@@ -159,16 +161,27 @@ void Emulator::reply_board() {
   send_reply(encode_gripper_state(config_.gripper.state_id, s, config_.gripper.ranges), kArmJoints);
 }
 
-void Emulator::send_reply(const CanFrame& frame, int device) {
+void Emulator::send_reply(const CanFrame& frame, int device, bool misnamed) {
   const double t = sim_->now();
-  if (device == kArmJoints && t >= faults_.board_silent_after) return;
+  const double wall = monotonic_now();
+  // the wall-clock instants a test bounds the watchdog by (the simulated `after` drifts from wall
+  // time when the host is loaded)
+  auto faulted = [&] {
+    if (std::isnan(fault_began_[device])) fault_began_[device] = wall;
+  };
+  if (device == kArmJoints && t >= faults_.board_silent_after) return faulted();
   const bool active = t >= faults_.after;
   if (active && faults_.drop_replies > 0 && uniform_(fault_rng_) < faults_.drop_replies) {
     ++dropped_;
-    return;
+    return faulted();
   }
   const bool corrupt =
       active && faults_.corrupt_replies > 0 && uniform_(fault_rng_) < faults_.corrupt_replies;
+  if (corrupt || misnamed) {
+    faulted();
+  } else if (std::isnan(fault_began_[device])) {
+    last_clean_reply_[device] = wall;
+  }
   if ((corrupt ? transport_.send_corrupted(frame) : transport_.send(frame)) == Status::kOk) {
     ++replies_;
     corrupted_ += corrupt;

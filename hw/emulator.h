@@ -61,6 +61,12 @@ struct EmulatorFaults {
 };
 
 class Emulator {
+  static std::array<double, kDevices> nan_array() {
+    std::array<double, kDevices> a;
+    a.fill(std::numeric_limits<double>::quiet_NaN());
+    return a;
+  }
+
  public:
   // Builds the scenario's scene with the arm at its home pose and the object placed. The config
   // must be the controller's (ids, ranges, transmissions). `transport` must outlive the emulator.
@@ -82,6 +88,10 @@ class Emulator {
   const RobotState& state() const { return state_; }
   const DecodeStats& decode_stats() const { return decode_; }
   const std::string& fault() const { return fault_; }
+  // [s] monotonic_now() of the first reply from `device` a fault acted on (dropped, corrupted,
+  // misnamed, silenced), and of its last reply sent clean before that; NaN if none.
+  double fault_began(int device) const { return fault_began_[device]; }
+  double last_clean_reply(int device) const { return last_clean_reply_[device]; }
   std::string summary() const;
 
  private:
@@ -93,7 +103,7 @@ class Emulator {
   void reply_board();
   bool any_enabled() const;
   // Sends a reply through the injected faults (which may swallow or corrupt it).
-  void send_reply(const CanFrame& frame, int device);
+  void send_reply(const CanFrame& frame, int device, bool misnamed = false);
 
   CanConfig config_;
   Transport& transport_;
@@ -112,6 +122,7 @@ class Emulator {
   std::mt19937_64 fault_rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::uint64_t dropped_ = 0, corrupted_ = 0, misnamed_ = 0;
+  std::array<double, kDevices> fault_began_ = nan_array(), last_clean_reply_ = nan_array();
   std::string fault_;
 };
 

@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "emulated_robot.h"
+#include "hw/socket_io.h"
 
 namespace rg::hw {
 namespace {
@@ -22,9 +24,13 @@ constexpr double kFaultsAfter = 0.15;  // [s] simulated: clean cycles first
 struct LoopResult {
   Status why = Status::kOk;
   int cycles = 0;
-  double last_good = 0.0;  // [s] backend time of the last good read
-  double q5_error = 0.0;   // [rad] largest |q5 - q5 at the start| the backend reported
+  double last_good = 0.0;   // [s] monotonic_now() of the last good read
+  double stopped_by = 0.0;  // [s] monotonic_now() once the stopping read returned
+  double q5_error = 0.0;    // [rad] largest |q5 - q5 at the start| the backend reported
 };
+
+// The backend's clock is monotonic_now() less its activation instant.
+double epoch(const CanBackend& b) { return monotonic_now() - b.now(); }
 
 LoopResult run_until_stop(EmulatedRobot& robot, int max_cycles = 3000) {
   CanBackend& b = robot.backend();
@@ -35,8 +41,11 @@ LoopResult run_until_stop(EmulatedRobot& robot, int max_cycles = 3000) {
   double q5_start = NAN;
   for (; r.cycles < max_cycles; ++r.cycles) {
     r.why = b.read(state, sensors);
-    if (r.why != Status::kOk) return r;
-    r.last_good = state.time;
+    if (r.why != Status::kOk) {
+      r.stopped_by = monotonic_now();
+      return r;
+    }
+    r.last_good = state.time + epoch(b);
     if (std::isnan(q5_start)) q5_start = state.arm_q[4];
     r.q5_error = std::max(r.q5_error, std::abs(state.arm_q[4] - q5_start));
     r.why = b.write(controller.update(state, sensors, Goal{}));
@@ -56,18 +65,34 @@ void expect_all_damped_then_off(const Emulator& e) {
 
 CanConfig fault_config(const Scenario& s) {
   CanConfig c = testing::test_config(s);
-  c.watchdog_timeout = 0.05;  // generous for a loaded CI machine, still 15 periods
-  c.answer_timeout = 0.1;     // a silent device never confirms its exit
+  // 30 periods: a clean stream must stall this long for a spurious trip, far beyond the few
+  // scheduler periods (about 12 ms each on 2 cores) a loaded machine delays a thread
+  c.watchdog_timeout = 0.1;
+  c.answer_timeout = 0.1;  // a silent device never confirms its exit
   return c;
 }
 
-// The stop comes after the fault starts and within the watchdog's timeout of it, plus the loop
-// period and 15 ms for scheduling and the emulator's head start (it runs from the first drive's
-// motor mode, a few ms before the backend's clock starts).
-void expect_stop_in_time(const LoopResult& r, const CanConfig& c, double fault_start) {
+// The stop is bounded by the emulator's own wall-clock instants, not by its simulated `after`
+// (the simulation lags wall time on a loaded host), so these bounds hold however late either
+// thread is scheduled. Loopback replies carry the kernel's receive stamp, taken in the sender's
+// send call; mapping it to the monotonic clock costs up to 1 ms (udp_transport_test).
+//  - upper: at the last good read every device's silence was within the timeout, and a faulted
+//    device's last usable reply was sent before its fault began: last_good <= began + timeout.
+//  - lower: the stopping read found a device silent for longer than the timeout since a reply
+//    stamped no earlier than that device's last clean one: stopped_by > last clean + timeout.
+void expect_stop_in_time(const LoopResult& r, const CanConfig& c, EmulatedRobot& robot) {
+  robot.stop();  // the emulator is inspected only while it does not serve
+  const Emulator& e = robot.emulator();
+  constexpr double kStamp = 1e-3;  // [s]
+  double began = INFINITY, clean = INFINITY;
+  for (int d = 0; d < kDevices; ++d) {
+    if (!std::isnan(e.fault_began(d))) began = std::min(began, e.fault_began(d));
+    if (!std::isnan(e.last_clean_reply(d))) clean = std::min(clean, e.last_clean_reply(d));
+  }
   EXPECT_EQ(r.why, Status::kError);
-  EXPECT_GT(r.last_good, fault_start - 0.015);
-  EXPECT_LT(r.last_good, fault_start + c.watchdog_timeout + 1.0 / c.loop_hz + 0.015);
+  ASSERT_TRUE(std::isfinite(began)) << "the fault never acted";
+  EXPECT_LE(r.last_good, began + c.watchdog_timeout + kStamp);
+  EXPECT_GT(r.stopped_by, clean + c.watchdog_timeout - kStamp);
 }
 
 TEST(HwFaults, LostRepliesTripTheWatchdogAndAreCounted) {
@@ -79,7 +104,7 @@ TEST(HwFaults, LostRepliesTripTheWatchdogAndAreCounted) {
   EmulatedRobot robot(config, s, f);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
-  expect_stop_in_time(r, config, kFaultsAfter);
+  expect_stop_in_time(r, config, robot);
   const std::string& fault = robot.backend().fault();
   EXPECT_EQ(fault.rfind("watchdog: motor j", 0), 0u) << fault;
   EXPECT_NE(fault.find("of its replies missing"), std::string::npos) << fault;
@@ -121,7 +146,7 @@ TEST(HwFaults, AReplyNamingTheWrongMotorIsNeverUsed) {
   EmulatedRobot robot(config, s, f);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
-  expect_stop_in_time(r, config, kFaultsAfter);
+  expect_stop_in_time(r, config, robot);
   const std::string& fault = robot.backend().fault();
   EXPECT_EQ(fault.rfind("watchdog: " + device_name(config, 2), 0), 0u) << fault;
   EXPECT_NE(fault.find("reply from motor 5 where 3 expected"), std::string::npos) << fault;
@@ -141,7 +166,7 @@ TEST(HwFaults, CorruptFramesAreCountedNotUsedAndTripTheWatchdog) {
   EmulatedRobot robot(config, s, f);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
-  expect_stop_in_time(r, config, kFaultsAfter);
+  expect_stop_in_time(r, config, robot);
   const std::string& fault = robot.backend().fault();
   EXPECT_EQ(fault.rfind("watchdog: ", 0), 0u) << fault;
   EXPECT_NE(fault.find("corrupt frames"), std::string::npos) << fault;
@@ -159,7 +184,7 @@ TEST(HwFaults, ASilentGripperBoardTripsTheWatchdogByName) {
   EmulatedRobot robot(config, s, f);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
-  expect_stop_in_time(r, config, kFaultsAfter);
+  expect_stop_in_time(r, config, robot);
   const std::string& fault = robot.backend().fault();
   EXPECT_EQ(fault.rfind("watchdog: " + device_name(config, kArmJoints) + " sent no reply for", 0),
             0u)
