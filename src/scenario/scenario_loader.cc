@@ -4,9 +4,11 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "scenario/scenario_schema.h"
 
 namespace rg {
@@ -21,6 +23,7 @@ std::string where(const std::string& origin, const YAML::Node& node) {
 // Walks a YAML map; every leaf must be a registered key, every inner map a section.
 void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
                const std::string& origin) {
+  std::set<std::string> seen;  // yaml-cpp keeps the last of duplicated keys without a word
   for (const auto& item : map) {
     if (!item.first.IsScalar()) {
       throw ConfigError(where(origin, item.first) + ": " + prefix +
@@ -28,6 +31,10 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
                         "keys`)");
     }
     const std::string name = prefix + item.first.Scalar();
+    if (!seen.insert(name).second) {
+      throw ConfigError(where(origin, item.first) + ": " + printable(name) +
+                        ": given twice; fix: keep one of them");
+    }
 
     const YAML::Node& value = item.second;
     if (const ScenarioKey* key = find_scenario_key(name)) {
@@ -69,15 +76,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin)
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) {
-    throw ConfigError(path +
-                      ": cannot open scenario file (check the path; defaults live in "
-                      "scenarios/)");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  Scenario s = parse_scenario(text.str(), path);
+  // an empty file is the defaults, as an empty YAML document is
+  Scenario s = parse_scenario(read_input_file(path, "--scenario", true), path);
   for (const auto& o : overrides) apply_override(s, o);
   validate_scenario(s, path);
   return s;

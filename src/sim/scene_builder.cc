@@ -9,10 +9,29 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "sim/data_paths.h"
 
 namespace rg {
 namespace {
+
+// MuJoCo's load errors span lines ("Error: ...\nElement 'x', line 3\n"): one line for the CLI,
+// the file and line it names kept.
+std::string one_line(const std::string& text) {
+  std::string out;
+  bool space = false, line_break = false;
+  for (char c : text) {
+    if (c == '\n' || c == '\r' || c == '\t' || c == ' ') {
+      space = !out.empty();
+      line_break = line_break || c == '\n';
+      continue;
+    }
+    if (space) out += line_break && out.back() != '.' && out.back() != ':' ? "; " : " ";
+    space = line_break = false;
+    out += c;
+  }
+  return printable(out, 400);
+}
 
 void on_mujoco_warning(const char*) {}  // counted in mjData::warning; reported per trial
 void on_mujoco_error(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
@@ -51,7 +70,8 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
     }
   }
   if (mj_findFileVFS(vfs.get(), fs::path(scene_path).filename().c_str()) < 0) {
-    add_file(scene_path);
+    add_text(fs::path(scene_path).filename().string(), read_input_file(scene_path, "model.scene"),
+             scene_path);
   }
   // MuJoCo 2.2.2 includes a file once per model: further copies of an object get a copy of its
   // file under another name
@@ -66,7 +86,7 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
   char error[1024] = "";
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!m) throw ConfigError(scene_path + ": MuJoCo cannot load the model: " + error);
+  if (!m) throw ConfigError(scene_path + ": MuJoCo cannot load the model: " + one_line(error));
   return ModelPtr(m);
 }
 
@@ -111,9 +131,15 @@ void install_mujoco_handlers() {
 
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
                      double timestep, const std::string& extra_worldbody, double surface_friction) {
-  const std::string scene = resolve_data_path(scene_path, "model.scene");
-  std::ostringstream xml;
   namespace fs = std::filesystem;
+  const std::string scene = resolve_data_path(scene_path, "model.scene");
+  // the name is spliced into the generated XML: no character that would end or escape it
+  if (fs::path(scene).filename().string().find_first_of("\"'<>&") != std::string::npos) {
+    throw ConfigError("model.scene " + printable(scene_path, 200) +
+                      ": a file name with a quote, <, > or & cannot be included; fix: rename the "
+                      "file");
+  }
+  std::ostringstream xml;
   xml << "<mujoco model=\"reflexgrasp\">\n  <include file=\"" << fs::path(scene).filename().string()
       << "\"/>\n";
   xml << "  <option timestep=\"" << timestep << "\"/>\n  <worldbody>\n";
@@ -188,9 +214,10 @@ double object_bottom_depth(const mjModel* m, int body_id) {
 ModelPtr load_model_file(const std::string& path) {
   install_mujoco_handlers();
   const std::string file = resolve_data_path(path, "--model");
+  read_input_file(file, "--model");  // a regular file of bounded size, before MuJoCo reads it
   char error[1024] = "";
   mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
-  if (!m) throw ConfigError(file + ": MuJoCo cannot load the model: " + error);
+  if (!m) throw ConfigError(file + ": MuJoCo cannot load the model: " + one_line(error));
   return ModelPtr(m);
 }
 

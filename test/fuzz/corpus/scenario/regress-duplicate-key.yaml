@@ -1,0 +1,4 @@
+seed: 1
+model:
+  timestep: 0.001
+seed: 2
