@@ -66,7 +66,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
                         ->capture_default_str();
   camera->excludes(lookat)->excludes(distance)->excludes(azimuth)->excludes(elevation);
   cmd->add_option("--samples", v.multisamples,
-                  "anti-aliasing samples (default: the model's; 0 renders ~2x faster)");
+                  "anti-aliasing samples (default: the model's; 0 renders ~2x faster)")
+      ->check(CLI::Range(0, 16));
   cmd->add_option("--gl", v.gl, "OpenGL backend osmesa|egl (default: $MUJOCO_GL, else osmesa)");
   cmd->add_flag("!--no-overlay", v.overlays, "no ToF rays, contact forces or text");
   cmd->callback([args, &exit_code] { exit_code = render(*args); });

@@ -1,5 +1,7 @@
 #include "experiment/study_summary.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -256,17 +258,25 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
+  // a temp file in the same directory, flushed to disk, then renamed over: readers see the old
+  // file or the new one, never a part; a failure removes the temp file
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw std::runtime_error(tmp + ": cannot create: " + std::strerror(errno));
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  ok = std::fflush(f) == 0 && ok;
+  ok = ::fsync(fileno(f)) == 0 && ok;
+  const int saved = errno;
   if (std::fclose(f) != 0 || !ok) {
     std::remove(tmp.c_str());
-    throw std::runtime_error(tmp + ": write failed: " + std::strerror(errno));
+    throw std::runtime_error(tmp + ": write failed: " + std::strerror(ok ? errno : saved));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": rename from " + tmp + " failed: " + ec.message());
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": rename from " + tmp + " failed: " + ec.message());
+  }
 }
 
 void write_summary_json(const StudySummary& summary, const std::string& dir) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "experiment/output_path.h"
 #include "render/png_writer.h"
 #include "sim/sim_backend.h"
 
@@ -19,7 +20,12 @@ void check_options(const VideoOptions& o) {
                       ": expected a factor in (0, 1000] (1 = real time, 10 = ten times slower)");
   }
   if (!(o.view.distance > 0)) throw ConfigError("--distance: expected a positive distance [m]");
-  if (o.multisamples > 16) throw ConfigError("--samples: expected 0..16 anti-aliasing samples");
+  if (o.multisamples < -1 || o.multisamples > 16) {
+    throw ConfigError("--samples: expected 0..16 anti-aliasing samples");
+  }
+  // before the run: a path that cannot be written is refused before anything is
+  check_output_file(o.out, "--out");
+  if (!o.frames_dir.empty()) check_output_dir(o.frames_dir, "--frames");
 }
 
 // The free camera's pose as MuJoCo's mjv_updateCamera computes it.
