@@ -29,6 +29,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     std::string out;
     bool quiet = false;
     std::string shard;
+    bool allow_large = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -41,6 +42,8 @@ void add_grid_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "output directory (trials.csv, summary.json, grid.png)")
       ->required();
   cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->add_flag("--allow-large", args->allow_large,
+                "run a study of more than 100000 trials (refused without it)");
   cmd->add_option("--shard", args->shard,
                   "K/N: run only every N-th trial from the K-th (join shards with `merge`)");
   cmd->callback([args, &exit_code] {
@@ -51,6 +54,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     o.jobs = args->jobs;
     o.out_dir = args->out;
     o.progress = !args->quiet;
+    o.allow_large = args->allow_large;
     if (!args->shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(args->shard);
     const GridStudyReport report = run_grid_study(s, o);
     print_summary_table(stdout, report.summary);

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "core/error.h"
+#include "sim/data_paths.h"
 #include "sim/scene_builder.h"
 
 namespace rg {
@@ -82,6 +84,13 @@ std::vector<std::string> clutter_kinds(const ClutterConfig& config) {
   for (const std::string& kind : split_list(config.kinds)) {
     if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) {
       throw ConfigError("clutter.kinds: '" + kind + "' is listed twice");
+    }
+    if (kind.find_first_of("/.") != std::string::npos ||
+        !std::filesystem::exists(std::filesystem::path(data_root()) / "models" / "objects" /
+                                 (kind + ".xml"))) {
+      throw ConfigError("clutter.kinds: '" + printable(kind) +
+                        "' is not an object kind; fix: use kinds of models/objects/ " +
+                        "(apple, coffee, cup, can, bowl)");
     }
     kinds.push_back(kind);
   }

@@ -10,9 +10,12 @@
 #include <sstream>
 #include <thread>
 
+#include "control/arm_ik.h"
+#include "control/platform_geometry.h"
 #include "core/error.h"
 #include "experiment/clutter_scene.h"
 #include "experiment/controller_factory.h"
+#include "experiment/output_path.h"
 #include "experiment/progress_bar.h"
 #include "render/controller_overlay.h"
 #include "render/video_recorder.h"
@@ -138,6 +141,27 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
   if (mj_name2id(model.get(), mjOBJ_CAMERA, s.clutter.camera.c_str()) < 0) {
     throw ConfigError("clutter.camera: the model has no camera '" + s.clutter.camera +
                       "'; name one of the scene's cameras (models/scenes/shelf.xml: d435i)");
+  }
+  // validate then write: a refused run leaves --out as it was
+  check_output_dir(o.out_dir, "--out");
+  if (!o.video_dir.empty()) check_output_dir(o.video_dir, "--video");
+  if (!solve_arm_ik_horizontal(PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()),
+                               s.task.approach_yaw)
+           .success) {
+    throw ConfigError(
+        "arm.home_palm: no IK solution for the home pose; fix: choose a reachable "
+        "palm position");
+  }
+  const fs::path old_yaml = fs::path(o.out_dir) / "scenario.yaml";
+  if (fs::exists(old_yaml)) {
+    std::ifstream in(old_yaml);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str() != scenario_to_yaml(s)) {
+      throw ConfigError(old_yaml.string() +
+                        ": this directory holds the results of a different scenario; fix: use "
+                        "another --out or delete the directory");
+    }
   }
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);

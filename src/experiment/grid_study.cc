@@ -18,8 +18,10 @@
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
+#include "experiment/output_path.h"
 #include "experiment/peak_memory.h"
 #include "experiment/progress_bar.h"
+#include "experiment/study_directory.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
 #include "sim/scene_builder.h"
@@ -41,23 +43,23 @@ std::vector<std::string> split_list(const std::string& text) {
 int first_cell(double lo, double step) { return static_cast<int>(std::ceil(lo / step - 1e-9)); }
 int last_cell(double hi, double step) { return static_cast<int>(std::floor(hi / step + 1e-9)); }
 
-// A DIR holds one study: the effective scenario of the first run must match every resume.
-void claim_directory(const std::string& dir, const std::string& effective) {
-  namespace fs = std::filesystem;
-  fs::create_directories(dir);
-  const fs::path path = fs::path(dir) / "scenario.yaml";
-  if (fs::exists(path)) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (text.str() != effective) {
-      throw ConfigError(path.string() +
-                        ": this directory holds a study of a different scenario; use another "
-                        "--out or delete the directory to start over");
-    }
-    return;
+// README "Bad input": a study above this many trials needs --allow-large. Counted in doubles
+// so an absurd grid.step cannot overflow the cell indices before it is refused.
+constexpr double kMaxTrials = 100000;
+
+void check_study_size(const GridConfig& g, std::size_t controllers, bool allow_large) {
+  const double nx =
+      std::floor(g.x_range[1] / g.step + 1e-9) - std::ceil(g.x_range[0] / g.step - 1e-9) + 1;
+  const double ny =
+      std::floor(g.y_range[1] / g.step + 1e-9) - std::ceil(g.y_range[0] / g.step - 1e-9) + 1;
+  const double trials = std::max(0.0, nx) * std::max(0.0, ny) * static_cast<double>(controllers);
+  if (trials > kMaxTrials && !allow_large) {
+    char n[32];
+    std::snprintf(n, sizeof(n), "%.0f", trials);
+    throw ConfigError(std::string("grid.step: ") + n + " trials (grid.x_range x grid.y_range / " +
+                      "grid.step, per controller) is above the limit of 100000; fix: a coarser " +
+                      "grid.step, smaller ranges, or --allow-large");
   }
-  write_file_atomically(path.string(), effective);
 }
 
 std::string slurp_file(const std::string& path) {
@@ -120,13 +122,22 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   std::stable_sort(ordered.begin(), ordered.end(), controller_order_less);
   std::vector<ControllerKind> kinds;
   for (const auto& c : ordered) kinds.push_back(controller_kind(c));
+  const std::string flag = o.controllers.empty() ? "grid.controllers" : "--controllers";
+  for (std::size_t i = 0; i < ordered.size(); ++i) {
+    if (i > 0 && ordered[i] == ordered[i - 1]) {
+      throw ConfigError(flag + ": controller '" + ordered[i] +
+                        "' is named twice; fix: name each controller once");
+    }
+  }
+  check_study_size(s.grid, ordered.size(), o.allow_large);
   const std::vector<GridCellSpec> cells = grid_cells(s.grid);
+  const StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
 
-  claim_directory(o.out_dir, scenario_to_yaml(s));
+  // validate then claim: nothing is written until the first trial is
+  StudyDirectory study(o.out_dir, scenario_to_yaml(s), info);
   const std::string csv = (std::filesystem::path(o.out_dir) / "trials.csv").string();
-  truncate_torn_tail(csv);
   std::set<std::pair<std::string, int>> finished;
-  for (const TrialRecord& r : read_trials_csv(csv)) finished.insert({r.controller, r.cell});
+  for (const TrialRecord& r : study.rows()) finished.insert({r.controller, r.cell});
 
   std::vector<Task> tasks;
   std::size_t index = 0;
@@ -141,7 +152,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   report.trials_resumed = static_cast<int>(finished.size());
   const ModelPtr model = build_model(s);
   const GraspTrialRunner runner(model.get(), s);
-  TrialCsvWriter writer(o.out_dir);
+  std::unique_ptr<TrialCsvWriter> writer;  // opened with the claim, at the first row
   ProgressBar progress(tasks.size() + finished.size(), "grid", finished.size(), stderr,
                        o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
 
@@ -174,7 +185,11 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
       simulated += result.simulated;
       pending.emplace(i, result.record);
       while (!pending.empty() && pending.begin()->first == next_to_write) {
-        writer.append(pending.begin()->second);
+        if (!writer) {
+          study.claim();
+          writer = std::make_unique<TrialCsvWriter>(o.out_dir);
+        }
+        writer->append(pending.begin()->second);
         pending.erase(pending.begin());
         ++next_to_write;
       }
@@ -186,12 +201,12 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   for (auto& th : threads) th.join();
   progress.finish();
   if (failure) std::rethrow_exception(failure);
+  study.claim();  // no trial left to run: the outputs still belong to this study
 
   report.trials_run = static_cast<int>(tasks.size());
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.simulated_s = simulated;
 
-  const StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
   report.summary = summarize_study(read_trials_csv(csv), info);
   write_study_outputs(report.summary, s, o.out_dir);
   return report;
@@ -211,9 +226,11 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
                                 const std::string& out_dir) {
   namespace fs = std::filesystem;
   if (shard_dirs.empty()) throw ConfigError("merge: give the shard directories to join");
+  check_output_dir(out_dir, "merge --out");
   const std::string effective = slurp_file((fs::path(shard_dirs[0]) / "scenario.yaml").string());
   std::vector<TrialRecord> rows;
   std::string scenario_name;
+  std::vector<std::string> controllers;
   for (const auto& dir : shard_dirs) {
     const fs::path yaml = fs::path(dir) / "scenario.yaml";
     if (slurp_file(yaml.string()) != effective) {
@@ -222,21 +239,32 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
     }
     const fs::path summary = fs::path(dir) / "summary.json";
     const auto json = nlohmann::json::parse(slurp_file(summary.string()), nullptr, false);
-    if (json.is_discarded() || !json.contains("scenario")) {
-      throw ConfigError(summary.string() + ": missing or corrupt; re-run that shard");
+    if (json.is_discarded() || !json.is_object() || !json.contains("scenario") ||
+        !json["scenario"].is_string() || !json.contains("controllers") ||
+        !json["controllers"].is_object()) {
+      throw ConfigError(summary.string() +
+                        ": missing, corrupt or of the wrong shape (a string \"scenario\", an "
+                        "object \"controllers\"); fix: re-run that shard");
     }
     scenario_name = json["scenario"].get<std::string>();
+    // every shard's summary names all the study's controllers, even those it ran no trial of
+    for (const auto& [name, value] : json["controllers"].items()) {
+      (void)value;
+      if (std::find(controllers.begin(), controllers.end(), name) == controllers.end()) {
+        controllers.push_back(name);
+      }
+    }
     for (TrialRecord& r : read_trials_csv((fs::path(dir) / "trials.csv").string())) {
       rows.push_back(std::move(r));
     }
   }
   const Scenario s = parse_scenario(effective, shard_dirs[0] + "/scenario.yaml");
-  std::vector<std::string> controllers;
   for (const auto& r : rows) {
     if (std::find(controllers.begin(), controllers.end(), r.controller) == controllers.end()) {
       controllers.push_back(r.controller);
     }
   }
+  for (const std::string& c : controllers) controller_kind(c);  // an unknown name is refused
   std::stable_sort(controllers.begin(), controllers.end(), controller_order_less);
   const StudyInfo info = grid_study_info(s, scenario_name, controllers);
   // duplicates (overlapping shards) are refused here; missing cells show as incomplete
@@ -245,14 +273,15 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
     if (!c.complete) {
       throw ConfigError("merge: controller " + c.name + " has " + std::to_string(c.trials) +
                         " of " + std::to_string(c.cells_expected) +
-                        " trials; a shard is missing or unfinished");
+                        " trials; fix: add the missing shard or finish it (grid --shard K/N)");
     }
   }
   std::sort(rows.begin(), rows.end(), [](const TrialRecord& a, const TrialRecord& b) {
     if (a.controller != b.controller) return controller_order_less(a.controller, b.controller);
     return a.cell < b.cell;
   });
-  claim_directory(out_dir, effective);
+  StudyDirectory out(out_dir, effective, info, "merge --out");
+  out.claim();
   const fs::path csv = fs::path(out_dir) / "trials.csv";
   if (fs::exists(csv)) fs::remove(csv);
   {

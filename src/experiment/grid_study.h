@@ -26,6 +26,7 @@ struct GridStudyOptions {
   // machines split one study; `merge_grid_studies` joins their directories
   int shard_index = 0;
   int shard_count = 1;
+  bool allow_large = false;  // --allow-large: run a study above the trial limit (grid_study.cc)
 };
 
 struct GridCellSpec {
