@@ -1,6 +1,8 @@
 // `reflexgrasp emulate`: the robot's CAN side (seven MIT drives, the gripper board) played by the
 // MuJoCo simulation, for `reflexgrasp run --backend=can` hardware-in-the-loop style.
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -37,14 +39,26 @@ void check_faults(EmulateArgs& a) {
   if (!(a.faults.board_silent_after >= 0.0)) {
     throw ConfigError("--board-silent-after: must be >= 0 s");
   }
+  if (!(a.duration >= 0.0) || !std::isfinite(a.duration)) {
+    throw ConfigError("--duration: must be a finite number of seconds >= 0 (0: until Ctrl-C)");
+  }
   if (a.wrong_id.empty()) return;
+  // from_chars, not sscanf's %u: 4294967297 must not wrap to 1
   unsigned j = 0, id = 0;
-  char tail = 0;
-  if (std::sscanf(a.wrong_id.c_str(), "%u:%u%c", &j, &id, &tail) != 2 || j < 1 ||
-      j > static_cast<unsigned>(kArmJoints) || id > 255) {
+  const std::string& w = a.wrong_id;
+  const auto colon = w.find(':');
+  const char* end = w.data() + w.size();
+  bool ok = colon != std::string::npos && colon > 0 && colon + 1 < w.size();
+  if (ok) {
+    const auto rj = std::from_chars(w.data(), w.data() + colon, j);
+    const auto ri = std::from_chars(w.data() + colon + 1, end, id);
+    ok =
+        rj.ec == std::errc() && rj.ptr == w.data() + colon && ri.ec == std::errc() && ri.ptr == end;
+  }
+  if (!ok || j < 1 || j > static_cast<unsigned>(kArmJoints) || id > 255) {
     throw ConfigError(
         "--wrong-id: expected J:ID with J the drive 1..7 and ID a CAN id 0..255, got '" +
-        a.wrong_id + "' (e.g. --wrong-id 3:5)");
+        printable(a.wrong_id) + "' (e.g. --wrong-id 3:5)");
   }
   a.faults.wrong_id_drive = static_cast<int>(j) - 1;
   a.faults.wrong_id = id;

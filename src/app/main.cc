@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -30,11 +31,35 @@ int main(int argc, char** argv) {
   rg::app::add_merge_command(app, exit_code);
   rg::app::add_emulate_command(app, exit_code);
   rg::app::add_render_command(app, exit_code);
+  // CLI11 reads an unknown first word as "A subcommand is required": name it instead
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "reflexgrasp: error: unknown command '%s'; fix: one of %s\n",
+                   rg::printable(argv[1]).c_str(), names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    // one line, as for every bad input (CLI11's own report adds a second)
+    std::string what = e.what();
+    for (char& c : what) c = c == '\n' ? ' ' : c;
+    std::fprintf(stderr, "reflexgrasp: error: %s; fix: see reflexgrasp %s --help\n",
+                 rg::printable(what, 300).c_str(), argc > 1 && argv[1][0] != '-' ? argv[1] : "");
+    return 2;
   } catch (const rg::ConfigError& e) {
     std::fprintf(stderr, "reflexgrasp: error: %s\n", e.what());
     return 2;

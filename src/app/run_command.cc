@@ -6,6 +6,7 @@
 #include "experiment/cell_replay.h"
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_run.h"
+#include "experiment/output_path.h"
 #include "experiment/trial_csv.h"
 #include "hw/can_run.h"
 #include "render/controller_overlay.h"
@@ -118,12 +119,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "replay one trial of the grid study in DIR (its scenario.yaml) exactly");
   cmd->add_option("--cell", args->cell, "--from: the cell, IX,IY as in trials.csv's ix, iy");
   cmd->add_option("--controller", args->controller, "--from: baseline | partial | full");
-  cmd->add_option("--transport", args->can.transport,
-                  "--backend=can: udp:HOST:PORT of the emulator");
-  cmd->add_option("--iface", args->can.iface, "--backend=can: SocketCAN interface, e.g. can0");
-  cmd->add_option("--realtime", args->can.realtime, "--backend=can: mlockall + SCHED_FIFO")
-      ->check(CLI::IsMember({"enforce", "ignore"}));
-  cmd->add_option("--watchdog-ms", args->can.watchdog_ms, "--backend=can: reply timeout [ms]");
+  auto* transport = cmd->add_option("--transport", args->can.transport,
+                                    "--backend=can: udp:HOST:PORT of the emulator");
+  auto* iface =
+      cmd->add_option("--iface", args->can.iface, "--backend=can: SocketCAN interface, e.g. can0");
+  auto* realtime =
+      cmd->add_option("--realtime", args->can.realtime, "--backend=can: mlockall + SCHED_FIFO")
+          ->check(CLI::IsMember({"enforce", "ignore"}));
+  auto* watchdog =
+      cmd->add_option("--watchdog-ms", args->can.watchdog_ms, "--backend=can: reply timeout [ms]");
   cmd->footer(
       "Either --scenario FILE [--set k=v]...: the trial of controller.kind with the object at\n"
       "task.target_xy + object.offset, seeded with the scenario's seed.\n"
@@ -134,7 +138,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "deterministic, so a difference is a bug). --set and --scenario are refused with --from\n"
       "(the study's scenario is what is replayed). Exit 1 also for a simulation fault, as\n"
       "without --from.");
-  cmd->callback([args, &exit_code] {
+  cmd->callback([args, &exit_code, transport, iface, realtime, watchdog] {
+    // an option of the CAN backend with the sim backend would be ignored without a word
+    for (const CLI::Option* o : {transport, iface, realtime, watchdog}) {
+      if (o->count() > 0 && args->backend != "can") {
+        throw ConfigError(o->get_name() + ": only with --backend=can; fix: add --backend=can or " +
+                          "drop " + o->get_name());
+      }
+    }
+    if (!args->video.empty()) check_output_file(args->video, "--video");
     exit_code = args->from.empty() ? run_single(*args) : replay_cell(*args);
   });
 }
