@@ -13,7 +13,9 @@ namespace rg {
 
 struct FingerIkResult {
   FingerVector q = FingerVector::Zero();
-  bool reachable = false;  // false: the closest reachable point along the same direction
+  // false: out of reach; q is then the closest solve_finger_ik gets along the same direction, or
+  // the nearest pose inside the limits (solve_finger_ik_within_limits)
+  bool reachable = false;
   double miss = 0.0;       // [m] tip distance from the target when it was not reachable
 };
 
