@@ -16,7 +16,7 @@ struct FingerIkResult {
   // false: out of reach; q is then the closest solve_finger_ik gets along the same direction, or
   // the nearest pose inside the limits (solve_finger_ik_within_limits)
   bool reachable = false;
-  double miss = 0.0;       // [m] tip distance from the target when it was not reachable
+  double miss = 0.0;  // [m] tip distance from the target when it was not reachable
 };
 
 FingerIkResult solve_finger_ik(const FingerGeometry& g, Finger finger, double tip_x, double tip_y,
