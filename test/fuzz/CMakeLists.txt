@@ -13,6 +13,7 @@ set(RG_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 
 add_library(rg_fuzz_code STATIC
   ${RG_ROOT}/src/core/error.cc
+  ${RG_ROOT}/src/core/input_file.cc
   ${RG_ROOT}/src/scenario/scenario_loader.cc
   ${RG_ROOT}/src/scenario/scenario_schema.cc
   ${RG_ROOT}/hw/mit_motor_codec.cc
