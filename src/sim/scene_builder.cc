@@ -44,7 +44,14 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
                        const std::vector<std::pair<std::string, std::string>>& aliases) {
   namespace fs = std::filesystem;
   install_mujoco_handlers();
-  auto vfs = std::make_unique<mjVFS>();
+  // the VFS owns a copy of every file it holds: freed on every path out, a throw included
+  struct VfsDeleter {
+    void operator()(mjVFS* v) const {
+      mj_deleteVFS(v);
+      delete v;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   // (mj_addFileVFS of 2.2.2 ignores its directory argument, so files are copied in by hand)
   auto add_text = [&](const std::string& name, const std::string& text, const std::string& from) {
@@ -85,7 +92,7 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
   add_text(name, top_xml, scene_path);
   char error[1024] = "";
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
+  vfs.reset();
   if (!m) throw ConfigError(scene_path + ": MuJoCo cannot load the model: " + one_line(error));
   return ModelPtr(m);
 }
