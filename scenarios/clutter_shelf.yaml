@@ -1,6 +1,9 @@
 # Autonomous clutter clearing (Sec. V-B, Table II): the vision planner takes one RGB-D image,
 # picks the closest detection and hands its target to the full reflex controller, which puts the
-# object in the bin; the shelf is refilled as the paper's person did.
+# object in the bin; the shelf is refilled as the paper's person did. The scene is the paper's:
+# one object of each kind of Fig. 5b on the shelf, apart from each other (denser clutter:
+# --set clutter.count=6 --set clutter.pool_per_kind=3 --set clutter.touch_probability=0.7
+# --set clutter.min_gap=0.003), the grasps starting ~35 cm from the objects.
 #   reflexgrasp clutter --scenario scenarios/clutter_shelf.yaml --attempts 117 --jobs 2 --out out/clutter
 # Every key and its unit: `reflexgrasp keys`.
 seed: 1
@@ -23,12 +26,14 @@ controller:
 task:
   time_limit: 15
 clutter:
-  count: 6
+  count: 5
   refill_below: 3
-  pool_per_kind: 3
+  pool_per_kind: 2
   kinds: apple,coffee,cup,can,bowl
   region_x: [0.44, 0.62]
-  region_y: [-0.16, 0.16]
+  region_y: [-0.25, 0.25]
+  touch_probability: 0.0
+  min_gap: 0.04
   attempts: 117
   episode_attempts: 10
   miss_rate: 0.05

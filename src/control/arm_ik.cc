@@ -1,5 +1,6 @@
 #include "control/arm_ik.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -35,9 +36,11 @@ const char* to_string(ArmIkStatus status) {
 Eigen::Matrix3d horizontal_palm_rotation(double yaw) { return rotation_z(yaw); }
 
 ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_world,
-                         const Eigen::Matrix3d& palm_rotation) {
+                         const Eigen::Matrix3d& palm_rotation, double swivel) {
   ArmIkResult result;
-  if (!palm_world.allFinite() || !palm_rotation.allFinite()) return result;
+  if (!palm_world.allFinite() || !palm_rotation.allFinite() || !std::isfinite(swivel)) {
+    return result;
+  }
 
   const Eigen::Vector3d s(arm.shoulder_world[0], arm.shoulder_world[1], arm.shoulder_world[2]);
   const Eigen::Vector3d w = palm_world - palm_rotation.col(0) * arm.wrist_to_palm;
@@ -67,8 +70,18 @@ ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_wor
   const double beta = std::atan2(l2 * std::sin(q[3]), l1 + l2 * c4);
   q[1] = -(elevation + beta);
 
+  Eigen::Matrix3d r03 = rotation_z(q[0]) * rotation_y(q[1]);
+  if (swivel != 0.0) {
+    // turn the shoulder-elbow-wrist triangle about S-W: W stays, the elbow leaves the plane;
+    // R_0_3 = Rz(q1) Ry(q2) Rx(q3) is then read back as yaw-pitch-roll (|q2| < pi/2 branch).
+    r03 = Eigen::AngleAxisd(swivel, d / dist).toRotationMatrix() * r03;
+    q[0] = std::atan2(r03(1, 0), r03(0, 0));
+    q[1] = std::asin(std::clamp(-r03(2, 0), -1.0, 1.0));
+    q[2] = std::atan2(r03(2, 1), r03(2, 2));
+  }
+
   // spherical wrist: R_4_7 = Ry(q5) Rz(q6) Rx(q7).
-  const Eigen::Matrix3d r04 = rotation_z(q[0]) * rotation_y(q[1] + q[3]);
+  const Eigen::Matrix3d r04 = r03 * rotation_y(q[3]);
   const Eigen::Matrix3d m = r04.transpose() * palm_rotation;
   const double c6 = std::hypot(m(0, 0), m(2, 0));
   q[5] = std::atan2(m(1, 0), c6);
@@ -95,8 +108,8 @@ ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_wor
 }
 
 ArmIkResult solve_arm_ik_horizontal(const ArmGeometry& arm, const Eigen::Vector3d& palm_world,
-                                    double yaw) {
-  return solve_arm_ik(arm, palm_world, horizontal_palm_rotation(yaw));
+                                    double yaw, double swivel) {
+  return solve_arm_ik(arm, palm_world, horizontal_palm_rotation(yaw), swivel);
 }
 
 bool solve_arm_ik_velocity(const ArmGeometry& arm, const ArmVector& q,

@@ -1,9 +1,12 @@
 #pragma once
 // Analytic inverse kinematics of the 7-DoF arm for a palm pose (pure, allocation-free, no throw).
 //
-// The arm is redundant by one degree (the elbow's swivel about the shoulder-wrist line); this
-// solver resolves it and the remaining branches by one fixed rule:
-//   - zero swivel: q3 = 0, so the elbow stays in the vertical plane through S and W;
+// The arm is redundant by one degree (the elbow's swivel about the shoulder-wrist line); the
+// caller chooses the swivel (control/arm_swivel.h does, within the joint limits) and this solver
+// resolves the remaining branches by one fixed rule:
+//   - the swivel angle turns the elbow about the S-W line from its zero-swivel place, where
+//     q3 = 0 and the elbow stays in the vertical plane through S and W (positive: right-handed
+//     about S->W);
 //   - q1 = atan2(W_y - S_y, W_x - S_x) (the arm faces the wrist centre; if W is straight above or
 //     below S, q1 takes the yaw of the palm's x axis instead);
 //   - elbow up: q4 = +acos(...) >= 0, the forearm bent downward, the elbow above the S-W line;
@@ -43,11 +46,11 @@ struct ArmIkResult {
 // x = (cos yaw, sin yaw, 0), z = world up.
 Eigen::Matrix3d horizontal_palm_rotation(double yaw);
 
-// palm origin [m, world] and gripper rotation (columns x, y, z in the world).
+// palm origin [m, world] and gripper rotation (columns x, y, z in the world); swivel [rad].
 ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_world,
-                         const Eigen::Matrix3d& palm_rotation);
+                         const Eigen::Matrix3d& palm_rotation, double swivel = 0.0);
 ArmIkResult solve_arm_ik_horizontal(const ArmGeometry& arm, const Eigen::Vector3d& palm_world,
-                                    double yaw);
+                                    double yaw, double swivel = 0.0);
 
 // Joint velocities [rad/s] that move the palm with linear velocity [m/s] and angular velocity
 // [rad/s] (both world frame) at configuration q while keeping the rule's q3 = 0 (qd3 = 0): the time

@@ -74,7 +74,7 @@ GraspController::GraspController(const PlatformGeometry& geometry,
                                  const GraspControllerConfig& config)
     : geometry_(geometry),
       config_(config),
-      tracker_(geometry.arm, config.arm),
+      tracker_(geometry.arm, config.arm, config.swivel),
       input_guard_(geometry),
       bounds_(geometry) {
   for (Finger f : {kLeft, kRight}) {
@@ -93,7 +93,8 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   goal_ = goal;
   status_ = GraspStatus{};
   status_.ik_unreachable = nominal_unreachable_;
-  tracker_.reset();
+  tracker_.reset(state.arm_q);
+  last_update_time_ = -1.0;
   have_object_ = false;
   retract_failed_ = false;
   plan_ = RegraspPlan{};
@@ -104,12 +105,8 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   const Eigen::Vector3d target(goal.target.data());
   from_above_ = goal.approach == GraspApproach::kFromAbove;
   grasp_depth_ = from_above_ && goal.palm_depth > 0 ? goal.palm_depth : config_.task.grasp_depth;
-  const Eigen::Vector3d palm_grasp = target - grasp_depth_ * axis;
-  // side: straight in along the heading; from above: straight down onto the object
-  const Eigen::Vector3d pre =
-      from_above_
-          ? Eigen::Vector3d(palm_grasp + Eigen::Vector3d(0, 0, config_.task.approach_distance))
-          : Eigen::Vector3d(palm_grasp - config_.task.approach_distance * axis);
+  palm_grasp_ = target - grasp_depth_ * axis;
+  occlude_answered_ = false;
   open_q_ = nominal_q_;
   if (from_above_) {
     // the tips open around the object at its centre line, the gap the planner asked for
@@ -118,14 +115,83 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
       open_q_[f] = reach(f, grasp_depth_, finger_side(f) * tip_y, 0.0);
     }
   }
-  trajectory_.reset({palm.p, yaw0});
-  trajectory_.add({pre, goal.approach_yaw}, 0.0, config_.task.transport);
-  const double approach_time = min_jerk_duration(
-      config_.task.approach_distance, config_.task.approach_speed, config_.task.transport.a_max);
-  trajectory_.add({palm_grasp, goal.approach_yaw}, approach_time);
-  trajectory_t0_ = state.time;
+  plan_approach({palm.p, yaw0}, state.time);
   finger_mode_ = FingerMode::kOpenWithFields;
   enter(GraspPhase::kApproach, state.time);
+}
+
+void GraspController::plan_approach(const CartesianWaypoint& from, double time) {
+  const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
+  // side: straight in along the heading; from above: straight down onto the object. Shortened
+  // in quarters when the arm cannot follow (the pre-grasp behind a near object is the part of
+  // the path that leaves the workspace first)
+  for (int quarters = 4; quarters >= 1; --quarters) {
+    const double distance = 0.25 * quarters * config_.task.approach_distance;
+    const Eigen::Vector3d pre = from_above_
+                                    ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
+                                    : Eigen::Vector3d(palm_grasp_ - distance * axis);
+    trajectory_.reset(from);
+    trajectory_.add({pre, goal_.approach_yaw}, 0.0, config_.task.transport);
+    const double approach_time =
+        min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
+    trajectory_.add({palm_grasp_, goal_.approach_yaw}, approach_time);
+    trajectory_t0_ = time;
+    status_.approach_distance = distance;
+    TrajectoryReach r;
+    const CartesianTrajectory fitted =
+        fit_joint_speeds(geometry_.arm, trajectory_, config_.control_period,
+                         tracker_.swivel_selector(), config_.arm_speed_fraction, r);
+    if (r.reachable) {
+      trajectory_ = fitted;
+      return;
+    }
+  }
+  // none is: run the full approach, its held samples counted
+  const double distance = config_.task.approach_distance;
+  trajectory_.reset(from);
+  trajectory_.add({from_above_ ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
+                               : Eigen::Vector3d(palm_grasp_ - distance * axis),
+                   goal_.approach_yaw},
+                  0.0, config_.task.transport);
+  trajectory_.add(
+      {palm_grasp_, goal_.approach_yaw},
+      min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
+  status_.approach_distance = distance;
+  ++status_.plans_unreachable;
+}
+
+bool GraspController::check_plan() {
+  TrajectoryReach r;
+  const CartesianTrajectory fitted =
+      fit_joint_speeds(geometry_.arm, trajectory_, config_.control_period,
+                       tracker_.swivel_selector(), config_.arm_speed_fraction, r);
+  if (!r.reachable) {
+    ++status_.plans_unreachable;
+  } else {
+    trajectory_ = fitted;
+  }
+  return r.reachable;
+}
+
+void GraspController::reopen(double time) {
+  status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = RegraspKind::kReopen;
+  status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] =
+      RegraspReason::kEmptyEarly;
+  ++status_.regrasps;
+  occlude_answered_ = status_.trigger == TriggerCause::kOcclude || occlude_answered_;
+  status_.trigger = TriggerCause::kNone;
+  have_object_ = false;
+  open_q_ = nominal_q_;
+  finger_mode_ = FingerMode::kOpenWithFields;
+  // on from where the palm is to the grasp pose, at the approach speed
+  trajectory_.reset({arm_sample_.p, arm_sample_.yaw});
+  const double distance = (palm_grasp_ - arm_sample_.p).norm();
+  trajectory_.add(
+      {palm_grasp_, goal_.approach_yaw},
+      min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
+  trajectory_t0_ = time;
+  check_plan();
+  enter(GraspPhase::kApproach, time);
 }
 
 void GraspController::enter(GraspPhase phase, double time) {
@@ -156,7 +222,11 @@ JointCommand GraspController::update(const RobotState& measured,
 
   JointCommand cmd;
   arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
-  tracker_.track(arm_sample_, state.arm_q, {}, cmd);
+  const double dt = last_update_time_ < 0 ? 0.0 : state.time - last_update_time_;
+  last_update_time_ = state.time;
+  tracker_.track(arm_sample_, state.arm_q, {}, dt, cmd);
+  status_.arm_ik_held = tracker_.held();
+  status_.arm_swivel_jumps = tracker_.swivel_jumps();
   fingers(state, sensors, cmd);
   bounds_.apply(cmd, state);
   return cmd;
@@ -234,7 +304,9 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   switch (status_.phase) {
     case GraspPhase::kApproach: {
       if (on.triggering && !from_above_) {
-        const TriggerCause cause = trigger_cause(trigger_conditions(sensors, q_tip_, p));
+        TriggerConditions conditions = trigger_conditions(sensors, q_tip_, p);
+        if (occlude_answered_) conditions.occlude = false;
+        const TriggerCause cause = trigger_cause(conditions);
         if (cause != TriggerCause::kNone) {
           trigger(cause, sensors, t);
           break;
@@ -281,7 +353,11 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
         const bool touching = sensors.tip[0].in_contact || sensors.tip[1].in_contact;
         const bool closed =
             q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
-        if (!touching && closed) {
+        const bool early = status_.trigger != TriggerCause::kTarget;
+        if (!touching && closed && early && on.regrasp && !from_above_ &&
+            status_.regrasps < config_.grasp.max_regrasps) {
+          reopen(t);
+        } else if (!touching && closed) {
           status_.failed_empty = true;
           begin_retract(t, true);
         } else if (on.regrasp && !from_above_ && status_.regrasps < config_.grasp.max_regrasps) {
@@ -406,6 +482,7 @@ void GraspController::begin_transport(double time) {
   trajectory_.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
   trajectory_.add({above, goal_.approach_yaw}, 0.0, task.transport);
   trajectory_.add({palm_place, goal_.approach_yaw}, 0.0, task.transport);
+  check_plan();
   enter(GraspPhase::kLift, time);
 }
 
@@ -417,6 +494,7 @@ void GraspController::begin_retract(double time, bool failed) {
                                Eigen::Vector3d(0, 0, 0.5 * config_.task.lift_height);
   hold_arm(time);
   trajectory_.add({back, goal_.approach_yaw}, 0.0, config_.task.transport);
+  check_plan();
   enter(GraspPhase::kRetract, time);
 }
 

@@ -42,6 +42,14 @@ class GraspController final : public Controller {
   enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove, kFlexClose };
 
   void start(const RobotState& state, const Goal& goal);
+  // from the current arm sample to the pre-grasp and straight in, the straight segment shortened
+  // until the arm can follow the whole path (recorded in status_)
+  void plan_approach(const CartesianWaypoint& from, double time);
+  // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
+  // limit of the config); counts it in status_ otherwise
+  bool check_plan();
+  // an early-triggered close found nothing: open the hand and go on to the grasp pose
+  void reopen(double time);
   void enter(GraspPhase phase, double time);
   void step_phase(const RobotState& state, const SensorFrame& sensors);
   void trigger(TriggerCause cause, const SensorFrame& sensors, double time);
@@ -79,6 +87,7 @@ class GraspController final : public Controller {
   CartesianTrajectory trajectory_;
   double trajectory_t0_ = 0.0;
   CartesianSample arm_sample_{};
+  double last_update_time_ = -1.0;  // [s] of the previous update (the arm tracker's dt)
 
   FingerMode finger_mode_ = FingerMode::kOpenWithFields;
   std::array<FingerVector, 2> nominal_q_{};
@@ -95,9 +104,11 @@ class GraspController final : public Controller {
   std::array<Eigen::Vector3d, 2> squeeze_hold_{};   // tip position the squeeze line runs through
   std::array<Eigen::Vector3d, 2> squeeze_slide_{};  // how far that line slides (pull re-grasp)
   bool from_above_ = false;                         // GraspApproach::kFromAbove
-  double grasp_depth_ = 0.0;                        // [m] palm -> object centre at the grasp
-  std::array<FingerVector, 2> open_q_{};            // the open hand of this approach
-  bool have_object_ = false;                        // an object estimate from the contacts
+  bool occlude_answered_ = false;  // a reopen followed an occluded close: beta_occlude is spent
+  Eigen::Vector3d palm_grasp_ = Eigen::Vector3d::Zero();  // [m] palm at the grasp pose, world
+  double grasp_depth_ = 0.0;                              // [m] palm -> object centre at the grasp
+  std::array<FingerVector, 2> open_q_{};                  // the open hand of this approach
+  bool have_object_ = false;                              // an object estimate from the contacts
   ObjectEstimate object_{};
 };
 

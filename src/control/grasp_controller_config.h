@@ -3,6 +3,7 @@
 // differ only in `reflexes` and the nominal hand pose (make_controller_config in
 // src/experiment builds them from the scenario).
 
+#include "control/arm_reach.h"
 #include "control/arm_tracker.h"
 #include "control/cartesian_trajectory.h"
 #include "control/reflex_params.h"
@@ -67,6 +68,12 @@ struct GraspControllerConfig {
   ArmGains arm;
   FingerGains finger;
   TipTarget nominal_tip{0.13, 0.08, 0.0};  // left tip; the right one is mirrored in y
+  double control_period = 1.0 / 300.0;     // [s] between update() calls: plans are checked at it
+  SwivelPolicy swivel;                     // the arm's redundancy (arm_swivel.h)
+  // planned paths are slowed until every joint stays under this fraction of its speed limit
+  // (arm_reach.h fit_joint_speeds): a transit past the shoulder axis otherwise asks q1 for more
+  // than the PD tracks, the palm sags and lags (measured: 9 mm low, j1 2 rad behind)
+  double arm_speed_fraction = 0.3;
 };
 
 ReflexSwitches reflexes_of(ControllerKind kind);

@@ -34,6 +34,15 @@ struct GraspStatus {
   // finger IK targets outside the finger's reach or joint limits, replaced by the nearest
   // reachable tip position (finger_ik.h); counted, never clamped in silence
   int ik_unreachable = 0;
+  // arm: controller ticks whose palm pose no swivel reached (the last joint target was held),
+  // and swivel steps above its rate limit (arm_swivel.h)
+  int arm_ik_held = 0;
+  int arm_swivel_jumps = 0;
+  // the arm's plans (checked sample by sample before they run, arm_reach.h): the approach's
+  // straight segment [m] after any shortening that made it reachable, and plans no change made
+  // reachable (they run, and their held samples count in arm_ik_held)
+  double approach_distance = 0.0;
+  int plans_unreachable = 0;
   std::array<std::array<bool, 3>, 2> field_active{};  // per finger: out, forward, in
   bool failed_empty = false;                          // gave up because the hand closed on nothing
   bool finished() const { return phase == GraspPhase::kDone || phase == GraspPhase::kFailed; }

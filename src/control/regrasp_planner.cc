@@ -12,6 +12,8 @@ const char* to_string(RegraspKind kind) {
       return "pinch";
     case RegraspKind::kPower:
       return "power";
+    case RegraspKind::kReopen:
+      return "reopen";
     case RegraspKind::kNone:
       break;
   }
@@ -28,6 +30,8 @@ const char* to_string(RegraspReason reason) {
       return "behind_large";
     case RegraspReason::kStraddle:
       return "straddle";
+    case RegraspReason::kEmptyEarly:
+      return "empty_early";
     case RegraspReason::kNone:
       break;
   }
@@ -55,6 +59,8 @@ RegraspKind regrasp_kind_of(RegraspReason reason) {
     case RegraspReason::kBehindLarge:
     case RegraspReason::kStraddle:
       return RegraspKind::kPower;
+    case RegraspReason::kEmptyEarly:
+      return RegraspKind::kReopen;
     case RegraspReason::kNone:
       break;
   }
@@ -116,6 +122,7 @@ RegraspPlan plan_regrasp(const ObjectEstimate& o, const std::array<Eigen::Vector
       plan.waypoints = 2;
       break;
     }
+    case RegraspKind::kReopen:  // not planned from contacts: the controller opens and goes on
     case RegraspKind::kNone:
       break;
   }

@@ -16,7 +16,10 @@
 
 namespace rg {
 
-enum class RegraspKind { kNone, kPull, kPinch, kPower };
+// kReopen: an early-triggered close found nothing between the tips (an occluded finger, eq. 6):
+// the hand opens again and the approach goes on (the paper: the controller "can rely on the
+// re-grasping if a finger is blocked").
+enum class RegraspKind { kNone, kPull, kPinch, kPower, kReopen };
 const char* to_string(RegraspKind kind);
 
 // Which branch of eqs. (7)-(9) chose the plan (trials.csv `regrasp_reasons`).
@@ -26,6 +29,7 @@ enum class RegraspReason {
   kBehindSmall,  // (8) behind both tips, r_obj < r_power
   kBehindLarge,  // (9) behind both tips, r_obj >= r_power
   kStraddle,     // (9) the tips straddle x_obj
+  kEmptyEarly,   // the close an early trigger started ended empty before the target (kReopen)
 };
 const char* to_string(RegraspReason reason);
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "control/arm_ik.h"
+#include "control/arm_reach.h"
 #include "control/finger_ik.h"
 #include "core/error.h"
 #include "experiment/clutter_planner.h"
@@ -18,30 +19,77 @@ namespace rg {
 namespace {
 
 constexpr double kRetryWait = 0.2;  // [s] simulated between images that showed nothing
+// a retry on an object that failed before turns the approach by this much, alternating sides: the
+// planner changes what it does, as a person would, rather than repeat the same failure
+constexpr double kRetryYaw = 0.35;  // [rad], 20 degrees
+// [m] world x of the via point in front of the shoulder for moves between attempts: at the
+// shoulder's height a palm nearer than ~0.25 m to its vertical axis is out of reach
+constexpr double kFrontX = 0.35;
 
-// Holds the arm where it is and the hand open while the scene settles.
-class Holder {
+// Holds the hand open and moves the arm between attempts: to the camera-clear pose before each
+// picture (the paper's grasps start about 35 cm from the objects, out of the camera's view).
+class ArmMover {
  public:
-  Holder(const GraspControllerConfig& config, const PlatformGeometry& geometry)
-      : config_(config), tracker_(geometry.arm, config.arm) {
+  ArmMover(const GraspControllerConfig& config, const PlatformGeometry& geometry)
+      : config_(config), geometry_(geometry), tracker_(geometry.arm, config.arm, config.swivel) {
     for (Finger f : {kLeft, kRight}) {
       const TipTarget& t = config.nominal_tip;
       open_[f] =
           solve_finger_ik_within_limits(geometry.finger, f, t.x, finger_side(f) * t.y, t.heading).q;
     }
   }
-  // Simulates `duration`; false on a fault.
+  // Simulates `duration` holding the palm where it is; false on a fault.
   bool hold(SimBackend& backend, double duration, RobotState& state, SensorFrame& sensors) {
-    const PlatformGeometry geometry;
-    const FramePose palm = palm_pose(geometry.arm, to_arm_vector(state.arm_q));
-    CartesianSample sample;
-    sample.p = palm.p;
-    sample.yaw = std::atan2(palm.R(1, 0), palm.R(0, 0));
-    tracker_.reset();
-    const double end = state.time + duration;
+    const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
+    CartesianTrajectory path({palm.p, std::atan2(palm.R(1, 0), palm.R(0, 0))});
+    int held = 0;
+    return run(backend, path, duration, state, sensors, held);
+  }
+  // Moves the palm to `goal` (yaw [rad]) on a minimum-jerk line, first up to the goal's height
+  // when the palm is below it (it leaves the shelf upwards), then holds for `settle` [s]. The
+  // path is checked before it runs: `reachable` false when the arm cannot follow all of it;
+  // `held` counts the ticks that held the last target. False on a fault.
+  bool move(SimBackend& backend, const Eigen::Vector3d& goal, double yaw, double settle,
+            RobotState& state, SensorFrame& sensors, int& held, bool& reachable) {
+    const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
+    tracker_.reset(state.arm_q);
+    // straight there, or through a point in front of the shoulder when the straight line
+    // passes the arm's own axis (out of reach at the shoulder's height)
+    CartesianTrajectory path, fitted;
+    TrajectoryReach reach;
+    for (bool via_front : {false, true}) {
+      path.reset({palm.p, std::atan2(palm.R(1, 0), palm.R(0, 0))});
+      if (palm.p.z() < goal.z() - 0.01) {
+        path.add({Eigen::Vector3d(palm.p.x(), palm.p.y(), goal.z()), path.start().yaw}, 0.0,
+                 config_.task.transport);
+      }
+      if (via_front) {
+        const Eigen::Vector3d front(std::max({palm.p.x(), goal.x(), kFrontX}),
+                                    0.5 * (palm.p.y() + goal.y()), goal.z());
+        path.add({front, yaw}, 0.0, config_.task.transport);
+      }
+      path.add({goal, yaw}, 0.0, config_.task.transport);
+      fitted = fit_joint_speeds(geometry_.arm, path, config_.control_period,
+                                tracker_.swivel_selector(), config_.arm_speed_fraction, reach);
+      if (reach.reachable) break;
+    }
+    reachable = reach.reachable;
+    const CartesianTrajectory& run_path = reachable ? fitted : path;
+    return run(backend, run_path, run_path.duration() + settle, state, sensors, held);
+  }
+  const std::array<FingerVector, 2>& open() const { return open_; }
+
+ private:
+  bool run(SimBackend& backend, const CartesianTrajectory& path, double duration, RobotState& state,
+           SensorFrame& sensors, int& held) {
+    tracker_.reset(state.arm_q);
+    const double t0 = state.time, end = state.time + duration;
+    double last = state.time;
     while (state.time < end - 1e-9) {
       JointCommand cmd;
-      tracker_.track(sample, state.arm_q, {}, cmd);
+      if (!tracker_.track(path.sample(state.time - t0), state.arm_q, {}, state.time - last, cmd))
+        ++held;
+      last = state.time;
       for (Finger f : {kLeft, kRight}) {
         for (int j = 0; j < kFingerJointsPerFinger; ++j) {
           const double kp = j == kAbd ? config_.finger.kp_abd : config_.finger.kp_flex;
@@ -54,13 +102,45 @@ class Holder {
     }
     return true;
   }
-  const std::array<FingerVector, 2>& open() const { return open_; }
 
- private:
   GraspControllerConfig config_;
+  PlatformGeometry geometry_;
   ArmTracker tracker_;
   std::array<FingerVector, 2> open_{};
 };
+
+// What the ray from site `name` (along its z axis) hits first, named for the attempt's record.
+std::string ray_hit(const mjModel* m, const mjData* d, const char* name, int robot_root,
+                    int target_body, const ClutterScene& scene, double range) {
+  const int site = mj_name2id(m, mjOBJ_SITE, name);
+  if (site < 0) return "none";
+  const mjtNum* pos = d->site_xpos + 3 * site;
+  const mjtNum* mat = d->site_xmat + 9 * site;
+  const mjtNum dir[3] = {mat[2], mat[5], mat[8]};
+  int geom = -1;
+  const mjtNum x = mj_ray(m, d, pos, dir, nullptr, 1, m->site_bodyid[site], &geom);
+  if (geom < 0 || x < 0 || x > range) return "none";
+  const int body = m->geom_bodyid[geom];
+  if (body == target_body) return "target";
+  if (m->body_rootid[body] == robot_root) return "robot";
+  if (scene.index_of_body(body) >= 0) return "neighbour";
+  return "shelf";
+}
+
+// pixels of the robot inside any detection box: a picture must be taken with the arm out of it
+int arm_pixels_in_boxes(const RgbdFrame& frame, const std::vector<Detection>& detections,
+                        int robot_root) {
+  int n = 0;
+  const CameraIntrinsics& k = frame.intrinsics;
+  for (const Detection& det : detections) {
+    for (int v = std::max(det.box.v0, 0); v <= std::min(det.box.v1, k.height - 1); ++v) {
+      for (int u = std::max(det.box.u0, 0); u <= std::min(det.box.u1, k.width - 1); ++u) {
+        n += frame.object[frame.index(u, v)] == robot_root;
+      }
+    }
+  }
+  return n;
+}
 
 }  // namespace
 
@@ -97,21 +177,22 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
   scene.park_all(backend.mutable_data());
   scene.fill(model, backend.mutable_data(), rng);
 
-  Holder holder(config, geometry);
-  const ArmIkResult home = solve_arm_ik_horizontal(
-      geometry.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.task.approach_yaw);
+  ArmMover mover(config, geometry);
+  const Eigen::Vector3d home_palm(s.arm.home_palm.data());
+  const ArmIkResult home = solve_arm_ik_horizontal(geometry.arm, home_palm, s.task.approach_yaw);
   if (!home.success) throw ConfigError("arm.home_palm: no IK solution; choose a reachable palm");
   std::array<double, kArmJoints> home_q{};
   for (int i = 0; i < kArmJoints; ++i) home_q[i] = home.q[i];
   std::array<double, kFingerJoints> finger_q{};
   for (Finger f : {kLeft, kRight}) {
     for (int j = 0; j < kFingerJointsPerFinger; ++j) {
-      finger_q[f * kFingerJointsPerFinger + j] = holder.open()[f][j];
+      finger_q[f * kFingerJointsPerFinger + j] = mover.open()[f][j];
     }
   }
   backend.reset(home_q, finger_q);
   backend.configure();
   backend.activate();
+  const int robot_root = model->body_rootid[mj_name2id(model, mjOBJ_BODY, "link1")];
 
   GlContext gl(gl_backend);
   CameraConfig camera_config;
@@ -136,7 +217,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     result.end = "simulation fault: " + backend.fault();
     result.simulated = state.time;
   };
-  if (!holder.hold(backend, c.settle_time, state, sensors)) {
+  if (!mover.hold(backend, c.settle_time, state, sensors)) {
     fault_end();
     return result;
   }
@@ -144,6 +225,8 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
   RgbdFrame frame;
   std::vector<Detection> detections;
   int empty_images = 0;
+  // the planner's memory of its failures: where it aimed, and how often near there
+  std::vector<std::pair<Eigen::Vector3d, int>> failed_targets;
   while (static_cast<int>(result.attempts.size()) < attempts) {
     if (scene.count_on_shelf(backend.data()) == 0 &&
         scene.fill(model, backend.mutable_data(), rng) == 0) {
@@ -153,8 +236,9 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     gl.make_current();
     camera.capture(backend.data(), frame);
     detector.detect(frame, detections);
-    const PlannedGrasp plan = plan_clutter_grasp(frame, detections, c, scene.bin(), scene.shelf_z(),
-                                                 1 + static_cast<int>(result.attempts.size()));
+    result.arm_pixels_in_boxes += arm_pixels_in_boxes(frame, detections, robot_root);
+    PlannedGrasp plan = plan_clutter_grasp(frame, detections, c, scene.bin(), scene.shelf_z(),
+                                           1 + static_cast<int>(result.attempts.size()));
     if (!plan.valid) {
       if (++empty_images >= c.max_empty_captures) {
         result.end = "no detection in " + std::to_string(empty_images) +
@@ -162,7 +246,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
                      std::to_string(scene.count_on_shelf(backend.data())) + " objects";
         break;
       }
-      if (!holder.hold(backend, kRetryWait, state, sensors)) {
+      if (!mover.hold(backend, kRetryWait, state, sensors)) {
         fault_end();
         return result;
       }
@@ -173,6 +257,16 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     ClutterAttempt a;
     a.episode = episode;
     a.attempt = static_cast<int>(result.attempts.size());
+    // a target where an attempt failed before: approach it turned, alternating sides
+    const Eigen::Vector3d aim(plan.goal.target.data());
+    for (const auto& [where, n] : failed_targets) {
+      if ((where - aim).head<2>().norm() < c.retry_radius) a.retry = std::max(a.retry, n);
+    }
+    if (a.retry > 0 && !plan.from_above) {
+      plan.goal.approach_yaw += (a.retry % 2 == 1 ? 1.0 : -1.0) * kRetryYaw * ((a.retry + 1) / 2);
+    }
+    a.approach_yaw = plan.goal.approach_yaw;
+    if (hooks.picture) hooks.picture(a.attempt, frame, detections, plan.detection);
     const Detection& d = detections[plan.detection];
     a.label = d.label;
     a.detections = static_cast<int>(detections.size());
@@ -190,25 +284,56 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     if (hooks.begin) hooks.begin(a.attempt, backend, controller.status());
     const double t0 = state.time;
     double release_at = -1.0;
+    bool hits_recorded = false;
     Status status = Status::kOk;
     while (status == Status::kOk && state.time - t0 < s.task.time_limit) {
       const JointCommand cmd = controller.update(state, sensors, plan.goal);
-      if (release_at < 0 && controller.status().phase == GraspPhase::kRelease)
-        release_at = state.time;
+      const GraspStatus& g = controller.status();
+      if (!hits_recorded && g.trigger != TriggerCause::kNone) {
+        // the first trigger: what its rays see, from the simulation's ground truth
+        hits_recorded = true;
+        const mjData* data = backend.data();
+        const double range = s.sensors.tof_max_range;
+        a.trigger_hits =
+            std::string("palm:") +
+            ray_hit(model, data, "tof_palm", robot_root, d.truth_body, scene, range) +
+            " l_fwd:" + ray_hit(model, data, "tof_l_fwd", robot_root, d.truth_body, scene, range) +
+            " r_fwd:" + ray_hit(model, data, "tof_r_fwd", robot_root, d.truth_body, scene, range);
+        a.trigger = to_string(g.trigger);
+      }
+      if (release_at < 0 && g.phase == GraspPhase::kRelease) release_at = state.time;
       status = backend.write(cmd);
       if (status != Status::kOk) break;
       status = backend.read(state, sensors);
-      if (controller.status().finished()) break;
+      if (g.finished()) break;
     }
     const GraspStatus& g = controller.status();
-    if (status == Status::kOk)
-      status = holder.hold(backend, c.settle_time, state, sensors) ? Status::kOk : Status::kError;
+    // back to the camera-clear pose: the next picture is taken with the arm out of view
+    bool home_reachable = true;
+    if (status == Status::kOk && !mover.move(backend, home_palm, s.task.approach_yaw, c.settle_time,
+                                             state, sensors, a.return_held, home_reachable)) {
+      status = Status::kError;
+    }
     if (hooks.end) hooks.end(a.attempt, backend);
     a.regrasps = g.regrasps;
-    a.trigger = to_string(g.trigger);
+    for (int i = 0; i < std::min(g.regrasps, static_cast<int>(g.regrasp_kinds.size())); ++i) {
+      if (i > 0) a.regrasp_kinds += '+';
+      a.regrasp_kinds += to_string(g.regrasp_kinds[i]);
+    }
+    if (a.trigger.empty()) a.trigger = to_string(g.trigger);
+    a.approach_distance = g.approach_distance;
+    a.arm_plans_unreachable = g.plans_unreachable + (home_reachable ? 0 : 1);
+    a.arm_ik_held = g.arm_ik_held;
     if (g.grasp_time >= 0) a.pick_time = g.grasp_time - t0;
     if (g.grasp_time >= 0 && release_at >= 0) a.place_time = release_at - g.grasp_time;
 
+    if (target_index >= 0) {
+      const ObjectPlace where = scene.where(backend.data(), target_index);
+      a.object_end = to_string(where);
+      if (where == ObjectPlace::kShelf && !scene.upright(backend.data(), target_index)) {
+        a.object_end = "shelf_fallen";
+      }
+    }
     if (!backend.fault().empty() || status != Status::kOk) {
       a.outcome = ClutterOutcome::kSimFault;
       a.fault = backend.fault();
@@ -225,25 +350,37 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
       a.outcome = ClutterOutcome::kMissed;
     }
     a.success = a.outcome == ClutterOutcome::kSuccess;
+    if (!a.success && a.outcome != ClutterOutcome::kSimFault) {
+      bool known = false;
+      for (auto& [where, n] : failed_targets) {
+        if ((where - aim).head<2>().norm() < c.retry_radius) {
+          where = aim;
+          ++n;
+          known = true;
+        }
+      }
+      if (!known) failed_targets.push_back({aim, 1});
+    }
+
+    // the person tidies up: what left the shelf goes, as does an object failed too often
+    mjData* data = backend.mutable_data();
+    if (target_index >= 0 && !a.success && a.outcome != ClutterOutcome::kSimFault &&
+        ++scene.object(target_index).failures >= c.max_object_failures) {
+      scene.park(data, target_index);
+      a.gave_up = true;
+    }
     result.attempts.push_back(a);
     if (hooks.done) hooks.done(a);
     if (a.outcome == ClutterOutcome::kSimFault) {
       fault_end();
       return result;
     }
-
-    // the person tidies up: what left the shelf goes, as does an object failed too often
-    mjData* data = backend.mutable_data();
-    if (target_index >= 0 && !a.success &&
-        ++scene.object(target_index).failures >= c.max_object_failures) {
-      scene.park(data, target_index);
-    }
     for (int i = 0; i < static_cast<int>(scene.objects().size()); ++i) {
       const ObjectPlace where = scene.where(data, i);
       if (where == ObjectPlace::kBin || where == ObjectPlace::kElsewhere) scene.park(data, i);
     }
     if (scene.count_on_shelf(data) < c.refill_below && scene.fill(model, data, rng) > 0) {
-      if (!holder.hold(backend, c.settle_time, state, sensors)) {
+      if (!mover.hold(backend, c.settle_time, state, sensors)) {
         fault_end();
         return result;
       }

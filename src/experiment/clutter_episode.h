@@ -16,6 +16,8 @@
 #include "render/gl_context.h"
 #include "scenario/scenario.h"
 #include "sim/sim_backend.h"
+#include "vision/camera.h"
+#include "vision/detection.h"
 
 namespace rg {
 
@@ -44,14 +46,29 @@ struct ClutterAttempt {
   double pick_time = -1.0;   // [s] target received -> grasp (lift starts); -1 if never
   double place_time = -1.0;  // [s] grasp -> release; -1 if never
   int regrasps = 0;
+  std::string regrasp_kinds;  // e.g. "reopen+pull", one per re-grasp
   std::string trigger;
+  // what each ray of the trigger saw when it fired (ground truth): palm, left and right forward,
+  // each target | neighbour | shelf | robot | none, e.g. "palm:none l_fwd:neighbour r_fwd:none"
+  std::string trigger_hits;
   std::string fault;
+  // the plan and the arm
+  double approach_yaw = 0.0;       // [rad] about world z
+  double approach_distance = 0.0;  // [m] the straight segment after any shortening
+  int retry = 0;                   // failed attempts on this object before (a retry turns the yaw)
+  int arm_plans_unreachable = 0;   // paths no shortening made reachable (they ran, counted)
+  int arm_ik_held = 0;             // controller ticks that held the last arm target
+  int return_held = 0;             // ticks the move back to the camera-clear pose held
+  // the target's end: bin | shelf | shelf_fallen | elsewhere (none for a false positive)
+  std::string object_end = "none";
+  bool gave_up = false;  // the object was taken away after clutter.max_object_failures
 };
 
 struct ClutterEpisode {
   std::vector<ClutterAttempt> attempts;
-  std::string end;         // why it ended before its attempts ran out (empty: it did not)
-  double simulated = 0.0;  // [s]
+  std::string end;              // why it ended before its attempts ran out (empty: it did not)
+  int arm_pixels_in_boxes = 0;  // robot pixels inside detection boxes, over every picture
+  double simulated = 0.0;       // [s]
 };
 
 // Optional per-attempt observation (videos): called before an attempt's controller runs (with
@@ -60,6 +77,9 @@ struct ClutterHooks {
   std::function<void(int attempt, SimBackend&, const GraspStatus&)> begin;
   std::function<void(int attempt, SimBackend&)> end;
   std::function<void(const ClutterAttempt&)> done;  // progress
+  // the planner's picture of an attempt, its detections and the chosen one (videos)
+  std::function<void(int attempt, const RgbdFrame&, const std::vector<Detection>&, int chosen)>
+      picture;
 };
 
 // `model`: build_clutter_model(scenario). Makes its own GL context for the camera on the calling

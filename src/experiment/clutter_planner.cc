@@ -14,7 +14,8 @@ constexpr double kTopPercentile = 0.98;
 }  // namespace
 
 Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
-                                const TargetEstimate& estimate, const ClassShape& shape) {
+                                const TargetEstimate& estimate, const ClassShape& shape,
+                                double shelf_z) {
   const CameraIntrinsics& k = frame.intrinsics;
   // the object's own points: near the trimmed mean (neighbours in the box lie farther off)
   const double reach = std::hypot(shape.radius, 0.5 * shape.height) + 0.03;
@@ -43,7 +44,7 @@ Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
     ++n;
   }
   Eigen::Vector3d c = sum / n;
-  c.z() = top - 0.5 * shape.height;
+  c.z() = 0.5 * (top + shelf_z);
   return c;
 }
 
@@ -72,7 +73,7 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
   g.approach_yaw = 0.0;  // the gripper stays horizontal, facing into the shelf
   plan.centre = plan.estimate.point;
   if (config.centre_from_top) {
-    plan.centre = centre_from_top(frame, d.box, plan.estimate, class_shape(d.label));
+    plan.centre = centre_from_top(frame, d.box, plan.estimate, class_shape(d.label), shelf_z);
   }
   const Eigen::Vector3d& p = plan.centre;
   g.target = {p.x(), p.y(), p.z()};

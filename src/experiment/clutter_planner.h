@@ -35,9 +35,11 @@ struct PlannedGrasp {
 // The paper sends the trimmed mean, which lies on the object's visible surface (towards the
 // camera and up). With clutter.centre_from_top the planner instead takes x, y from the centroid
 // of the object's top surface (its kept points within 3 mm of the highest, near the mean) and z
-// half the class height below that top: a centre a horizontal grasp can aim at.
+// half way between that top and the shelf surface `shelf_z` [m]: a centre a horizontal grasp can
+// aim at, also for an object lying on its side (a class height would put it below the shelf).
 Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
-                                const TargetEstimate& estimate, const ClassShape& shape);
+                                const TargetEstimate& estimate, const ClassShape& shape,
+                                double shelf_z);
 
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
                                 const ClutterConfig& config, const BinGeometry& bin, double shelf_z,

@@ -197,12 +197,17 @@ void ClutterScene::park_all(mjData* d) const {
   for (int i = 0; i < static_cast<int>(objects_.size()); ++i) park(d, i);
 }
 
-bool ClutterScene::free_spot(const mjData* d, int i, double x, double y) const {
+bool ClutterScene::upright(const mjData* d, int i) const {
+  // body z axis in the world: the third column of xmat
+  return d->xmat[9 * objects_[i].body + 8] > std::cos(M_PI / 6.0);
+}
+
+bool ClutterScene::free_spot(const mjData* d, int i, double x, double y, double min_gap) const {
   for (int j = 0; j < static_cast<int>(objects_.size()); ++j) {
     if (j == i || where(d, j) != ObjectPlace::kShelf) continue;
     const mjtNum* p = d->xpos + 3 * objects_[j].body;
     const double gap = std::hypot(p[0] - x, p[1] - y) - objects_[i].radius - objects_[j].radius;
-    if (gap < kTouchGap - 1e-9) return false;
+    if (gap < min_gap - 1e-9) return false;
   }
   return true;
 }
@@ -211,11 +216,20 @@ int ClutterScene::fill(const mjModel* m, mjData* d, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int added = 0;
   for (int tries = 0; tries < 40 * config_.count && count_on_shelf(d) < config_.count; ++tries) {
-    std::vector<int> parked;
+    // a kind not on the shelf yet first (Fig. 5b: one object of each kind), then any
+    std::vector<int> parked, new_kind;
     for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
-      if (where(d, i) == ObjectPlace::kParked) parked.push_back(i);
+      if (where(d, i) != ObjectPlace::kParked) continue;
+      parked.push_back(i);
+      bool shown = false;
+      for (int j = 0; j < static_cast<int>(objects_.size()); ++j) {
+        shown =
+            shown || (objects_[j].kind == objects_[i].kind && where(d, j) == ObjectPlace::kShelf);
+      }
+      if (!shown) new_kind.push_back(i);
     }
     if (parked.empty()) break;
+    if (!new_kind.empty()) parked = new_kind;
     const int i = parked[static_cast<std::size_t>(unit(rng) * parked.size()) % parked.size()];
     const ClutterObject& o = objects_[i];
     const double yaw = 2.0 * M_PI * unit(rng);
@@ -223,8 +237,9 @@ int ClutterScene::fill(const mjModel* m, mjData* d, std::mt19937_64& rng) {
     for (int j = 0; j < static_cast<int>(objects_.size()); ++j) {
       if (where(d, j) == ObjectPlace::kShelf) on_shelf.push_back(j);
     }
-    double x, y;
+    double x, y, gap = std::max(config_.min_gap, kTouchGap);
     if (!on_shelf.empty() && unit(rng) < config_.touch_probability) {
+      gap = kTouchGap;
       // against a neighbour, on a random side
       const int j =
           on_shelf[static_cast<std::size_t>(unit(rng) * on_shelf.size()) % on_shelf.size()];
@@ -237,7 +252,7 @@ int ClutterScene::fill(const mjModel* m, mjData* d, std::mt19937_64& rng) {
       y = config_.region_y[0] + unit(rng) * (config_.region_y[1] - config_.region_y[0]);
     }
     if (x < config_.region_x[0] || x > config_.region_x[1] || y < config_.region_y[0] ||
-        y > config_.region_y[1] || !free_spot(d, i, x, y)) {
+        y > config_.region_y[1] || !free_spot(d, i, x, y, gap)) {
       continue;
     }
     put(m, d, i, x, y, yaw);

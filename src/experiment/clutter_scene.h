@@ -49,6 +49,8 @@ class ClutterScene {
   // Where object i is now (from its body position).
   ObjectPlace where(const mjData* d, int i) const;
   int count_on_shelf(const mjData* d) const;
+  // Object i stands as it was put (its axis within 30 degrees of vertical).
+  bool upright(const mjData* d, int i) const;
   // The pool index of the object whose root body is `body`, or -1.
   int index_of_body(int body) const;
 
@@ -58,7 +60,8 @@ class ClutterScene {
   int fill(const mjModel* m, mjData* d, std::mt19937_64& rng);
 
  private:
-  bool free_spot(const mjData* d, int i, double x, double y) const;
+  // no object on the shelf nearer than `gap` [m] (surface to surface) to object i at (x, y)
+  bool free_spot(const mjData* d, int i, double x, double y, double gap) const;
   void put(const mjModel* m, mjData* d, int i, double x, double y, double yaw) const;
 
   const mjModel* m_;

@@ -18,6 +18,7 @@
 #include "experiment/output_path.h"
 #include "experiment/progress_bar.h"
 #include "render/controller_overlay.h"
+#include "render/png_writer.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario_loader.h"
 
@@ -32,6 +33,30 @@ struct PaperRow {
 constexpr PaperRow kPaper[] = {
     {"apple", 26, 25}, {"coffee", 25, 24}, {"cup", 26, 24}, {"can", 24, 22}, {"bowl", 16, 11}};
 constexpr double kPaperTime = 7.1, kPaperPick = 4.5, kPaperPlace = 2.6;
+
+// the planner's picture with its detection boxes: the chosen one green, the others yellow
+void write_picture_png(const std::string& path, const RgbdFrame& frame,
+                       const std::vector<Detection>& detections, int chosen) {
+  const int w = frame.intrinsics.width, h = frame.intrinsics.height;
+  std::vector<std::uint8_t> rgb = frame.rgb;
+  for (int i = 0; i < static_cast<int>(detections.size()); ++i) {
+    const PixelBox& b = detections[i].box;
+    const std::uint8_t colour[3] = {static_cast<std::uint8_t>(i == chosen ? 0 : 255), 255, 0};
+    auto dot = [&](int u, int v) {
+      if (u < 0 || v < 0 || u >= w || v >= h) return;
+      for (int c = 0; c < 3; ++c) rgb[3 * (v * w + u) + c] = colour[c];
+    };
+    for (int u = b.u0; u <= b.u1; ++u) {
+      dot(u, b.v0);
+      dot(u, b.v1);
+    }
+    for (int v = b.v0; v <= b.v1; ++v) {
+      dot(b.u0, v);
+      dot(b.u1, v);
+    }
+  }
+  write_png_rgb8(path, w, h, rgb.data());
+}
 
 std::string fmt(double v, int digits = 4) {
   char b[64];
@@ -60,6 +85,11 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
   }
   for (const auto& [name, n] : s.outcomes) j["outcomes"][name] = n;
   j["scene_ends"] = s.scene_ends;
+  j["counted"] = {{"arm_plans_unreachable", s.arm_plans_unreachable},
+                  {"arm_ik_held_ticks", s.arm_ik_held},
+                  {"retries", s.retries},
+                  {"objects_given_up", s.gave_up},
+                  {"arm_pixels_in_detection_boxes", s.arm_pixels_in_boxes}};
   nlohmann::ordered_json paper;
   paper["attempts"] = 117;
   paper["successes"] = 106;
@@ -81,7 +111,9 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
 
 const char* const kClutterCsvHeader =
     "scene,attempt,object,label,strategy,detections,target_x,target_y,target_z,true_x,true_y,"
-    "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault";
+    "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault,"
+    "approach_yaw_deg,approach_distance_m,retry,regrasp_kinds,trigger_hits,arm_plans_unreachable,"
+    "arm_ik_held,return_held,object_end,gave_up";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
   std::ostringstream r;
@@ -93,7 +125,10 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << to_string(a.outcome) << ',' << (a.success ? 1 : 0) << ','
     << (a.pick_time >= 0 ? fmt(a.pick_time, 3) : "") << ','
     << (a.place_time >= 0 ? fmt(a.place_time, 3) : "") << ',' << a.regrasps << ',' << a.trigger
-    << ',' << a.fault;
+    << ',' << a.fault << ',' << fmt(a.approach_yaw * 180.0 / M_PI, 1) << ','
+    << fmt(a.approach_distance, 3) << ',' << a.retry << ',' << a.regrasp_kinds << ','
+    << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
+    << a.return_held << ',' << a.object_end << ',' << (a.gave_up ? 1 : 0);
   return r.str();
 }
 
@@ -108,6 +143,10 @@ ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
     ++t.attempts;
     t.successes += a.success;
     ++s.outcomes[to_string(a.outcome)];
+    s.arm_plans_unreachable += a.arm_plans_unreachable;
+    s.arm_ik_held += a.arm_ik_held + a.return_held;
+    s.retries += a.retry > 0;
+    s.gave_up += a.gave_up;
     if (a.target_error >= 0) {
       error += a.target_error;
       ++located;
@@ -208,6 +247,13 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
           recorder = std::make_unique<VideoRecorder>(v, overlay_from(status));
           recorder->attach(backend);
         };
+        hooks.picture = [&](int attempt, const RgbdFrame& frame,
+                            const std::vector<Detection>& detections, int chosen) {
+          if (o.video_attempts >= 0 && attempt >= o.video_attempts) return;
+          char name[64];
+          std::snprintf(name, sizeof(name), "/picture_%03d_%02d.png", e, attempt);
+          write_picture_png(o.video_dir + name, frame, detections, chosen);
+        };
         hooks.end = [&](int, SimBackend& backend) {
           if (!recorder) return;
           backend.set_observer(0.0, {});
@@ -244,16 +290,19 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
 
   std::vector<ClutterAttempt> all;
   double simulated = 0;
+  int arm_pixels = 0;
   std::vector<std::string> ends;
   for (int e = 0; e < scenes; ++e) {
     all.insert(all.end(), results[e].attempts.begin(), results[e].attempts.end());
     simulated += results[e].simulated;
+    arm_pixels += results[e].arm_pixels_in_boxes;
     if (!results[e].end.empty())
       ends.push_back("scene " + std::to_string(e) + ": " + results[e].end);
   }
   ClutterSummary summary = summarize_clutter(all);
   summary.controller = s.controller.kind;
   summary.scene_ends = ends;
+  summary.arm_pixels_in_boxes = arm_pixels;
   summary.simulated = simulated;
   summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_summary(o.out_dir + "/summary.json", summary, o.scenario_name, total);
@@ -285,6 +334,11 @@ void print_clutter_table(std::FILE* out, const ClutterSummary& s) {
                s.mean_time, s.mean_pick, s.mean_place, kPaperTime, kPaperPick, kPaperPlace);
   std::fprintf(out, "  mean target error (horizontal, vs the true centre): %.1f mm\n",
                s.mean_target_error * 1e3);
+  std::fprintf(out,
+               "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d "
+               "retries with a turned approach, %d objects given up, %d arm pixels in detection "
+               "boxes\n",
+               s.arm_plans_unreachable, s.arm_ik_held, s.retries, s.gave_up, s.arm_pixels_in_boxes);
   for (const std::string& e : s.scene_ends) std::fprintf(out, "  %s\n", e.c_str());
 }
 

@@ -42,8 +42,16 @@ struct ClutterSummary {
   std::map<std::string, ClutterTally> per_object;  // by true class ("none": false positives)
   std::map<std::string, int> outcomes;
   std::vector<std::string> scene_ends;  // why scenes ended early
-  double simulated = 0.0;               // [s]
-  double wall = 0.0;                    // [s]
+  // what the attempts met on the way (each counted, never silent): arm paths not reachable,
+  // controller ticks that held the arm, retries with a turned approach, objects given up, and
+  // robot pixels in detection boxes over every picture
+  int arm_plans_unreachable = 0;
+  int arm_ik_held = 0;
+  int retries = 0;
+  int gave_up = 0;
+  int arm_pixels_in_boxes = 0;
+  double simulated = 0.0;  // [s]
+  double wall = 0.0;       // [s]
 };
 
 ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts);

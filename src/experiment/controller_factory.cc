@@ -17,6 +17,7 @@ GraspControllerConfig make_controller_config(const Scenario& s, ControllerKind k
   GraspControllerConfig c;
   c.kind = kind;
   c.reflexes = reflexes_of(kind);
+  c.control_period = 1.0 / s.rates.controller_hz;
 
   const ReflexConfig& r = s.reflex;
   c.reflex = {r.d_out_thresh,

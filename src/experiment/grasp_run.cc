@@ -93,6 +93,12 @@ void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
     std::fprintf(out, "finger IK targets out of reach (nearest reachable used instead): %d\n",
                  rec.ik_unreachable);
   }
+  if (rec.arm_ik_held > 0 || rec.arm_plans_unreachable > 0) {
+    std::fprintf(out,
+                 "arm: %d controller ticks held the last joint target (palm pose out of reach), "
+                 "%d planned paths not reachable\n",
+                 rec.arm_ik_held, rec.arm_plans_unreachable);
+  }
   if (rec.command_violations > 0) {
     std::fprintf(out, "commands outside joint or torque limits: %d (first at %s)\n",
                  rec.command_violations, r.first_command_violation.c_str());

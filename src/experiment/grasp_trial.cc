@@ -168,6 +168,9 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
     rec.regrasp_reasons += to_string(result.status.regrasp_reasons[i]);
   }
   rec.ik_unreachable = result.status.ik_unreachable;
+  rec.arm_ik_held = result.status.arm_ik_held;
+  rec.arm_swivel_jumps = result.status.arm_swivel_jumps;
+  rec.arm_plans_unreachable = result.status.plans_unreachable;
   rec.first_contact_time = backend.first_finger_contact_time();
   rec.peak_force = backend.peak_tip_force();
   rec.peak_grip_force = backend.peak_grip_force();

@@ -21,7 +21,7 @@ namespace {
 
 constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
                                          "dropped", "timeout", "sim_fault"};
-constexpr int kColumns = 33;
+constexpr int kColumns = 36;
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
@@ -152,7 +152,8 @@ const std::string& trial_csv_header() {
       "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,"
       "obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,"
       "obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,"
-      "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm";
+      "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,"
+      "arm_plans_unreachable";
   return header;
 }
 
@@ -194,6 +195,8 @@ std::string format_trial_row(const TrialRecord& r) {
   append_string(out, r.regrasp_reasons);
   out += ',' + std::to_string(r.release_contacts) + ',';
   append_measured(out, r.set_down_mm, 2);
+  out += ',' + std::to_string(r.arm_ik_held) + ',' + std::to_string(r.arm_swivel_jumps) + ',' +
+         std::to_string(r.arm_plans_unreachable);
   return out;
 }
 
@@ -249,6 +252,9 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
   r.regrasp_reasons = f[30];
   r.release_contacts = parse_int(f[31], "release_contacts", where);
   r.set_down_mm = parse_measured(f[32], "set_down_mm", where);
+  r.arm_ik_held = parse_int(f[33], "arm_ik_held", where);
+  r.arm_swivel_jumps = parse_int(f[34], "arm_swivel_jumps", where);
+  r.arm_plans_unreachable = parse_int(f[35], "arm_plans_unreachable", where);
   return r;
 }
 

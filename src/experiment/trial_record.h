@@ -55,7 +55,12 @@ struct TrialRecord {
   double grasp_dx_mm = kNotMeasured, grasp_dy_mm = kNotMeasured, grasp_dz_mm = kNotMeasured;
   double first_contact_time = -1.0;  // [s] first finger-object contact (-1: none)
   int ik_unreachable = 0;            // finger IK targets replaced by the nearest reachable one
-  std::string regrasp_reasons;       // e.g. "beyond_tips+straddle", one per re-grasp
+  // the arm: controller ticks that held the last joint target (no swivel reached the palm pose),
+  // swivel steps above its rate limit, and planned paths not all reachable (arm_reach.h)
+  int arm_ik_held = 0;
+  int arm_swivel_jumps = 0;
+  int arm_plans_unreachable = 0;
+  std::string regrasp_reasons;  // e.g. "beyond_tips+straddle", one per re-grasp
   // The release (the success rule's "set down"): finger-object contacts when the controller
   // entered kRelease (-1: it never did), and the xy distance [mm] the object moved from there to
   // its end position (NaN without a release).

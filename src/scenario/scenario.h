@@ -172,6 +172,8 @@ struct ClutterConfig {
   std::string top_down_classes = "bowl";  // the classes it is used for
   double top_down_depth = 0.02;           // [m] from above: the tips close this far below the top
   double settle_time = 0.5;               // [s] simulated after each attempt and refill
+  double min_gap = 0.003;                 // [m] between objects not put against each other
+  double retry_radius = 0.03;  // [m] a target this near a failed one is a retry (yaw turns)
 };
 
 struct Scenario {

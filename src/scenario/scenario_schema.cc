@@ -339,6 +339,10 @@ Keys make_keys() {
              "from above: the tips close this far below the object's top [m]");
   add_number(k, "clutter.settle_time", RG_FIELD(clutter.settle_time), {0, 10},
              "simulated after each attempt and refill [s]");
+  add_number(k, "clutter.min_gap", RG_FIELD(clutter.min_gap), {0, 0.3},
+             "smallest gap between objects not put against each other [m]");
+  add_number(k, "clutter.retry_radius", RG_FIELD(clutter.retry_radius), {0, 0.2},
+             "a target this close to one that failed is a retry: the approach turns [m]");
   return k;
 }
 

@@ -63,6 +63,8 @@ TEST(ClutterStudy, ShortRunMakesItsAttemptsAndReportsARate) {
     per_object += o["attempts"].get<int>();
   EXPECT_EQ(per_object, 4);
   EXPECT_EQ(summary["paper"]["attempts"], 117);
+  // every picture is taken with the arm back at its camera-clear pose: no robot pixel in a box
+  EXPECT_EQ(summary["counted"]["arm_pixels_in_detection_boxes"], 0);
 }
 
 TEST(ClutterStudy, ADetectorThatSeesNothingEndsCleanlyWithZeroAttempts) {
