@@ -23,8 +23,10 @@ std::unique_ptr<Transport> open_transport(const std::string& transport, const st
   }
   const std::string usage = "--transport '" + transport +
                             "': expected udp:HOST:PORT (e.g. udp:127.0.0.1:5000) or can:IFACE";
-  if (transport.rfind("udp:", 0) != 0) throw ConfigError(usage);
-  const std::string rest = transport.substr(4);
+  // udp+resolve: a host name goes through the system resolver (udp_transport.h)
+  const bool resolve_names = transport.rfind("udp+resolve:", 0) == 0;
+  if (transport.rfind("udp:", 0) != 0 && !resolve_names) throw ConfigError(usage);
+  const std::string rest = transport.substr(resolve_names ? 12 : 4);
   const auto colon = rest.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size()) {
     throw ConfigError(usage);
@@ -37,7 +39,8 @@ std::unique_ptr<Transport> open_transport(const std::string& transport, const st
   }
   return std::make_unique<UdpTransport>(
       host, static_cast<int>(port),
-      side == BusSide::kRobot ? UdpTransport::Role::kBind : UdpTransport::Role::kConnect);
+      side == BusSide::kRobot ? UdpTransport::Role::kBind : UdpTransport::Role::kConnect,
+      resolve_names);
 }
 
 }  // namespace rg::hw

@@ -1,7 +1,7 @@
 #pragma once
 // Turns the command line's bus choice into a transport: `--iface can0` (SocketCAN) or
-// `--transport udp:HOST:PORT` (also `--transport can:IFACE`). Throws rg::ConfigError naming the
-// option and the fix.
+// `--transport udp:HOST:PORT` (HOST numeric IPv4; `udp+resolve:HOST:PORT` looks a name up) or
+// `--transport can:IFACE`. Throws rg::ConfigError naming the option and the fix.
 
 #include <memory>
 #include <string>

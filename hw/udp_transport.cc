@@ -17,31 +17,47 @@
 namespace rg::hw {
 namespace {
 
-sockaddr_in resolve(const std::string& name, const std::string& host, int port) {
+// A numeric IPv4 address, or (only when `resolve_names`, i.e. `udp+resolve:`) a name looked up
+// through the system resolver: a name silently sent to whatever a resolver answers (DNS, a
+// search domain) could drive another machine's robot.
+sockaddr_in resolve(const std::string& name, const std::string& host, int port,
+                    bool resolve_names) {
   if (port < 0 || port > 65535) {
     throw ConfigError(name + ": port " + std::to_string(port) + " out of range (0..65535)");
   }
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_DGRAM;
-  addrinfo* res = nullptr;
-  const int rc = getaddrinfo(host.c_str(), nullptr, &hints, &res);
-  if (rc != 0 || res == nullptr) {
-    throw ConfigError(name + ": cannot resolve host '" + host + "' (" + gai_strerror(rc) +
-                      "); use an IPv4 address such as 127.0.0.1");
-  }
   sockaddr_in addr{};
-  std::memcpy(&addr, res->ai_addr, sizeof(addr));
-  freeaddrinfo(res);
+  addr.sin_family = AF_INET;
+  if (inet_pton(AF_INET, host.c_str(), &addr.sin_addr) != 1) {
+    if (!resolve_names) {
+      throw ConfigError(name + ": '" + printable(host) +
+                        "' is not a numeric IPv4 address (a.b.c.d); fix: give one, e.g. " +
+                        "udp:127.0.0.1:" + std::to_string(port) +
+                        ", or write udp+resolve:" + printable(host) + ":" + std::to_string(port) +
+                        " to look the name up through the system resolver");
+    }
+    addrinfo hints{};
+    hints.ai_family = AF_INET;
+    hints.ai_socktype = SOCK_DGRAM;
+    addrinfo* res = nullptr;
+    const int rc = getaddrinfo(host.c_str(), nullptr, &hints, &res);
+    if (rc != 0 || res == nullptr) {
+      throw ConfigError(name + ": cannot resolve host '" + printable(host) + "' (" +
+                        gai_strerror(rc) + "); use an IPv4 address such as 127.0.0.1");
+    }
+    std::memcpy(&addr, res->ai_addr, sizeof(addr));
+    freeaddrinfo(res);
+  }
   addr.sin_port = htons(static_cast<std::uint16_t>(port));
   return addr;
 }
 
 }  // namespace
 
-UdpTransport::UdpTransport(const std::string& host, int port, Role role)
-    : Transport("udp:" + host + ":" + std::to_string(port)), role_(role) {
-  const sockaddr_in addr = resolve(name_, host, port);
+UdpTransport::UdpTransport(const std::string& host, int port, Role role, bool resolve_names)
+    : Transport(std::string(resolve_names ? "udp+resolve:" : "udp:") + host + ":" +
+                std::to_string(port)),
+      role_(role) {
+  const sockaddr_in addr = resolve(name_, host, port, resolve_names);
   fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw ConfigError(errno_text(name_ + ": socket"));
   enable_rx_timestamps(fd_);

@@ -19,8 +19,9 @@ class UdpTransport final : public Transport {
   enum class Role { kConnect, kBind };
 
   // Throws rg::ConfigError naming `udp:HOST:PORT` and the fix. Port 0 with kBind picks a free
-  // port (see local_port()).
-  UdpTransport(const std::string& host, int port, Role role);
+  // port (see local_port()). HOST is a numeric IPv4 address unless `resolve_names`
+  // (`--transport udp+resolve:HOST:PORT`) lets the system resolver look a name up.
+  UdpTransport(const std::string& host, int port, Role role, bool resolve_names = false);
   ~UdpTransport() override;
   UdpTransport(const UdpTransport&) = delete;
   UdpTransport& operator=(const UdpTransport&) = delete;

@@ -94,7 +94,9 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "emulate", "play the robot's CAN side (MIT drives, gripper board) from the simulation");
   add_scenario_options(cmd, args->scenario, true);
-  cmd->add_option("--transport", args->transport, "udp:HOST:PORT to listen on (or can:IFACE)");
+  cmd->add_option("--transport", args->transport,
+                  "udp:HOST:PORT to listen on, HOST a numeric IPv4 address (udp+resolve:NAME:PORT "
+                  "looks a name up), or can:IFACE");
   cmd->add_option("--iface", args->iface, "SocketCAN interface, e.g. vcan0");
   cmd->add_option("--duration", args->duration,
                   "stop after this many seconds (default: until Ctrl-C)");

@@ -119,8 +119,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "replay one trial of the grid study in DIR (its scenario.yaml) exactly");
   cmd->add_option("--cell", args->cell, "--from: the cell, IX,IY as in trials.csv's ix, iy");
   cmd->add_option("--controller", args->controller, "--from: baseline | partial | full");
-  auto* transport = cmd->add_option("--transport", args->can.transport,
-                                    "--backend=can: udp:HOST:PORT of the emulator");
+  auto* transport =
+      cmd->add_option("--transport", args->can.transport,
+                      "--backend=can: udp:HOST:PORT of the emulator (HOST numeric IPv4; "
+                      "udp+resolve:NAME:PORT looks a name up)");
   auto* iface =
       cmd->add_option("--iface", args->can.iface, "--backend=can: SocketCAN interface, e.g. can0");
   auto* realtime =

@@ -177,6 +177,13 @@ TEST(TransportFactory, BadSpecsNameTheOptionAndTheFix) {
   EXPECT_NE(message("tcp:1.2.3.4:5", "").find("udp:HOST:PORT"), std::string::npos);
   EXPECT_NE(message("udp:127.0.0.1:99999", "").find("1..65535"), std::string::npos);
   EXPECT_NE(message("udp:127.0.0.1:5000", "can0").find("choose one"), std::string::npos);
+  // a host name only when asked for (udp+resolve:), never through a resolver by default
+  const std::string named = message("udp:localhost:5000", "");
+  EXPECT_NE(named.find("'localhost' is not a numeric IPv4 address"), std::string::npos) << named;
+  EXPECT_NE(named.find("udp+resolve:localhost:5000"), std::string::npos) << named;
+  EXPECT_EQ(named.find('\n'), std::string::npos);
+  EXPECT_NE(message("udp:127.1:5000", "").find("numeric IPv4"), std::string::npos);
+  EXPECT_EQ(message("udp+resolve:localhost:5000", ""), "");  // resolved (/etc/hosts), connected
 }
 
 TEST(SocketCanTransport, MissingCanIsOneClearError) {
