@@ -51,14 +51,7 @@ CellReplay prepare_cell_replay(const std::string& dir, const std::string& cell,
   r.scenario = load_scenario(r.scenario_path);
   const auto [ix, iy] = parse_cell(cell);
   const StudyInfo info = grid_study_info(r.scenario, "", {});
-  bool found = false;
-  for (const GridCellSpec& c : grid_cells(r.scenario.grid)) {
-    if (c.ix == ix && c.iy == iy) {
-      r.cell = c;
-      found = true;
-    }
-  }
-  if (!found) {
+  if (!GridCells(r.scenario.grid).find(ix, iy, &r.cell)) {
     throw ConfigError("--cell " + cell + ": outside the study's grid; " + r.scenario_path +
                       " has ix " + std::to_string(info.ix_min) + ".." +
                       std::to_string(info.ix_max) + ", iy " + std::to_string(info.iy_min) + ".." +

@@ -251,9 +251,9 @@ int ClutterScene::fill(const mjModel* m, mjData* d, std::mt19937_64& rng) {
 
 namespace rg {
 
-ModelPtr build_clutter_model(const Scenario& s) {
+ModelPtr build_clutter_model(const Scenario& s, std::vector<ModelFileEntry>* files_read) {
   ModelPtr m = build_model(s.model.scene, clutter_pool(s.clutter), s.model.timestep, "",
-                           s.scene.surface_friction);
+                           s.scene.surface_friction, files_read);
   // a shelf of objects touching each other, and the rest parked on the floor, need more contact
   // and constraint rows than MuJoCo sizes for by default
   m->nconmax = std::max(m->nconmax, 1500);

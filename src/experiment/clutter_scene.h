@@ -74,6 +74,8 @@ std::vector<ObjectSpec> clutter_pool(const ClutterConfig& config);
 std::vector<std::string> split_list(const std::string& csv);
 std::vector<std::string> clutter_kinds(const ClutterConfig& config);
 // The scenario's scene with the whole pool (every object parked until the scene fills the shelf).
-ModelPtr build_clutter_model(const Scenario& scenario);
+// `files_read`: as build_model's.
+ModelPtr build_clutter_model(const Scenario& scenario,
+                             std::vector<ModelFileEntry>* files_read = nullptr);
 
 }  // namespace rg

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "experiment/clutter_scene.h"
 #include "experiment/controller_factory.h"
+#include "experiment/model_files_json.h"
 #include "experiment/output_path.h"
 #include "experiment/progress_bar.h"
 #include "render/controller_overlay.h"
@@ -40,7 +41,7 @@ std::string fmt(double v, int digits = 4) {
 }
 
 void write_summary(const std::string& path, const ClutterSummary& s, const std::string& scenario,
-                   int requested) {
+                   int requested, const std::vector<ModelFileEntry>& model_files) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
   j["controller"] = s.controller;
@@ -72,6 +73,7 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
   }
   j["paper"] = paper;
   j["speed"] = {{"simulated_s", s.simulated}, {"wall_s", s.wall}};
+  j["model_files"] = model_files_to_json(model_files);
   std::ofstream out(path);
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error(path + ": cannot write");
@@ -135,7 +137,8 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
   const int per_scene = s.clutter.episode_attempts;
   const int scenes = (total + per_scene - 1) / per_scene;
   const GlBackend gl = select_gl_backend(o.gl);
-  const ModelPtr model = build_clutter_model(s);
+  std::vector<ModelFileEntry> model_files;
+  const ModelPtr model = build_clutter_model(s, &model_files);
   // fail on a bad camera or pool before any thread starts
   ClutterScene check(model.get(), s.clutter, s.scene.surface_z);
   if (mj_name2id(model.get(), mjOBJ_CAMERA, s.clutter.camera.c_str()) < 0) {
@@ -256,7 +259,7 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
   summary.scene_ends = ends;
   summary.simulated = simulated;
   summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_summary(o.out_dir + "/summary.json", summary, o.scenario_name, total);
+  write_summary(o.out_dir + "/summary.json", summary, o.scenario_name, total, model_files);
   return summary;
 }
 

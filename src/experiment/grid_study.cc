@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -18,6 +19,7 @@
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
+#include "experiment/model_files_json.h"
 #include "experiment/output_path.h"
 #include "experiment/peak_memory.h"
 #include "experiment/progress_bar.h"
@@ -46,6 +48,7 @@ int last_cell(double hi, double step) { return static_cast<int>(std::floor(hi / 
 // README "Bad input": a study above this many trials needs --allow-large. Counted in doubles
 // so an absurd grid.step cannot overflow the cell indices before it is refused.
 constexpr double kMaxTrials = 100000;
+constexpr double kMaxIndexedTrials = 1e9;
 
 void check_study_size(const GridConfig& g, std::size_t controllers, bool allow_large) {
   const double nx =
@@ -53,9 +56,15 @@ void check_study_size(const GridConfig& g, std::size_t controllers, bool allow_l
   const double ny =
       std::floor(g.y_range[1] / g.step + 1e-9) - std::ceil(g.y_range[0] / g.step - 1e-9) + 1;
   const double trials = std::max(0.0, nx) * std::max(0.0, ny) * static_cast<double>(controllers);
+  char n[32];
+  std::snprintf(n, sizeof(n), "%.0f", trials);
+  // trials.csv's cell index is an int: no flag runs a grid whose indices would not fit
+  if (trials > kMaxIndexedTrials || nx > kMaxIndexedTrials || ny > kMaxIndexedTrials) {
+    throw ConfigError(std::string("grid.step: ") + n + " trials (or cells along one axis) is " +
+                      "above 1e9, more than trials.csv can index; fix: a coarser grid.step or " +
+                      "smaller ranges");
+  }
   if (trials > kMaxTrials && !allow_large) {
-    char n[32];
-    std::snprintf(n, sizeof(n), "%.0f", trials);
     throw ConfigError(std::string("grid.step: ") + n + " trials (grid.x_range x grid.y_range / " +
                       "grid.step, per controller) is above the limit of 100000; fix: a coarser " +
                       "grid.step, smaller ranges, or --allow-large");
@@ -70,6 +79,12 @@ std::string slurp_file(const std::string& path) {
   return text.str();
 }
 
+bool same_model_files(const std::vector<ModelFileEntry>& a, const std::vector<ModelFileEntry>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.path == y.path && x.bytes == y.bytes && x.fnv1a64 == y.fnv1a64;
+  });
+}
+
 void write_study_outputs(const StudySummary& summary, const Scenario& s, const std::string& dir) {
   write_summary_json(summary, dir);
   GridFigureOptions figure;
@@ -79,22 +94,32 @@ void write_study_outputs(const StudySummary& summary, const Scenario& s, const s
   write_grid_figure(summary, figure, dir);
 }
 
-struct Task {
-  ControllerKind kind;
-  std::string controller;
-  GridCellSpec cell;
-};
-
 }  // namespace
 
-std::vector<GridCellSpec> grid_cells(const GridConfig& g) {
-  std::vector<GridCellSpec> cells;
-  for (int iy = first_cell(g.y_range[0], g.step); iy <= last_cell(g.y_range[1], g.step); ++iy) {
-    for (int ix = first_cell(g.x_range[0], g.step); ix <= last_cell(g.x_range[1], g.step); ++ix) {
-      cells.push_back({static_cast<int>(cells.size()), ix, iy, ix * g.step, iy * g.step});
-    }
+GridCells::GridCells(const GridConfig& g)
+    : step_(g.step),
+      ix0_(first_cell(g.x_range[0], g.step)),
+      iy0_(first_cell(g.y_range[0], g.step)) {
+  const int nx = last_cell(g.x_range[1], g.step) - ix0_ + 1;
+  const int ny = last_cell(g.y_range[1], g.step) - iy0_ + 1;
+  nx_ = nx > 0 ? static_cast<std::size_t>(nx) : 0;
+  ny_ = ny > 0 ? static_cast<std::size_t>(ny) : 0;
+}
+
+GridCellSpec GridCells::at(std::size_t cell) const {
+  const int ix = ix0_ + static_cast<int>(cell % nx_);
+  const int iy = iy0_ + static_cast<int>(cell / nx_);
+  return {static_cast<int>(cell), ix, iy, ix * step_, iy * step_};
+}
+
+bool GridCells::find(int ix, int iy, GridCellSpec* out) const {
+  const long dx = static_cast<long>(ix) - ix0_, dy = static_cast<long>(iy) - iy0_;
+  if (dx < 0 || dy < 0 || static_cast<std::size_t>(dx) >= nx_ ||
+      static_cast<std::size_t>(dy) >= ny_) {
+    return false;
   }
-  return cells;
+  *out = at(static_cast<std::size_t>(dy) * nx_ + static_cast<std::size_t>(dx));
+  return true;
 }
 
 StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
@@ -130,8 +155,8 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
     }
   }
   check_study_size(s.grid, ordered.size(), o.allow_large);
-  const std::vector<GridCellSpec> cells = grid_cells(s.grid);
-  const StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
+  const GridCells cells(s.grid);
+  StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
 
   // validate then claim: nothing is written until the first trial is
   StudyDirectory study(o.out_dir, scenario_to_yaml(s), info);
@@ -139,61 +164,81 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   std::set<std::pair<std::string, int>> finished;
   for (const TrialRecord& r : study.rows()) finished.insert({r.controller, r.cell});
 
-  std::vector<Task> tasks;
-  std::size_t index = 0;
-  for (std::size_t k = 0; k < kinds.size(); ++k) {
-    for (const GridCellSpec& c : cells) {
-      const bool mine = static_cast<int>(index++ % o.shard_count) == o.shard_index;
-      if (mine && !finished.count({ordered[k], c.cell})) tasks.push_back({kinds[k], ordered[k], c});
-    }
+  // The study's trials in their fixed order are (controller k, cell c) at index k * cells + c;
+  // this shard's are the indices shard_index + m * shard_count, made from m when a worker takes
+  // it, so nothing is allocated per trial before the first one runs.
+  const std::size_t n_cells = cells.size();
+  const std::size_t n_all = kinds.size() * n_cells;
+  const auto shard_index = static_cast<std::size_t>(o.shard_index);
+  const auto shard_count = static_cast<std::size_t>(o.shard_count);
+  const std::size_t n_mine = n_all > shard_index ? (n_all - shard_index - 1) / shard_count + 1 : 0;
+  std::size_t resumed_mine = 0;
+  for (const auto& [controller, cell] : finished) {
+    const auto k = std::find(ordered.begin(), ordered.end(), controller) - ordered.begin();
+    const std::size_t index =
+        static_cast<std::size_t>(k) * n_cells + static_cast<std::size_t>(cell);
+    resumed_mine += k < static_cast<long>(ordered.size()) && index % shard_count == shard_index;
   }
 
   GridStudyReport report;
   report.trials_resumed = static_cast<int>(finished.size());
-  const ModelPtr model = build_model(s);
+  const ModelPtr model = build_model(s, &info.model_files);
   const GraspTrialRunner runner(model.get(), s);
   std::unique_ptr<TrialCsvWriter> writer;  // opened with the claim, at the first row
-  ProgressBar progress(tasks.size() + finished.size(), "grid", finished.size(), stderr,
+  ProgressBar progress(n_mine, "grid", resumed_mine, stderr,
                        o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
 
-  // workers take tasks in order; finished rows wait in `pending` until every earlier task is
-  // written, so trials.csv has the same order for any number of jobs
+  // workers take trials in order; finished rows wait in `pending` (an empty entry for a trial
+  // found in trials.csv) until every earlier one is written, so trials.csv has the same order
+  // for any number of jobs
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
-  std::map<std::size_t, TrialRecord> pending;
+  std::map<std::size_t, std::optional<TrialRecord>> pending;
   std::size_t next_to_write = 0;
   double simulated = 0.0;
+  int trials_run = 0;
   std::exception_ptr failure;
   const auto t0 = std::chrono::steady_clock::now();
   auto worker = [&] {
-    for (std::size_t i = next++; i < tasks.size(); i = next++) {
-      const Task& t = tasks[i];
-      TrialResult result;
-      try {
-        result =
-            runner.run(t.kind, {t.cell.dx, t.cell.dy}, trial_seed(s.seed, t.kind, t.cell.cell));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = tasks.size();
-        return;
-      }
-      result.record.cell = t.cell.cell;
-      result.record.ix = t.cell.ix;
-      result.record.iy = t.cell.iy;
-      std::lock_guard<std::mutex> lock(mutex);
-      simulated += result.simulated;
-      pending.emplace(i, result.record);
-      while (!pending.empty() && pending.begin()->first == next_to_write) {
-        if (!writer) {
-          study.claim();
-          writer = std::make_unique<TrialCsvWriter>(o.out_dir);
+    for (std::size_t m = next++; m < n_mine; m = next++) {
+      const std::size_t index = shard_index + m * shard_count;
+      const std::size_t k = index / n_cells;
+      const GridCellSpec cell = cells.at(index % n_cells);
+      std::optional<TrialRecord> row;
+      double trial_simulated = 0.0;
+      if (!finished.count({ordered[k], cell.cell})) {
+        try {
+          TrialResult result =
+              runner.run(kinds[k], {cell.dx, cell.dy}, trial_seed(s.seed, kinds[k], cell.cell));
+          result.record.cell = cell.cell;
+          result.record.ix = cell.ix;
+          result.record.iy = cell.iy;
+          trial_simulated = result.simulated;
+          row = std::move(result.record);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!failure) failure = std::current_exception();
+          next = n_mine;
+          return;
         }
-        writer->append(pending.begin()->second);
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      simulated += trial_simulated;
+      trials_run += row.has_value();
+      const bool ran = row.has_value();
+      pending.emplace(m, std::move(row));
+      while (!pending.empty() && pending.begin()->first == next_to_write) {
+        if (pending.begin()->second) {
+          if (!writer) {
+            study.claim();
+            writer = std::make_unique<TrialCsvWriter>(o.out_dir);
+          }
+          writer->append(*pending.begin()->second);
+        }
         pending.erase(pending.begin());
         ++next_to_write;
       }
-      progress.advance(1, t.controller);
+      if (ran) progress.advance(1, ordered[k]);
     }
   };
   std::vector<std::thread> threads;
@@ -203,7 +248,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   if (failure) std::rethrow_exception(failure);
   study.claim();  // no trial left to run: the outputs still belong to this study
 
-  report.trials_run = static_cast<int>(tasks.size());
+  report.trials_run = trials_run;
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.simulated_s = simulated;
 
@@ -231,6 +276,7 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
   std::vector<TrialRecord> rows;
   std::string scenario_name;
   std::vector<std::string> controllers;
+  std::vector<ModelFileEntry> model_files;
   for (const auto& dir : shard_dirs) {
     const fs::path yaml = fs::path(dir) / "scenario.yaml";
     if (slurp_file(yaml.string()) != effective) {
@@ -247,6 +293,14 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
                         "object \"controllers\"); fix: re-run that shard");
     }
     scenario_name = json["scenario"].get<std::string>();
+    // the shards ran one model: the same files, byte for byte (by their hash)
+    std::vector<ModelFileEntry> files = model_files_from_json(json, summary.string());
+    if (dir != shard_dirs[0] && !same_model_files(files, model_files)) {
+      throw ConfigError(summary.string() + ": its \"model_files\" differ from " + shard_dirs[0] +
+                        "'s (the shards read different model files); fix: run every shard on the " +
+                        "same model files");
+    }
+    model_files = std::move(files);
     // every shard's summary names all the study's controllers, even those it ran no trial of
     for (const auto& [name, value] : json["controllers"].items()) {
       (void)value;
@@ -266,7 +320,8 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
   }
   for (const std::string& c : controllers) controller_kind(c);  // an unknown name is refused
   std::stable_sort(controllers.begin(), controllers.end(), controller_order_less);
-  const StudyInfo info = grid_study_info(s, scenario_name, controllers);
+  StudyInfo info = grid_study_info(s, scenario_name, controllers);
+  info.model_files = model_files;
   // duplicates (overlapping shards) are refused here; missing cells show as incomplete
   StudySummary summary = summarize_study(rows, info);
   for (const auto& c : summary.controllers) {

@@ -43,7 +43,23 @@ struct GridStudyReport {
   double simulated_s = 0.0;  // of the trials run now
 };
 
-std::vector<GridCellSpec> grid_cells(const GridConfig& grid);
+// The grid's cells by index (world y outer, x inner), computed on demand: a study of millions
+// of cells allocates nothing per cell before its first trial.
+class GridCells {
+ public:
+  // (the study's size is checked before: check_study_size bounds the indices)
+  explicit GridCells(const GridConfig& grid);
+  std::size_t size() const { return nx_ * ny_; }
+  GridCellSpec at(std::size_t cell) const;  // cell < size()
+  // the cell at grid indices (ix, iy); false outside the grid
+  bool find(int ix, int iy, GridCellSpec* out) const;
+
+ private:
+  double step_ = 0.0;
+  int ix0_ = 0, iy0_ = 0;
+  std::size_t nx_ = 0, ny_ = 0;
+};
+
 StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
                           const std::vector<std::string>& controllers);
 // Throws ConfigError for bad input (an unknown controller, a DIR holding another study).

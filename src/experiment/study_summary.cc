@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "experiment/model_files_json.h"
 #include "experiment/trial_csv.h"
 
 namespace rg {
@@ -254,6 +255,7 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
   }
   Json& paper_area = j["paper"]["area_mm2"];
   for (const char* name : {"baseline", "partial", "full"}) paper_area[name] = paper_area_mm2(name);
+  j["model_files"] = model_files_to_json(info.model_files);
   return j;
 }
 

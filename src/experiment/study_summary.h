@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "experiment/trial_record.h"
+#include "sim/model_files.h"
 
 namespace rg {
 
@@ -29,6 +30,8 @@ struct StudyInfo {
   // the study's controllers in order; controllers found only in the rows follow in the order
   // baseline, partial, full, then by name
   std::vector<std::string> controllers;
+  // every file the model read (sim/model_files.h), so the results say which model ran
+  std::vector<ModelFileEntry> model_files;
 };
 
 using GridCell = std::pair<int, int>;  // (ix, iy)

@@ -1,6 +1,7 @@
 #include "sim/model_export.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.h"
 #include "sim/scene_builder.h"
@@ -29,7 +30,8 @@ void save_composed_model(const mjModel* model, const Scenario& s, const std::str
   }
   // MuJoCo 2.2.2 writes geometry edits back but recomputes masses from the geoms, so a mass or
   // inertia set on the compiled model (object.mass, object.scale) would be silently lost
-  const ModelPtr saved = load_model_file(path);
+  // (absolute: a relative model path would name a file under the data root)
+  const ModelPtr saved = load_model_file(std::filesystem::absolute(path).string());
   for (int b = 0; b < model->nbody; ++b) {
     bool same = std::abs(saved->body_mass[b] - model->body_mass[b]) <= 1e-6 * model->body_mass[b];
     for (int k = 0; k < 3; ++k) {

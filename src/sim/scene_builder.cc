@@ -1,16 +1,11 @@
 #include "sim/scene_builder.h"
 
 #include <algorithm>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <map>
 #include <mutex>
 #include <sstream>
 
 #include "core/error.h"
-#include "core/input_file.h"
-#include "sim/data_paths.h"
+#include "sim/model_files.h"
 
 namespace rg {
 namespace {
@@ -36,13 +31,10 @@ std::string one_line(const std::string& text) {
 void on_mujoco_warning(const char*) {}  // counted in mjData::warning; reported per trial
 void on_mujoco_error(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
 
-// MuJoCo 2.2.2 resolves every <include> relative to the root file's directory, and looks a
-// file up in the VFS by its name without directories. So the composed root document and every
-// file it may include (models/*.xml, models/objects/*.xml and the scene) go into one VFS by
-// base name, and relative include paths resolve however deep the including file sits.
-ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path,
-                       const std::vector<std::pair<std::string, std::string>>& aliases) {
-  namespace fs = std::filesystem;
+// Compiles the set's document `root` from a MuJoCo VFS that holds exactly the set's files
+// (sim/model_files.h: the one resolution rule); `what` names the model in an error.
+ModelPtr load_from_vfs(const ModelFileSet& files, const std::string& root,
+                       const std::string& what) {
   install_mujoco_handlers();
   // the VFS owns a copy of every file it holds: freed on every path out, a throw included
   struct VfsDeleter {
@@ -53,47 +45,14 @@ ModelPtr load_from_vfs(const std::string& top_xml, const std::string& scene_path
   };
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
-  // (mj_addFileVFS of 2.2.2 ignores its directory argument, so files are copied in by hand)
-  auto add_text = [&](const std::string& name, const std::string& text, const std::string& from) {
-    const int r = mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size()));
-    if (r == 2) {
-      throw ConfigError(from + ": another model file has the same name '" + name +
-                        "'; model file names must be unique");
-    }
-    RG_CHECK(r == 0, "the MuJoCo VFS is full");
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
-  };
-  auto add_file = [&](const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw ConfigError(file.string() + ": cannot read model file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    add_text(file.filename().string(), text.str(), file.string());
-  };
-  const fs::path models = fs::path(data_root()) / "models";
-  for (const fs::path& dir : {models, models / "objects"}) {
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.path().extension() == ".xml") add_file(entry.path());
-    }
-  }
-  if (mj_findFileVFS(vfs.get(), fs::path(scene_path).filename().c_str()) < 0) {
-    add_text(fs::path(scene_path).filename().string(), read_input_file(scene_path, "model.scene"),
-             scene_path);
-  }
-  // MuJoCo 2.2.2 includes a file once per model: further copies of an object get a copy of its
-  // file under another name
-  for (const auto& [alias, kind] : aliases) {
-    std::ifstream in(models / "objects" / (kind + ".xml"), std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    add_text(alias, text.str(), kind);
-  }
-  const char* name = "reflexgrasp_scene.xml";
-  add_text(name, top_xml, scene_path);
+  files.fill_vfs(vfs.get());
   char error[1024] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  mjModel* m = mj_loadXML(root.c_str(), vfs.get(), error, sizeof(error));
   vfs.reset();
-  if (!m) throw ConfigError(scene_path + ": MuJoCo cannot load the model: " + one_line(error));
+  if (!m) {
+    throw ConfigError(what +
+                      ": MuJoCo cannot load the model: " + one_line(files.with_paths(error)));
+  }
   return ModelPtr(m);
 }
 
@@ -137,34 +96,31 @@ void install_mujoco_handlers() {
 }
 
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
-                     double timestep, const std::string& extra_worldbody, double surface_friction) {
-  namespace fs = std::filesystem;
-  const std::string scene = resolve_data_path(scene_path, "model.scene");
-  // the name is spliced into the generated XML: no character that would end or escape it
-  if (fs::path(scene).filename().string().find_first_of("\"'<>&") != std::string::npos) {
-    throw ConfigError("model.scene " + printable(scene_path, 200) +
-                      ": a file name with a quote, <, > or & cannot be included; fix: rename the "
-                      "file");
-  }
+                     double timestep, const std::string& extra_worldbody, double surface_friction,
+                     std::vector<ModelFileEntry>* files_read) {
+  const std::string scene = resolve_model_path(scene_path, "model.scene");
+  ModelFileSet files;
+  const std::string scene_name = files.add(scene, "model.scene");
   std::ostringstream xml;
-  xml << "<mujoco model=\"reflexgrasp\">\n  <include file=\"" << fs::path(scene).filename().string()
-      << "\"/>\n";
+  xml << "<mujoco model=\"reflexgrasp\">\n  <include file=\"" << scene_name << "\"/>\n";
   xml << "  <option timestep=\"" << timestep << "\"/>\n  <worldbody>\n";
-  std::vector<std::pair<std::string, std::string>> aliases;
-  std::map<std::string, int> copies;
   for (const auto& o : objects) {
-    resolve_data_path("models/objects/" + o.kind + ".xml", "object.kind");  // exists?
-    const int copy = copies[o.kind]++;
-    std::string file = o.kind + ".xml";
-    if (copy > 0) {
-      file = o.kind + "__copy" + std::to_string(copy) + ".xml";
-      aliases.emplace_back(file, o.kind);
+    if (o.kind.empty() || o.kind.find_first_of("/\\") != std::string::npos || o.kind[0] == '.') {
+      throw ConfigError("object.kind: '" + printable(o.kind) +
+                        "' is not an object kind; fix: a file name of models/objects/ without "
+                        ".xml (apple, bowl, can, coffee, cup)");
     }
+    // every copy its own VFS name: MuJoCo 2.2.2 includes a file once per model
+    const std::string file = files.add_copy(
+        resolve_model_path("models/objects/" + o.kind + ".xml", "object.kind"), "object.kind");
     xml << "    <body name=\"" << o.name << "\">\n      <freejoint name=\"" << o.name
         << "_free\"/>\n      <include file=\"" << file << "\"/>\n    </body>\n";
   }
   xml << extra_worldbody << "  </worldbody>\n</mujoco>\n";
-  ModelPtr m = load_from_vfs(xml.str(), scene, aliases);
+  const char* root = "reflexgrasp_scene.xml";  // no file's VFS name ("f<N>_...")
+  files.add_text(root, xml.str());
+  ModelPtr m = load_from_vfs(files, root, printable(scene_path, 200));
+  if (files_read) *files_read = files.files();
   for (const auto& o : objects) {
     const int body = mj_name2id(m.get(), mjOBJ_BODY, o.name.c_str());
     RG_CHECK(body >= 0, "object body missing after compile");
@@ -180,9 +136,10 @@ ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec
   return m;
 }
 
-ModelPtr build_model(const Scenario& s) {
+ModelPtr build_model(const Scenario& s, std::vector<ModelFileEntry>* files_read) {
   ObjectSpec object{"object", s.object.kind, s.object.scale, s.object.mass, s.object.friction};
-  return build_model(s.model.scene, {object}, s.model.timestep, "", s.scene.surface_friction);
+  return build_model(s.model.scene, {object}, s.model.timestep, "", s.scene.surface_friction,
+                     files_read);
 }
 
 double object_bottom_depth(const mjModel* m, int body_id) {
@@ -218,14 +175,12 @@ double object_bottom_depth(const mjModel* m, int body_id) {
   return depth;
 }
 
-ModelPtr load_model_file(const std::string& path) {
-  install_mujoco_handlers();
-  const std::string file = resolve_data_path(path, "--model");
-  read_input_file(file, "--model");  // a regular file of bounded size, before MuJoCo reads it
-  char error[1024] = "";
-  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
-  if (!m) throw ConfigError(file + ": MuJoCo cannot load the model: " + one_line(error));
-  return ModelPtr(m);
+ModelPtr load_model_file(const std::string& path, std::vector<ModelFileEntry>* files_read) {
+  ModelFileSet files;
+  const std::string root = files.add(resolve_model_path(path, "--model"), "--model");
+  ModelPtr m = load_from_vfs(files, root, printable(path, 200));
+  if (files_read) *files_read = files.files();
+  return m;
 }
 
 }  // namespace rg

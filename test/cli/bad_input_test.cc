@@ -241,11 +241,51 @@ std::vector<Case> cases() {
        "bad.xml"},
       {"3", "scene file name with a quote",
        [](const fs::path& d, const fs::path&) {
-         write(d / "a\"b.xml", "<mujoco/>\n");
+         // the name is never spliced into XML (sim/model_files.h): the file itself is read
+         write(d / "a\"b.xml", "<mujoco><worldbody><geom type=\"nope\"/></worldbody></mujoco>\n");
          return "run --scenario " + kTable + " --set 'model.scene=" + (d / "a\"b.xml").string() +
                 "'";
        },
-       "model.scene"},
+       "a\"b.xml: MuJoCo cannot load the model: XML Error: invalid keyword: 'nope'"},
+      // 4: the files a model reads, by one rule (README "Model files")
+      {"4", "an include the scene's own directory lacks",
+       [](const fs::path& d, const fs::path&) {
+         // models/scenes/table.xml copied as is: its ../platform.xml is not beside the copy (the
+         // repo's copy was read instead, without a word)
+         fs::create_directories(d / "mine");
+         write(d / "mine" / "scene.xml", slurp(kSource + "/models/scenes/table.xml"));
+         return "run --scenario " + kTable +
+                " --set model.scene=" + (d / "mine" / "scene.xml").string();
+       },
+       "<include file=\"../platform.xml\">: no file"},
+      {"4", "an include cycle",
+       [](const fs::path& d, const fs::path&) {
+         write(d / "a.xml", "<mujoco><include file=\"b.xml\"/></mujoco>\n");
+         write(d / "b.xml", "<mujoco><include file=\"a.xml\"/></mujoco>\n");
+         return "run --scenario " + kTable + " --set model.scene=" + (d / "a.xml").string();
+       },
+       "includes itself"},
+      {"4", "a model file reading a mesh",
+       [](const fs::path& d, const fs::path&) {
+         write(d / "mesh.xml", "<mujoco><asset><mesh file=\"cup.stl\"/></asset></mujoco>\n");
+         return "run --scenario " + kTable + " --set model.scene=" + (d / "mesh.xml").string();
+       },
+       "cup.stl"},
+      {"4", "a relative model.scene the data root lacks",
+       [](const fs::path&, const fs::path&) {
+         return "run --scenario " + kTable + " --set model.scene=scenes/table.xml";
+       },
+       "model.scene: file not found"},
+      {"4", "merge of a shard whose model_files are of the wrong shape",
+       [](const fs::path& d, const fs::path& s) {
+         fs::copy(s / "shard0", d / "shard0", fs::copy_options::recursive);
+         const std::string json = slurp((d / "shard0" / "summary.json").string());
+         write(d / "shard0" / "summary.json",
+               json.substr(0, json.rfind('}')) + ", \"model_files\": 5}\n");
+         return "merge " + (d / "shard0").string() + " " + (s / "shard1").string() + " --out " +
+                (d / "results").string();
+       },
+       "model_files"},
       // 7: unbounded sizes
       {"7", "a 12M-trial grid without --allow-large",
        [](const fs::path& d, const fs::path&) {
@@ -255,6 +295,14 @@ std::vector<Case> cases() {
                 (d / "results").string();
        },
        "--allow-large"},
+      {"7", "an --allow-large grid beyond what trials.csv can index",
+       [](const fs::path& d, const fs::path&) {
+         return "grid --scenario " + kGrid +
+                " --set grid.step=0.00001 --set 'grid.x_range=[-1,1]' --set "
+                "'grid.y_range=[-1,1]' --allow-large --quiet --out " +
+                (d / "results").string();
+       },
+       "grid.step"},
       // 8: CLI options
       {"8", "render --samples -5",
        [](const fs::path& d, const fs::path&) {
@@ -303,6 +351,12 @@ std::vector<Case> cases() {
                 (d / "results").string();
        },
        "arm.home_palm"},
+      // 9: a UDP host by name only when asked for (udp+resolve:)
+      {"9", "emulate --transport naming a host",
+       [](const fs::path&, const fs::path&) {
+         return "emulate --scenario " + kTable + " --transport udp:localhost:5000 --duration 0.1";
+       },
+       "udp+resolve:localhost:5000"},
   };
 }
 
@@ -321,6 +375,12 @@ TEST(BadInput, EveryCaseIsRefusedInOneLineAndTouchesNothing) {
       run_cli("merge " + (study / "shard0").string() + " " + (study / "shard1").string() +
               " --out " + (study / "whole").string());
   ASSERT_EQ(merged.code, 0) << merged.err;
+  // the results name the model files that ran (README "Model files"), the merge its shards'
+  for (const char* d : {"shard0", "whole"}) {
+    const std::string summary = slurp((study / d / "summary.json").string());
+    EXPECT_NE(summary.find("\"model_files\""), std::string::npos) << d;
+    EXPECT_NE(summary.find("\"path\": \"models/platform.xml\""), std::string::npos) << d;
+  }
   const auto study_before = snapshot(study);
 
   int tried = 0, clean = 0;

@@ -75,7 +75,7 @@ TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
     ++trials[r.controller];
     successes[r.controller] += r.success ? 1 : 0;
   }
-  const int cells = static_cast<int>(grid_cells(s.grid).size());
+  const int cells = static_cast<int>(GridCells(s.grid).size());
   for (const char* c : {"baseline", "partial", "full"}) {
     EXPECT_EQ(trials[c], cells) << c;
     EXPECT_EQ(summary["controllers"][c]["trials"].get<int>(), trials[c]) << c;

@@ -28,7 +28,7 @@ TEST(SimFaultStudy, EveryTrialIsARecordedFaultAndTheSummaryCountsThem) {
   o.progress = false;
   const GridStudyReport report = run_grid_study(s, o);
 
-  const int cells = static_cast<int>(grid_cells(s.grid).size());
+  const int cells = static_cast<int>(GridCells(s.grid).size());
   ASSERT_EQ(cells, 6);  // the scenario's 3 x 2 grid
   const std::vector<TrialRecord> rows = read_trials_csv((dir / "trials.csv").string());
   ASSERT_EQ(rows.size(), 3u * cells);  // the sweep finished every trial
