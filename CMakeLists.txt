@@ -79,11 +79,14 @@ target_compile_definitions(rg_sim PUBLIC RG_SOURCE_DIR="${RG_SOURCE_DIR}")
 # offscreen rendering and the RGB-D camera: the only layer that needs GL (OSMesa by default)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# the live viewer's window (reflexgrasp view); it needs a display only when it runs
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 file(GLOB RG_RENDER_SRC CONFIGURE_DEPENDS src/render/*.cc src/vision/*.cc)
 if(RG_RENDER_SRC)
   add_library(rg_render STATIC ${RG_RENDER_SRC})
   # EGL needs no link line: it is loaded at run time when selected (src/render/gl_context.h)
-  target_link_libraries(rg_render PUBLIC rg_sim PkgConfig::OSMESA PkgConfig::PNG ${CMAKE_DL_LIBS})
+  target_link_libraries(rg_render PUBLIC rg_sim PkgConfig::OSMESA PkgConfig::PNG PkgConfig::GLFW
+                                       ${CMAKE_DL_LIBS})
 else()
   add_library(rg_render INTERFACE)
   target_link_libraries(rg_render INTERFACE rg_sim)
@@ -123,7 +126,9 @@ if(RG_BUILD_TESTS)
   target_compile_definitions(reflexgrasp_tests PRIVATE
     RG_CLI_PATH="$<TARGET_FILE:reflexgrasp>")
   add_dependencies(reflexgrasp_tests reflexgrasp)
-  gtest_discover_tests(reflexgrasp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # a skipped test (GTEST_SKIP: e.g. no Xvfb for the viewer) shows as skipped, not passed
+  gtest_discover_tests(reflexgrasp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()
 
 if(RG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

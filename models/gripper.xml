@@ -12,6 +12,12 @@
 -->
 <mujoco>
   <site name="palm" pos="0.097 0 0" size="0.005" rgba="1 1 0 0.8"/>
+  <!-- hand close-up for videos and the viewer: mode "track" keeps the world offset this pose has
+       at qpos0 (link7's frame is the world's there), so the camera follows the palm without
+       turning with the wrist. It looks from front-right-above at the finger workspace and the
+       object ahead of it (palm + 0.10 m). Cameras have no physics: trials are unchanged. -->
+  <camera name="hand" mode="track" pos="0.32 -0.40 0.22" xyaxes="0.958 0.287 0 -0.147 0.492 0.858"
+          fovy="45"/>
   <!-- palm ToF on the palm sensor block's face, 21 mm ahead of the abduction axes (the group's
        public hand model: palm_tof at x = 0.118 against finger bases at x = 0.097) -->
   <site name="tof_palm" class="tof" pos="0.118 0 0" zaxis="1 0 0"/>

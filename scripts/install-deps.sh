@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   jq valgrind                         # bench.sh, robustness.sh: JSON; bench.sh: callgrind
   libosmesa6-dev libcairo2-dev libpng-dev ffmpeg
+  libglfw3-dev xvfb                   # reflexgrasp view: its window; its test (a virtual X server)
   clang-14 libclang-rt-14-dev         # libFuzzer and the sanitizers (scripts/fuzz.sh)
 )
 

@@ -36,6 +36,7 @@
 
     <camera name="overview" pos="1.5 -1.1 1.6" xyaxes="0.7234 0.6905 0 -0.3215 0.3368 0.8850" fovy="45"/>
     <camera name="front" pos="1.7 0 1.15" xyaxes="0 1 0 -0.2425 0 0.9701" fovy="40"/>
+    <camera name="side" pos="0.55 -1.1 1.0" xyaxes="1 0 0 0 0.179 0.984" fovy="40"/>
 
     <body name="unstable_slider" pos="0.55 0 0.2">
       <joint name="unstable_spring" type="slide" axis="0 0 1" stiffness="1e9" springref="0.001"

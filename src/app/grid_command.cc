@@ -3,6 +3,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "app/cell_videos.h"
 #include "app/commands.h"
 #include "experiment/grid_study.h"
 #include "scenario/scenario_loader.h"
@@ -30,6 +31,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     bool quiet = false;
     std::string shard;
     bool allow_large = false;
+    int videos = 0;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -46,6 +48,10 @@ void add_grid_command(CLI::App& app, int& exit_code) {
                 "run a study of more than 100000 trials (refused without it)");
   cmd->add_option("--shard", args->shard,
                   "K/N: run only every N-th trial from the K-th (join shards with `merge`)");
+  cmd->add_option("--videos", args->videos,
+                  "then render K trials to OUT/videos/ (failures nearest the nominal location; "
+                  "scene+hand layout)")
+      ->check(CLI::Range(0, 1000));
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
     GridStudyOptions o;
@@ -62,6 +68,11 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
                 o.out_dir.c_str());
     exit_code = 0;
+    if (args->videos > 0) {
+      VideoOptions v;
+      v.layout = Layout::kSceneHand;
+      exit_code = render_cell_videos(o.out_dir, args->videos, v, stdout) > 0 ? 1 : 0;
+    }
   });
 }
 

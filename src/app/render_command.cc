@@ -2,10 +2,14 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "experiment/cell_replay.h"
+#include "experiment/controller_factory.h"
 #include "experiment/grasp_run.h"
+#include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario_loader.h"
@@ -18,6 +22,8 @@ struct RenderArgs {
   ScenarioArgs scenario;
   VideoOptions video;
   std::vector<double> lookat;
+  std::string layout = "scene";
+  std::string cell, controller;  // a cell of the scenario's grid study
 };
 
 int render(RenderArgs& args) {
@@ -26,16 +32,32 @@ int render(RenderArgs& args) {
     for (int i = 0; i < 3; ++i) args.video.view.lookat[i] = args.lookat[i];
   }
   args.video.tof_max_range = s.sensors.tof_max_range;
+  args.video.layout = parse_layout(args.layout);
+  if (args.cell.empty() != args.controller.empty()) {
+    throw ConfigError(
+        "--cell and --controller: give both (a cell of the scenario's grid study) "
+        "or neither (the scenario's own trial)");
+  }
+  std::optional<CellReplay> cell;
+  GraspRunSpec spec{controller_kind(s.controller.kind), s.object.offset, s.seed};
+  if (!args.cell.empty()) {
+    cell = prepare_scenario_cell(s, args.scenario.scenario, args.cell, args.controller);
+    spec = cell->spec;
+  }
   // the GL context and the options are checked before the run starts
   GraspStatus live;
   VideoRecorder recorder(args.video, overlay_from(live));
   const TrialResult r = run_grasp(
-      s, nullptr, [&](SimBackend& b) { recorder.attach(b); }, &live);
+      s, spec, nullptr, [&](SimBackend& b) { recorder.attach(b); }, &live);
   recorder.finish();
   const VideoOptions& v = args.video;
   std::printf("wrote %s: %d frames, %dx%d at %g fps, %gx slow motion, %.2f s simulated; ",
               v.out.c_str(), recorder.frames(), v.width, v.height, v.fps, v.slowmo, r.simulated);
   print_grasp_outcome(stdout, r);
+  if (cell) {
+    std::printf("%s\n%s\n", trial_csv_header().c_str(),
+                format_trial_row(replayed_record(*cell, r)).c_str());
+  }
   return r.record.outcome == TrialOutcome::kSimFault ? 1 : 0;
 }
 
@@ -69,6 +91,14 @@ void add_render_command(CLI::App& app, int& exit_code) {
                   "anti-aliasing samples (default: the model's; 0 renders ~2x faster)")
       ->check(CLI::Range(0, 16));
   cmd->add_option("--gl", v.gl, "OpenGL backend osmesa|egl (default: $MUJOCO_GL, else osmesa)");
+  cmd->add_option("--layout", args->layout,
+                  "scene | scene+hand: the hand close-up camera beside the scene and the ToF/phase "
+                  "strip chart under both (--frames: depth and segmentation of the scene camera)")
+      ->capture_default_str();
+  cmd->add_option("--cell", args->cell,
+                  "the trial `grid` runs for this cell, IX,IY (its offset and seed; the row is "
+                  "printed)");
+  cmd->add_option("--controller", args->controller, "with --cell: baseline | partial | full");
   cmd->add_flag("!--no-overlay", v.overlays, "no ToF rays, contact forces or text");
   cmd->callback([args, &exit_code] { exit_code = render(*args); });
 }

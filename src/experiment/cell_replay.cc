@@ -48,7 +48,20 @@ CellReplay prepare_cell_replay(const std::string& dir, const std::string& cell,
                       "directory of a `reflexgrasp grid` run");
   }
   // the study's effective scenario, every key as it ran (what grid_study.cc wrote)
-  r.scenario = load_scenario(r.scenario_path);
+  const std::string path = r.scenario_path;
+  r = prepare_scenario_cell(load_scenario(path), path, cell, controller);
+  // a partial (killed) study has a torn last line at most: read_trials_csv drops it
+  for (TrialRecord& row : read_trials_csv((fs::path(dir) / "trials.csv").string())) {
+    if (row.controller == controller && row.cell == r.cell.cell) r.recorded = std::move(row);
+  }
+  return r;
+}
+
+CellReplay prepare_scenario_cell(const Scenario& scenario, const std::string& path,
+                                 const std::string& cell, const std::string& controller) {
+  CellReplay r;
+  r.scenario_path = path;
+  r.scenario = scenario;
   const auto [ix, iy] = parse_cell(cell);
   const StudyInfo info = grid_study_info(r.scenario, "", {});
   bool found = false;
@@ -71,10 +84,6 @@ CellReplay prepare_cell_replay(const std::string& dir, const std::string& cell,
   }
   r.spec.offset = {r.cell.dx, r.cell.dy};
   r.spec.seed = trial_seed(r.scenario.seed, r.spec.kind, r.cell.cell);
-  // a partial (killed) study has a torn last line at most: read_trials_csv drops it
-  for (TrialRecord& row : read_trials_csv((fs::path(dir) / "trials.csv").string())) {
-    if (row.controller == controller && row.cell == r.cell.cell) r.recorded = std::move(row);
-  }
   return r;
 }
 

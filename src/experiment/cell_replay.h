@@ -31,6 +31,11 @@ std::pair<int, int> parse_cell(const std::string& text);
 CellReplay prepare_cell_replay(const std::string& dir, const std::string& cell,
                                const std::string& controller);
 
+// One cell of the study `grid --scenario PATH` would run on `scenario` (no recorded row): what
+// `view --scenario FILE --cell IX,IY --controller NAME` shows. Throws ConfigError as above.
+CellReplay prepare_scenario_cell(const Scenario& scenario, const std::string& path,
+                                 const std::string& cell, const std::string& controller);
+
 // The trial's row as the study writes it (the cell's indices filled in).
 TrialRecord replayed_record(const CellReplay& replay, const TrialResult& result);
 

@@ -52,7 +52,7 @@ void Overlay::fill_defaults(const mjModel* m, const mjData* d, OverlayState& sta
 
 void Overlay::add_geoms(const mjModel* m, const mjData* d, const OverlayState& state,
                         mjvScene* scene) const {
-  for (int i = 0; i < kNumProximity; ++i) {
+  for (int i = 0; rays && i < kNumProximity; ++i) {
     const int site = map_.tof_site[i];
     const mjtNum* p = d->site_xpos + 3 * site;
     const mjtNum* R = d->site_xmat + 9 * site;
@@ -66,13 +66,16 @@ void Overlay::add_geoms(const mjModel* m, const mjData* d, const OverlayState& s
     const bool tip1 = con.geom1 == map_.tip_geom[0] || con.geom1 == map_.tip_geom[1];
     const bool tip2 = con.geom2 == map_.tip_geom[0] || con.geom2 == map_.tip_geom[1];
     if (!tip1 && !tip2) continue;
-    mjvGeom* g = next_geom(scene);
-    if (!g) return;
-    const mjtNum size[3] = {kContactRadius, 0, 0};
-    mjv_initGeom(g, mjGEOM_SPHERE, size, con.pos, nullptr, kContact);
-    g->category = mjCAT_DECOR;
-    g->segid = -1;
-    g->emission = 0.5f;
+    if (contacts) {
+      mjvGeom* g = next_geom(scene);
+      if (!g) return;
+      const mjtNum size[3] = {kContactRadius, 0, 0};
+      mjv_initGeom(g, mjGEOM_SPHERE, size, con.pos, nullptr, kContact);
+      g->category = mjCAT_DECOR;
+      g->segid = -1;
+      g->emission = 0.5f;
+    }
+    if (!forces) continue;
     // mjContact's force acts on geom2. The arrow shows the force the tip applies to the object
     // and ends at the contact: drawn from there it would vanish inside the object.
     mjtNum local[6], world[3];

@@ -45,6 +45,8 @@ class Overlay {
 
   double force_scale = 0.01;  // [m/N] arrow length per newton
   double max_arrow = 0.08;    // [m] longest arrow drawn
+  // what add_geoms draws (the viewer toggles them)
+  bool rays = true, contacts = true, forces = true;
 
  private:
   PlatformMap map_;

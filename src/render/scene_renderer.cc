@@ -9,8 +9,9 @@ constexpr int kMaxSceneGeoms = 4000;
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multisamples)
-    : m_(m), width_(width), height_(height), data_(mj_makeData(m)) {
+SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multisamples,
+                             RenderTarget target, int font_scale)
+    : m_(m), width_(width), height_(height), target_(target), data_(mj_makeData(m)) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192) {
     throw ConfigError("image size " + std::to_string(width) + "x" + std::to_string(height) +
                       ": width and height must be within 16..8192 pixels");
@@ -26,7 +27,13 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multis
   sized.vis.global.offwidth = width;
   sized.vis.global.offheight = height;
   if (multisamples >= 0) sized.vis.quality.offsamples = multisamples;
-  mjr_makeContext(&sized, &context_, height >= 600 ? mjFONTSCALE_150 : mjFONTSCALE_100);
+  if (font_scale <= 0) font_scale = height >= 600 ? mjFONTSCALE_150 : mjFONTSCALE_100;
+  mjr_makeContext(&sized, &context_, font_scale);
+  if (target == RenderTarget::kWindow) {
+    // the window's own framebuffer: MuJoCo's offscreen one is left at the model's size
+    mjr_setBuffer(mjFB_WINDOW, &context_);
+    return;
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth != width ||
       context_.offHeight != height) {
@@ -70,19 +77,44 @@ void SceneRenderer::update(const mjData* d) {
   mjv_updateScene(m_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
 }
 
-void SceneRenderer::render() {
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  mjr_render({0, 0, width_, height_}, &scene_, &context_);
+void SceneRenderer::update_scene(mjvCamera& camera) {
+  mjv_updateScene(m_, data_.get(), &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+}
+
+void SceneRenderer::select_buffer() {
+  mjr_setBuffer(target_ == RenderTarget::kWindow ? mjFB_WINDOW : mjFB_OFFSCREEN, &context_);
+}
+
+void SceneRenderer::render() { render(full()); }
+
+void SceneRenderer::render(const mjrRect& viewport) {
+  select_buffer();
+  mjr_render(viewport, &scene_, &context_);
 }
 
 void SceneRenderer::text(const std::string& left, const std::string& right) {
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, {0, 0, width_, height_}, left.c_str(),
-              right.empty() ? nullptr : right.c_str(), &context_);
+  text(full(), mjGRID_TOPLEFT, left, right);
+}
+
+void SceneRenderer::text(const mjrRect& viewport, int grid, const std::string& left,
+                         const std::string& right) {
+  mjr_overlay(mjFONT_NORMAL, grid, viewport, left.c_str(), right.empty() ? nullptr : right.c_str(),
+              &context_);
+}
+
+void SceneRenderer::draw_pixels(const unsigned char* rgb, const mjrRect& viewport) {
+  select_buffer();
+  mjr_drawPixels(rgb, nullptr, viewport, &context_);
 }
 
 void SceneRenderer::read(unsigned char* rgb, float* depth) {
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  mjr_readPixels(rgb, depth, {0, 0, width_, height_}, &context_);
+  select_buffer();
+  mjr_readPixels(rgb, depth, full(), &context_);
+}
+
+void SceneRenderer::resize(int width, int height) {
+  width_ = width;
+  height_ = height;
 }
 
 }  // namespace rg

@@ -72,7 +72,8 @@ void VideoRecorder::start(const mjModel* m) {
   renderer_ =
       std::make_unique<SceneRenderer>(m, options_.width, options_.height, options_.multisamples);
   renderer_->set_view(options_.view);
-  if (options_.overlays) overlay_ = std::make_unique<Overlay>(m, options_.tof_max_range);
+  painter_ = std::make_unique<FramePainter>(m, options_.layout, options_.overlays,
+                                            options_.tof_max_range, fill_);
   rgb_.resize(3 * static_cast<std::size_t>(options_.width) * options_.height);
   if (!options_.frames_dir.empty()) {
     std::filesystem::create_directories(options_.frames_dir);
@@ -97,15 +98,7 @@ void VideoRecorder::start(const mjModel* m) {
 
 void VideoRecorder::frame(const mjModel* m, const mjData* d) {
   if (!renderer_) start(m);
-  renderer_->update(d);
-  const mjData* snap = renderer_->snapshot();
-  if (overlay_) {
-    overlay_->fill_defaults(m, snap, state_);
-    if (fill_) fill_(m, snap, state_);
-    overlay_->add_geoms(m, snap, state_, &renderer_->scene());
-  }
-  renderer_->render();
-  if (overlay_) renderer_->text(Overlay::text(snap, state_));
+  painter_->paint(*renderer_, d);
   renderer_->read(rgb_.data(), nullptr);
   writer_->write(rgb_.data());
   if (camera_) save_pngs(d);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/frame_painter.h"
 #include "render/gl_context.h"
 #include "render/overlay.h"
 #include "render/scene_renderer.h"
@@ -29,7 +30,8 @@ struct VideoOptions {
   std::string gl;          // --gl value; empty: $MUJOCO_GL, else osmesa
   int multisamples = -1;   // anti-aliasing samples; -1: the model's (4); 0 is ~2x faster
   bool overlays = true;
-  double tof_max_range = 0.2;  // [m] drawn length of a ray that sees nothing
+  Layout layout = Layout::kScene;  // kSceneHand: the hand close-up beside, the strip chart under
+  double tof_max_range = 0.2;      // [m] drawn length of a ray that sees nothing
 };
 
 class VideoRecorder {
@@ -56,10 +58,9 @@ class VideoRecorder {
   OverlayFill fill_;
   GlContext gl_;
   std::unique_ptr<SceneRenderer> renderer_;
-  std::unique_ptr<Overlay> overlay_;
+  std::unique_ptr<FramePainter> painter_;
   std::unique_ptr<VideoWriter> writer_;
   std::unique_ptr<RgbdCamera> camera_;  // depth and segmentation for --frames
-  OverlayState state_;
   RgbdFrame rgbd_;
   std::vector<unsigned char> rgb_;
   std::vector<std::uint8_t> png_rgb_;

@@ -38,4 +38,12 @@ inline CliResult run_cli(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+// The CLI with `env` before it: "DISPLAY=:3", "env -u DISPLAY".
+inline CliResult run_cli_env(const std::string& env, const std::string& args) {
+  const std::string out = test_temp_path(".out"), err = test_temp_path(".err");
+  const std::string cmd = env + " " + RG_CLI_PATH + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
 }  // namespace rg::testing
