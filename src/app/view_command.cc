@@ -2,6 +2,7 @@
 // the study a scenario defines, or a cell of a finished study replayed from its directory. The
 // trial is run by the same GraspTrialRunner as `grid`, so its row is the study's.
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -79,6 +80,7 @@ int view(ViewArgs& a) {
   int code = 0;
   for (bool again = true; again;) {
     TrialResult r;
+    const auto start = std::chrono::steady_clock::now();
     try {
       r = runner.run(
           spec.kind, spec.offset, spec.seed, [&](const TrialTick& t) { live = t.status; },
@@ -89,6 +91,10 @@ int view(ViewArgs& a) {
       std::printf("window closed before the trial ended\n");
       break;
     }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("viewer: %.2f s simulated in %.2f s (%.2fx real time)\n", r.simulated, wall,
+                r.simulated / wall);
     print_grasp_outcome(stdout, r);
     std::string summary = std::string("outcome: ") + to_string(r.record.outcome);
     code = r.record.outcome == TrialOutcome::kSimFault ? 1 : 0;
@@ -140,6 +146,9 @@ void add_view_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps", v.fps, "frames per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 240.0));
+  cmd->add_option("--samples", v.samples, "anti-aliasing samples (0 draws faster in software GL)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 16));
   cmd->add_option("--camera", v.view.camera, "start with this model camera (front, side, hand)");
   cmd->add_option("--layout", args->layout, "scene | scene+hand (hand close-up and strip chart)")
       ->capture_default_str();

@@ -69,7 +69,7 @@ const std::vector<unsigned char>& StripChart::draw() {
   // the phase band, each phase named where it starts
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     const double a = std::max(x_of(samples_[i].time), x0);
-    const double b = i + 1 < samples_.size() ? x_of(samples_[i + 1].time) : x1;
+    const double b = x_of(samples_[std::min(i + 1, samples_.size() - 1)].time);
     const double* c = phase_colour(samples_[i].phase);
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
     cairo_rectangle(cr, a, 2, std::max(b - a, 1.0), kBand);

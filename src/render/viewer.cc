@@ -49,7 +49,7 @@ Viewer::Viewer(const ViewerOptions& options, OverlayFill fill)
     throw ConfigError("view: cannot open the display " + std::string(display ? display : "") +
                       " (" + glfw_error() + "); fix: check $DISPLAY, or run under xvfb-run");
   }
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, options.samples);
   window_ = glfwCreateWindow(options.width, options.height, "reflexgrasp view", nullptr, nullptr);
   if (!window_) {
     // e.g. a virtual X server without multisampled visuals
@@ -142,20 +142,26 @@ void Viewer::on_step(const mjModel*, const mjData* d) {
       handle_events();
     }
   } else {
-    if (now - last_paint_ >= std::chrono::duration<double>(1.0 / options_.fps)) {
+    // Real time comes first: while the run is behind wall time (a frame took longer than its
+    // period, as in software GL) it steps without drawing until it has caught up, so a slow
+    // display lowers the frame rate, not the speed; it still draws twice a second at least.
+    const auto target =
+        wall0_ + std::chrono::duration_cast<Clock::duration>(
+                     std::chrono::duration<double>((d->time - sim0_) / options_.speed));
+    const std::chrono::duration<double> period(1.0 / options_.fps), since = now - last_paint_;
+    const bool behind = now - target > period;
+    if (since >= period && (!behind || since >= std::chrono::milliseconds(500))) {
       paint(d);
       glfwSwapBuffers(window_);
       glfwPollEvents();
       handle_events();
     }
-    const auto target =
-        wall0_ + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>((d->time - sim0_) / options_.speed));
     const auto late = Clock::now() - target;
     if (late < -std::chrono::milliseconds(1)) {
       std::this_thread::sleep_until(target);
-    } else if (late > std::chrono::milliseconds(100)) {
-      reset_pacing(d->time);  // drawing is slower than the run: no burst to catch up later
+    } else if (late > std::chrono::seconds(2)) {
+      // the physics itself is slower than asked: run on from here rather than build a backlog
+      reset_pacing(d->time);
     }
   }
   if (paused_) wait_while_paused(d);

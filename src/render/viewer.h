@@ -31,6 +31,7 @@ struct ViewerOptions {
   std::string screenshot;      // the PNG to write then
   bool exit_at_end = false;    // close when the trial ends instead of showing its last state
   bool start_paused = false;
+  int samples = 4;  // the window's multisampling (0: no anti-aliasing, faster in software GL)
   ViewSpec view;
   Layout layout = Layout::kScene;
   double tof_max_range = 0.2;
