@@ -6,6 +6,7 @@
 #include "app/cell_videos.h"
 #include "app/commands.h"
 #include "experiment/grid_study.h"
+#include "render/gl_context.h"
 #include "scenario/scenario_loader.h"
 
 namespace rg::app {
@@ -54,6 +55,10 @@ void add_grid_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 1000));
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
+    // --videos: a machine that cannot render says so before the study, not after it
+    if (args->videos > 0) {
+      const GlContext probe(select_gl_backend());
+    }
     GridStudyOptions o;
     o.scenario_name = args->scenario.scenario;
     o.controllers = split(args->controllers);

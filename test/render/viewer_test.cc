@@ -136,6 +136,20 @@ TEST(Video, GridVideosRendersTheChosenCellsFromTheStudy) {
   EXPECT_NE(r.out.find("the row of trials.csv"), std::string::npos) << r.out;
 }
 
+TEST(Video, GridVideosWithoutGlFailsBeforeTheStudy) {
+  const std::string dir = test_temp_path("_study");
+  std::filesystem::remove_all(dir);
+  const CliResult r = rg::testing::run_cli_env(
+      "MUJOCO_GL=nonsense", "grid --scenario " + kGridCup +
+                                " --set grid.step=0.05 --set 'grid.x_range=[0.0,0.0]' --set "
+                                "'grid.y_range=[0.0,0.0]' --controllers full --quiet --videos 1 "
+                                "--out " +
+                                dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/trials.csv"));
+}
+
 TEST(VideoCells, FailuresNearestTheNominalCellFirstThenTheOutermostSuccesses) {
   auto row = [](const char* c, int ix, double dx, TrialOutcome o) {
     TrialRecord r;
