@@ -70,6 +70,7 @@ Viewer::Viewer(const ViewerOptions& options, OverlayFill fill)
   glfwSetCursorPosCallback(window_, on_cursor);
   glfwSetScrollCallback(window_, on_scroll);
   paused_ = options.start_paused;
+  help_ = options.height >= 600;  // in a small window the key list would hide the scene
 }
 
 Viewer::~Viewer() {
@@ -112,6 +113,7 @@ void Viewer::attach(SimBackend& backend) {
         std::make_unique<FramePainter>(m, options_.layout, true, options_.tof_max_range, fill_);
   }
   steps_ = 0;
+  steps_asked_ = 0;
   restart_ = false;
   message_.clear();
   next_sim_frame_ = 0.0;
@@ -168,13 +170,13 @@ void Viewer::on_step(const mjModel*, const mjData* d) {
 }
 
 void Viewer::wait_while_paused(const mjData* d) {
-  while (paused_ && !step_once_) {
+  while (paused_ && steps_asked_ == 0) {
     paint(d);
     glfwSwapBuffers(window_);
     glfwWaitEventsTimeout(1.0 / options_.fps);
     handle_events();
   }
-  step_once_ = false;
+  if (steps_asked_ > 0) --steps_asked_;
   reset_pacing(d->time);
 }
 
@@ -252,6 +254,7 @@ bool Viewer::after_run(const std::string& summary) {
     if (restart_) {
       restart_ = false;
       paused_ = options_.start_paused;
+      steps_asked_ = 0;
       return true;
     }
   }
@@ -279,7 +282,7 @@ void Viewer::on_key(GLFWwindow* w, int key, int, int action, int mods) {
       v.paused_ = !v.paused_;
       break;
     case GLFW_KEY_RIGHT:
-      if (v.paused_) v.step_once_ = true;
+      if (v.paused_) ++v.steps_asked_;
       break;
     case GLFW_KEY_BACKSPACE:
       v.restart_ = true;

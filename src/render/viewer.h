@@ -85,7 +85,8 @@ class Viewer {
   mjvCamera free_camera_{};
   // state of the run
   long steps_ = 0;
-  bool paused_ = false, step_once_ = false, restart_ = false, help_ = true;
+  bool paused_ = false, restart_ = false, help_ = true;
+  int steps_asked_ = 0;  // Right presses not yet stepped (several may come in one wait)
   double next_sim_frame_ = 0.0, sim0_ = 0.0;
   Clock::time_point wall0_, last_paint_;
   std::string message_;
