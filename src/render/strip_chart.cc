@@ -19,8 +19,8 @@ constexpr double kRayColour[kNumProximity][3] = {
 constexpr double kPhaseColour[8][3] = {{0.80, 0.86, 0.95}, {0.98, 0.85, 0.55}, {0.70, 0.90, 0.70},
                                        {0.95, 0.70, 0.70}, {0.85, 0.75, 0.95}, {0.75, 0.92, 0.92},
                                        {0.92, 0.92, 0.70}, {0.85, 0.85, 0.85}};
-constexpr double kBand = 18;    // [px] phase band height
-constexpr double kLegend = 64;  // [px] ray names on the left
+constexpr double kBand = 18;   // [px] phase band height
+constexpr double kMargin = 8;  // [px] left and right of the plot
 
 // the phase without its trigger: one colour per phase, whatever triggered it
 std::string phase_name(const std::string& phase) { return phase.substr(0, phase.find(" (")); }
@@ -58,7 +58,7 @@ const std::vector<unsigned char>& StripChart::draw() {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, std::clamp(height_ / 14.0, 9.0, 14.0));
 
-  const double x0 = kLegend, x1 = width_ - 8.0, y_top = kBand + 6, y_bottom = height_ - 14.0;
+  const double x0 = kMargin, x1 = width_ - kMargin, y_top = kBand + 6, y_bottom = height_ - 14.0;
   const double t_end = samples_.empty() ? window_ : std::max(samples_.back().time, window_);
   const double t_start = t_end - window_;
   auto x_of = [&](double t) { return x0 + (t - t_start) / window_ * (x1 - x0); };
@@ -100,8 +100,19 @@ const std::vector<unsigned char>& StripChart::draw() {
   std::snprintf(label, sizeof(label), "ToF 0..%.0f mm, last %.0f s", max_range_ * 1e3, window_);
   cairo_move_to(cr, x0, height_ - 2.0);
   cairo_show_text(cr, label);
+  // the ray names in their colours along the bottom line: legible at any chart height
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, label, &ext);
+  double lx = x0 + ext.x_advance + 12;
+  for (int r = 0; r < kNumProximity; ++r) {
+    cairo_set_source_rgb(cr, kRayColour[r][0], kRayColour[r][1], kRayColour[r][2]);
+    cairo_move_to(cr, lx, height_ - 2.0);
+    cairo_show_text(cr, kRayNames[r]);
+    cairo_text_extents(cr, kRayNames[r], &ext);
+    lx += ext.x_advance + 8;
+  }
 
-  // the readings, and a legend of the ray names
+  // the readings
   cairo_set_line_width(cr, 1.5);
   for (int r = 0; r < kNumProximity; ++r) {
     const double* c = kRayColour[r];
@@ -115,9 +126,6 @@ const std::vector<unsigned char>& StripChart::draw() {
       }
     }
     cairo_stroke(cr);
-    const double ly = y_top + (r + 1) * (y_bottom - y_top) / (kNumProximity + 1) + 4;
-    cairo_move_to(cr, 4, ly);
-    cairo_show_text(cr, kRayNames[r]);
   }
   cairo_destroy(cr);
   cairo_surface_flush(surface);
