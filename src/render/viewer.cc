@@ -77,7 +77,9 @@ Viewer::~Viewer() {
   painter_.reset();
   renderer_.reset();  // frees MuJoCo's GL objects while the window's context is current
   if (window_) glfwDestroyWindow(window_);
-  glfwTerminate();
+  // No glfwTerminate(): it unloads Mesa's GLX driver, whose blocks LeakSanitizer then reports as
+  // leaks of an unknown module (the CI's ASan run). The viewer lives until the process ends, and
+  // the process's end closes the display connection.
 }
 
 void Viewer::attach(SimBackend& backend) {
