@@ -3,8 +3,10 @@
 #include <sstream>
 #include <tuple>
 
+#include "app/cell_videos.h"
 #include "app/commands.h"
 #include "experiment/grid_study.h"
+#include "render/gl_context.h"
 #include "scenario/scenario_loader.h"
 
 namespace rg::app {
@@ -30,6 +32,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     bool quiet = false;
     std::string shard;
     bool allow_large = false;
+    int videos = 0;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -46,8 +49,16 @@ void add_grid_command(CLI::App& app, int& exit_code) {
                 "run a study of more than 100000 trials (refused without it)");
   cmd->add_option("--shard", args->shard,
                   "K/N: run only every N-th trial from the K-th (join shards with `merge`)");
+  cmd->add_option("--videos", args->videos,
+                  "then render K trials to OUT/videos/ (failures nearest the nominal location; "
+                  "scene+hand layout)")
+      ->check(CLI::Range(0, 1000));
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
+    // --videos: a machine that cannot render says so before the study, not after it
+    if (args->videos > 0) {
+      const GlContext probe(select_gl_backend());
+    }
     GridStudyOptions o;
     o.scenario_name = args->scenario.scenario;
     o.controllers = split(args->controllers);
@@ -62,6 +73,11 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
                 o.out_dir.c_str());
     exit_code = 0;
+    if (args->videos > 0) {
+      VideoOptions v;
+      v.layout = Layout::kSceneHand;
+      exit_code = render_cell_videos(o.out_dir, args->videos, v, stdout) > 0 ? 1 : 0;
+    }
   });
 }
 
