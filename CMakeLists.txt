@@ -61,6 +61,7 @@ target_link_libraries(rg_control PUBLIC Eigen3::Eigen)
 # hw/'s pure CAN codecs and config (no I/O, no linux/can.h): below rg_sim, so the simulation's
 # sim.wire_codecs option quantizes with the very code the hardware backend sends
 set(RG_WIRE_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hw/mit_motor_codec.cc
+                ${CMAKE_CURRENT_SOURCE_DIR}/hw/drive_firmware.cc
                 ${CMAKE_CURRENT_SOURCE_DIR}/hw/gripper_codec.cc
                 ${CMAKE_CURRENT_SOURCE_DIR}/hw/can_config.cc)
 add_library(rg_wire STATIC ${RG_WIRE_SRC})

@@ -1,6 +1,7 @@
 #include "hw/can_backend.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
@@ -55,6 +56,7 @@ bool CanBackend::drain() {
 
 void CanBackend::handle(const RxFrame& rx) {
   const CanFrame& f = rx.frame;
+  const GripperConfig& gc = config_.gripper;
   if (f.id == config_.master_id) {
     const int id = motor_reply_id(f);
     int motor = -1;
@@ -67,6 +69,19 @@ void CanBackend::handle(const RxFrame& rx) {
         DecodeResult::kOk) {
       return;
     }
+    // the drive does not clamp: past +-P_MAX its position wraps to the other end (13 rad reads
+    // as -12.0); consecutive replies differ by far less than half the range unless it wrapped
+    const double half = 0.5 * (m.ranges.p.max - m.ranges.p.min);
+    if (have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half && pending_fault_.empty()) {
+      char buf[200];
+      std::snprintf(buf, sizeof(buf),
+                    "%s: position wrapped (%.3f -> %.3f rad at the shaft): it is past the "
+                    "drive's P_MIN..P_MAX of +-%.1f rad",
+                    device_name(config_, motor).c_str(), last_p_[motor], reply.p, half);
+      pending_fault_ = buf;
+    }
+    last_p_[motor] = reply.p;
+    have_p_[motor] = true;
     if (phase_ == Phase::kActive) {
       // matched against the requests once the drain is done (match_replies)
       if (n_received_ == kMaxReceived) match_replies();
@@ -76,22 +91,17 @@ void CanBackend::handle(const RxFrame& rx) {
     arm_[motor] = reply_to_joint(reply, m);
     last_reply_[motor] = rx.stamp;
     watchdog_.feed(motor, rx.stamp);
-  } else if (f.id == config_.gripper.state_id) {
-    GripperState s;
-    if (decode_gripper_state(f, config_.gripper.state_id, config_.gripper.ranges, s, decode_) !=
-        DecodeResult::kOk) {
-      return;
-    }
-    // the board numbers its state frames: a gap is a lost reply
-    if (have_sequence_) {
-      missing_[kArmJoints] += static_cast<std::uint8_t>(s.sequence - last_sequence_ - 1);
-    }
-    have_sequence_ = true;
-    last_sequence_ = s.sequence;
+  } else if (f.id == gc.ids.joint_state) {
+    GripperJoints s;
+    if (decode_gripper_joints(f, gc.ids, gc.ranges, s, decode_) != DecodeResult::kOk) return;
     gripper_ = s;
-    gripper_stamp_ = rx.stamp;
     last_reply_[kArmJoints] = rx.stamp;
     watchdog_.feed(kArmJoints, rx.stamp);
+  } else if (f.id == gc.ids.sensors) {
+    GripperSensors s;
+    if (decode_gripper_sensors(f, gc.ids, gc.ranges, s, decode_) != DecodeResult::kOk) return;
+    gripper_sensors_ = s;
+    sensors_stamp_ = rx.stamp;
   } else {
     decode_.record(DecodeResult::kWrongId);
   }
@@ -163,14 +173,14 @@ void CanBackend::match_replies() {
   n_expected_ -= consumed;
 }
 
-bool CanBackend::await_reply(int device, double since, bool enabled) {
+bool CanBackend::await_reply(int device, double since) {
   const double deadline = since + config_.answer_timeout;
   for (;;) {
     if (!drain()) {
       throw ConfigError(transport_->error() + "; check the bus (hw/README.md)");
     }
     const bool answered =
-        last_reply_[device] >= since && (device < kArmJoints || !enabled || gripper_.enabled);
+        last_reply_[device] >= since && (device < kArmJoints || sensors_stamp_ >= since);
     if (answered) return true;
     const double left = deadline - monotonic_now();
     if (left <= 0) return false;
@@ -187,16 +197,18 @@ void CanBackend::send_config(const CanFrame& f, int device) {
 
 void CanBackend::configure() {
   if (phase_ != Phase::kIdle) return;
-  transport_->set_filter({config_.master_id, config_.gripper.state_id});
+  check_can_config(config_);  // a drive without its configuration is never enabled
+  const BoardIds& ids = config_.gripper.ids;
+  transport_->set_filter({config_.master_id, ids.joint_state, ids.sensors});
+  have_p_.fill(false);
   const std::string fix =
       "; check its power, wiring and CAN id (hw/README.md), or that `reflexgrasp emulate` "
       "serves this bus";
   for (int i = 0; i <= kArmJoints; ++i) {
     const double since = monotonic_now();
-    send_config(i < kArmJoints ? encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit)
-                               : encode_gripper_special(config_.gripper.command_id,
-                                                        GripperFrameKind::kDisable),
-                i);
+    // the board streams its state on its timer: listening is its ping
+    if (i < kArmJoints)
+      send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit), i);
     if (!await_reply(i, since)) {
       throw ConfigError(transport_->name() + ": " + device_name(config_, i) +
                         " did not answer within " + ms(config_.answer_timeout) + fix);
@@ -238,13 +250,15 @@ void CanBackend::activate() {
       fail_activation(buf);
     }
   }
+  // the board's joint PD runs in its current-control mode; eb563df confirms no mode, so a fresh
+  // state frame afterwards is the check that it is still there
   const double since = monotonic_now();
-  send_config(encode_gripper_special(config_.gripper.command_id, GripperFrameKind::kEnable),
-              kArmJoints);
-  if (!await_reply(kArmJoints, since, true)) {
-    fail_activation(device_name(config_, kArmJoints) + " did not confirm torque on within " +
-                    ms(config_.answer_timeout));
+  send_config(encode_board_mode(config_.gripper.ids, BoardMode::kCurrentControl), kArmJoints);
+  if (!await_reply(kArmJoints, since)) {
+    fail_activation(device_name(config_, kArmJoints) + " sent no state within " +
+                    ms(config_.answer_timeout) + " of the mode frame");
   }
+  pending_fault_.clear();
   epoch_ = monotonic_now();
   watchdog_.arm(epoch_);
   n_expected_ = n_received_ = 0;
@@ -297,8 +311,8 @@ Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
               true);
     return Status::kError;
   }
-  if (!gripper_.enabled) {
-    safe_stop(device_name(config_, kArmJoints) + " reports torque off", true);
+  if (!pending_fault_.empty()) {
+    safe_stop(pending_fault_, true);
     return Status::kError;
   }
   state.time = t - epoch_;
@@ -307,8 +321,12 @@ Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
     state.arm_qd[i] = arm_[i].qd;
     state.arm_tau[i] = arm_[i].tau;
   }
-  apply_gripper_state(gripper_, state, sensors);
-  sensors.timestamp = gripper_stamp_ - epoch_;
+  state.finger_q = gripper_.q;
+  state.finger_qd = gripper_.qd;
+  state.finger_tau = gripper_.tau;
+  apply_gripper_sensors(gripper_sensors_, config_.gripper.ranges, config_.gripper.contact_force,
+                        sensors);
+  sensors.timestamp = sensors_stamp_ - epoch_;
   return Status::kOk;
 }
 
@@ -335,10 +353,16 @@ Status CanBackend::write(const JointCommand& command) {
   expect_replies();
   GripperCommand g;
   for (int i = 0; i < kFingerJoints; ++i) g[i] = c.finger[i];
-  if (transport_->send(encode_gripper_command(config_.gripper.command_id, g,
-                                              config_.gripper.ranges)) != Status::kOk) {
-    safe_stop(transport_->error() + " (sending to " + device_name(config_, kArmJoints) + ")", true);
-    return Status::kError;
+  // the wrist roll on the board's bus 4 is not ours to move: held at zero if that bus is in
+  // use, limp (all zero) otherwise
+  const JointTarget wrist = config_.gripper.wrist_bus ? config_.gripper.wrist_hold : JointTarget{};
+  for (const CanFrame& f :
+       encode_gripper_command(config_.gripper.ids, g, wrist, config_.gripper.ranges)) {
+    if (transport_->send(f) != Status::kOk) {
+      safe_stop(transport_->error() + " (sending to " + device_name(config_, kArmJoints) + ")",
+                true);
+      return Status::kError;
+    }
   }
   return Status::kOk;
 }
@@ -352,14 +376,22 @@ void CanBackend::send_damping() {
   GripperCommand g;
   for (int i = 0; i < kFingerJoints; ++i)
     g[i] = {gripper_.q[i], 0.0, 0.0, config_.finger_damping_kd, 0.0};
-  transport_->send(encode_gripper_command(config_.gripper.command_id, g, config_.gripper.ranges));
+  send_gripper(g, config_.gripper.wrist_bus ? config_.gripper.wrist_hold : JointTarget{});
+}
+
+void CanBackend::send_gripper(const GripperCommand& g, const JointTarget& wrist) {
+  for (const CanFrame& f :
+       encode_gripper_command(config_.gripper.ids, g, wrist, config_.gripper.ranges)) {
+    transport_->send(f);
+  }
 }
 
 void CanBackend::send_exit() {
   for (int i = 0; i < kArmJoints; ++i) {
     transport_->send(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit));
   }
-  transport_->send(encode_gripper_special(config_.gripper.command_id, GripperFrameKind::kDisable));
+  // eb563df has no disable frame (later versions add FA): an all-zero command leaves it limp
+  send_gripper(GripperCommand{}, JointTarget{});
 }
 
 void CanBackend::safe_stop(const std::string& reason, bool fault) {

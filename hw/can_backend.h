@@ -2,10 +2,11 @@
 // The real robot behind rg::Backend: seven MIT drives (arm) and the gripper board on CAN, through
 // any Transport (SocketCAN or UDP to the emulator).
 //
-//   configure()  opens the bus and checks that every device answers (an exit-motor-mode frame is
-//                a harmless ping: the drive stays off and replies).
+//   configure()  refuses a drive whose configuration is missing (check_can_config), opens the bus
+//                and checks that every device answers (an exit-motor-mode frame is a harmless
+//                ping: the drive stays off and replies; the board streams its state anyway).
 //   activate()   enters motor mode on j1..j7 in order, each verified by its reply and by a
-//                position inside the joint's limits, then enables the gripper board.
+//                position inside the joint's limits, then selects the board's current control.
 //   read()       waits for the next period (absolute deadlines), drains the replies, runs the
 //                watchdog and builds RobotState / SensorFrame.
 //   write()      rejects non-finite commands, clamps to the limits, sends one frame per device.
@@ -68,8 +69,9 @@ class CanBackend final : public Backend {
   void match_replies();
   void expect_replies();
   std::string fault_context(int silent) const;
-  // Drains until `device` has replied after `since` (and, for the gripper, reports `enabled`).
-  bool await_reply(int device, double since, bool enabled = false);
+  // Drains until `device` has replied after `since` (the board: a joint-state and a sensor frame).
+  bool await_reply(int device, double since);
+  void send_gripper(const GripperCommand& g, const JointTarget& wrist);
   void send_config(const CanFrame& f, int device);
   void send_damping();
   void send_exit();
@@ -90,8 +92,13 @@ class CanBackend final : public Backend {
   bool signal_installed_ = false;
   std::array<JointReading, kArmJoints> arm_{};
   std::array<double, kDevices> last_reply_{};  // [s] monotonic
-  GripperState gripper_{};
-  double gripper_stamp_ = 0.0;
+  GripperJoints gripper_{};
+  GripperSensors gripper_sensors_{};
+  double sensors_stamp_ = -1.0;  // [s] monotonic, of the last sensor frame
+  // the last reply's position per drive [motor rad]: a jump of more than half the range is a wrap
+  std::array<double, kArmJoints> last_p_{};
+  std::array<bool, kArmJoints> have_p_{};
+  std::string pending_fault_;  // found while draining, acted on by read()
   std::string fault_, stop_reason_;
   std::uint64_t clamped_ = 0;
   std::array<std::uint64_t, kCommandJoints> clamped_by_joint_{};
@@ -118,8 +125,6 @@ class CanBackend final : public Backend {
   std::string last_wrong_motor_;                   // "reply from motor 5 where 3 expected"
   std::array<std::uint64_t, kDevices> missing_{};  // replies that never came, per device
   std::uint64_t corrupt_at_activation_ = 0, malformed_at_activation_ = 0;
-  bool have_sequence_ = false;
-  std::uint8_t last_sequence_ = 0;
 };
 
 }  // namespace rg::hw

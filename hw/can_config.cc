@@ -2,20 +2,79 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
 
 namespace rg::hw {
 
+MotorRanges motor_ranges(DriveFirmware firmware, const DriveFlash& flash) {
+  MotorRanges r;
+  r.kd = {0.0, flash.kd_max};
+  if (firmware == DriveFirmware::kUnset) return r;  // placeholder ranges; never on the wire
+  r.t = command_torque_range(firmware, flash);
+  r.t_reply = reply_torque_range(firmware, flash);
+  r.reply_bytes = reply_length(firmware);
+  return r;
+}
+
 CanConfig default_can_config(const Scenario& scenario) {
   CanConfig c;
+  const HwConfig& hw = scenario.hw;
+  // "08bfade,08bfade,..." -> one version per drive; empty leaves every drive unset
+  std::vector<std::string> names;
+  std::stringstream in(hw.drive_firmware);
+  for (std::string item; std::getline(in, item, ',');) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    names.push_back(item);
+  }
+  if (!hw.drive_firmware.empty() && names.size() != kArmJoints) {
+    throw ConfigError("hw.drive_firmware: expected 7 comma-separated versions (j1..j7), got " +
+                      std::to_string(names.size()) + "; fix: e.g. 08bfade repeated 7 times");
+  }
   for (int i = 0; i < kArmJoints; ++i) {
     MotorConfig& m = c.motors[i];
     m.id = static_cast<std::uint32_t>(i + 1);
-    // the drive's kd field must carry the scenario's joint damping (DESIGN.md's 0..5 N m s/rad
-    // default is below j1-j4's 12, 12, 6, 6): the firmware range is configurable per drive
-    m.ranges.kd.max = std::max(m.ranges.kd.max, scenario.arm.kd[i]);
+    if (!names.empty() && !parse_drive_firmware(names[i], m.firmware)) {
+      throw ConfigError("hw.drive_firmware: j" + std::to_string(i + 1) + " '" +
+                        printable(names[i]) + "' is not a known version; fix: one of 90061ee, " +
+                        "63b3d11, 08bfade (hw/README.md)");
+    }
+    m.flash = {hw.drive_i_max[i], hw.drive_kt[i], hw.drive_gr[i], hw.drive_kd_max[i]};
+    m.ranges = motor_ranges(m.firmware, m.flash);
   }
   c.loop_hz = scenario.rates.controller_hz;
+  c.gripper.wrist_bus = hw.board_wrist_bus;
+  c.gripper.state_hz = hw.board_state_hz;
+  c.gripper.contact_force = scenario.sensors.contact_force_floor;
   return c;
+}
+
+void check_can_config(const CanConfig& config) {
+  for (int i = 0; i < kArmJoints; ++i) {
+    const MotorConfig& m = config.motors[i];
+    const std::string j = "j" + std::to_string(i + 1);
+    if (m.firmware == DriveFirmware::kUnset) {
+      throw ConfigError("hw.drive_firmware: drive " + j + " (CAN id " + std::to_string(m.id) +
+                        ") has no firmware version configured, so it is not enabled; fix: set "
+                        "hw.drive_firmware to the 7 drives' versions (90061ee|63b3d11|08bfade) "
+                        "and hw.drive_i_max, hw.drive_kt, hw.drive_gr as in their flash "
+                        "(hw/README.md)");
+    }
+    const bool needs_flash = m.firmware != DriveFirmware::k90061ee;
+    const char* missing = !(m.flash.kd_max > 0)                 ? "hw.drive_kd_max"
+                          : needs_flash && !(m.flash.i_max > 0) ? "hw.drive_i_max"
+                          : needs_flash && !(m.flash.kt > 0)    ? "hw.drive_kt"
+                          : needs_flash && !(m.flash.gr > 0)    ? "hw.drive_gr"
+                                                                : nullptr;
+    if (missing) {
+      throw ConfigError(std::string(missing) + ": drive " + j +
+                        " is not configured (0), so it is not enabled; fix: set it to the "
+                        "value in the drive's flash (serial setup menu, hw/README.md)");
+    }
+  }
 }
 
 std::string device_name(const CanConfig& config, int device) {
@@ -24,8 +83,8 @@ std::string device_name(const CanConfig& config, int device) {
     std::snprintf(buf, sizeof(buf), "motor j%d (CAN id %u)", device + 1,
                   static_cast<unsigned>(config.motors[device].id));
   } else {
-    std::snprintf(buf, sizeof(buf), "gripper board (CAN id 0x%X)",
-                  static_cast<unsigned>(config.gripper.state_id));
+    std::snprintf(buf, sizeof(buf), "gripper board (CAN id %u)",
+                  static_cast<unsigned>(config.gripper.ids.joint_state));
   }
   return buf;
 }
@@ -43,7 +102,7 @@ JointTarget motor_to_joint(const MotorCommand& c, const MotorConfig& m) {
 
 JointReading reply_to_joint(const MotorReply& r, const MotorConfig& m) {
   const double n = m.direction * m.transmission;
-  return {r.p / n + m.offset, r.v / n, r.i * m.kt * m.gear_ratio * n};
+  return {r.p / n + m.offset, r.v / n, r.t * n};
 }
 
 MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m) {
@@ -52,7 +111,8 @@ MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m) {
   r.id = static_cast<std::uint8_t>(m.id);
   r.p = n * (j.q - m.offset);
   r.v = n * j.qd;
-  r.i = j.tau / (n * m.kt * m.gear_ratio);
+  r.t = j.tau / n;
+  r.bytes = m.ranges.reply_bytes;
   return r;
 }
 

@@ -18,19 +18,22 @@ namespace rg::hw {
 // One arm joint's MIT drive. Motor angle = direction * transmission * (q - offset), so the joint
 // sees torque direction * transmission * motor torque.
 struct MotorConfig {
-  std::uint32_t id = 1;  // CAN id of the driver (byte 0 of its replies)
-  MotorRanges ranges;
-  double kt = 0.091;          // [N m/A] rotor torque constant
-  double gear_ratio = 6.0;    // actuator gearbox: output torque = i * kt * gear_ratio
+  std::uint32_t id = 1;  // CAN id of the driver (CAN_ID; byte 0 of its replies)
+  DriveFirmware firmware = DriveFirmware::kUnset;  // never enabled while unset
+  DriveFlash flash;                                // I_MAX, KT, GR, KD_MAX as flashed
+  MotorRanges ranges;                              // from firmware and flash (motor_ranges())
   double transmission = 1.0;  // output shaft turns per joint turn (belt or linkage)
   double direction = 1.0;     // +1 or -1, the mounting sign
   double offset = 0.0;        // [rad] joint angle at the driver's zero
 };
 
 struct GripperConfig {
-  std::uint32_t command_id = 0x20;
-  std::uint32_t state_id = 0x21;
+  BoardIds ids;  // fixed in the board's firmware (fdcan.h, dxl_control.cpp)
   GripperRanges ranges;
+  bool wrist_bus = false;       // hw.board_wrist_bus: else the wrist slot is sent limp
+  double state_hz = 500.0;      // hw.board_state_hz: the board's state timer (the emulator's)
+  double contact_force = 0.05;  // [N] fz above this reads as contact (sensors.contact_force_floor)
+  JointTarget wrist_hold{0.0, 0.0, 3.0, 0.1, 0.0};  // bus 4 in use: the group's demo gains
 };
 
 struct CanConfig {
@@ -47,8 +50,15 @@ struct CanConfig {
   double activation_margin = 0.05;  // [rad] how far outside its limits a joint may start
 };
 
-// Defaults with loop_hz = the scenario's controller rate.
+// The field ranges a drive of `firmware` with `flash` uses (the other fields: the firmware's).
+MotorRanges motor_ranges(DriveFirmware firmware, const DriveFlash& flash);
+
+// From the scenario's hw.* keys, loop_hz = the scenario's controller rate. Throws ConfigError
+// (naming the key) on a malformed hw.drive_firmware; a drive left unset stays kUnset.
 CanConfig default_can_config(const Scenario& scenario);
+// Throws ConfigError naming the hw.* key and the fix unless every drive is configured (the
+// backend, the emulator and sim.wire_codecs call it before using a drive).
+void check_can_config(const CanConfig& config);
 
 // "motor j3 (CAN id 3)" / "gripper board (CAN id 0x21)"; device kArmJoints is the gripper.
 std::string device_name(const CanConfig& config, int device);

@@ -1,5 +1,6 @@
 #include "hw/emulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -14,7 +15,7 @@ namespace rg::hw {
 
 Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport,
                    const EmulatorFaults& faults)
-    : config_(config),
+    : config_((check_can_config(config), config)),
       transport_(transport),
       model_(build_model(scenario)),
       faults_(faults),
@@ -52,22 +53,34 @@ Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport&
   sim_->read(state_, sensors_);
   std::vector<std::uint32_t> ids;
   for (const MotorConfig& m : config_.motors) ids.push_back(m.id);
-  ids.push_back(config_.gripper.command_id);
+  const BoardIds& board = config_.gripper.ids;
+  ids.insert(ids.end(), {board.mode, board.left_command, board.right_command});
   transport_.set_filter(ids);
+  next_state_ = monotonic_now();
 }
 
 bool Emulator::any_enabled() const {
+  // the board never switches off (eb563df): physics follows the drives, as the arm rests on its
+  // stops while they are off
   for (const auto& d : drives_) {
     if (d.enabled) return true;
   }
-  return board_.enabled;
+  return false;
 }
 
 void Emulator::handle(const CanFrame& f) {
-  for (int i = 0; i < kArmJoints; ++i) {
-    if (f.id == config_.motors[i].id) return handle_drive(i, f);
+  // the board's ids 1..4 are the drives' too (fdcan.h vs CAN_ID): the board speaks only CAN FD,
+  // the drives only classic CAN, so the frame format tells them apart (hw/README.md "Buses")
+  const BoardIds& b = config_.gripper.ids;
+  if (f.fd()) {
+    if (f.id == b.mode || f.id == b.left_command || f.id == b.right_command) {
+      return handle_board(f);
+    }
+  } else {
+    for (int i = 0; i < kArmJoints; ++i) {
+      if (f.id == config_.motors[i].id) return handle_drive(i, f);
+    }
   }
-  if (f.id == config_.gripper.command_id) return handle_board(f);
   decode_.record(DecodeResult::kWrongId);  // not addressed to the robot (or a reply echo)
 }
 
@@ -107,35 +120,37 @@ void Emulator::handle_drive(int i, const CanFrame& f) {
 }
 
 void Emulator::handle_board(const CanFrame& f) {
-  GripperFrameKind kind;
-  GripperCommand c;
-  if (decode_gripper_frame(f, config_.gripper.command_id, config_.gripper.ranges, kind, c,
-                           decode_) != DecodeResult::kOk) {
+  BoardFrameKind kind;
+  BoardMode mode;
+  GripperCommand c = board_.command;
+  JointTarget wrist = board_.wrist;
+  if (decode_board_frame(f, config_.gripper.ids, config_.gripper.ranges, kind, mode, c, wrist,
+                         decode_) != DecodeResult::kOk) {
     return;
   }
-  switch (kind) {
-    case GripperFrameKind::kEnable:
-      if (!board_.enabled) ++board_.enables;
-      board_.enabled = true;
-      board_.command = GripperCommand{};
-      break;
-    case GripperFrameKind::kDisable:
-      if (board_.enabled) {
-        ++board_.disables;
-        bool damped = true;
-        for (const JointTarget& t : board_.command) damped = damped && t.kp == 0.0 && t.kd > 0.0;
-        board_.damped_before_disable = damped;
-      }
-      board_.enabled = false;
-      break;
-    case GripperFrameKind::kCommand:
-      if (board_.enabled) {
-        board_.command = c;
-        ++board_.commands;
-      }
-      break;
+  if (kind == BoardFrameKind::kMode) {
+    const bool current = mode == BoardMode::kCurrentControl;
+    if (current && !board_.enabled) ++board_.enables;
+    board_.enabled = current;
+    return;
   }
-  reply_board();
+  board_.command = c;
+  board_.wrist = wrist;
+  if (kind != BoardFrameKind::kRightCommand) return;  // the pair is complete with the right one
+  ++board_.commands;
+  bool limp = true, damped = true;
+  // a zero torque arrives as the code below mid-scale (truncation): within one code of zero
+  const double t0 = quantum(config_.gripper.ranges.t, kFieldBits);
+  for (const JointTarget& t : c) {
+    limp = limp && t.kp == 0.0 && t.kd == 0.0 && std::abs(t.tau_ff) <= t0;
+  }
+  // the pair before this one (its left half was overwritten by this pair's left frame)
+  for (const JointTarget& t : last_pair_) damped = damped && t.kp == 0.0 && t.kd > 0.0;
+  last_pair_ = c;
+  if (limp && board_.commands > 1) {
+    ++board_.disables;
+    board_.damped_before_disable = damped;
+  }
 }
 
 void Emulator::reply_drive(int i) {
@@ -153,12 +168,17 @@ void Emulator::reply_drive(int i) {
   send_reply(encode_motor_reply(config_.master_id, r, m.ranges), i, misnamed);
 }
 
-void Emulator::reply_board() {
+void Emulator::send_board_state() {
   if (muted_[kArmJoints].load()) return;
-  GripperState& s = board_.replied;
-  s = gripper_state_of(state_, sensors_, board_.enabled);
-  s.sequence = sequence_++;
-  send_reply(encode_gripper_state(config_.gripper.state_id, s, config_.gripper.ranges), kArmJoints);
+  GripperJoints& s = board_.replied;
+  s.q = state_.finger_q;
+  s.qd = state_.finger_qd;
+  s.tau = state_.finger_tau;
+  const GripperConfig& gc = config_.gripper;
+  ++board_.state_frames;
+  send_reply(encode_gripper_joints(gc.ids, s, gc.ranges), kArmJoints);
+  board_.replied_sensors = gripper_sensors_of(sensors_);
+  send_reply(encode_gripper_sensors(gc.ids, board_.replied_sensors, gc.ranges), kArmJoints);
 }
 
 void Emulator::send_reply(const CanFrame& frame, int device, bool misnamed) {
@@ -217,14 +237,23 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
   auto drain = [&] {
     while (transport_.receive(rx) == RxResult::kFrame) handle(rx.frame);
   };
+  // the board's state timer runs whether or not physics does
+  const double state_period = 1.0 / config_.gripper.state_hz;
+  auto board_timer = [&](double now) {
+    if (now < next_state_) return;
+    send_board_state();
+    next_state_ += state_period;
+    if (next_state_ < now) next_state_ = now + state_period;  // a stall: no burst of catch-up
+  };
   while (fault_.empty() && !should_stop() && monotonic_now() < end) {
     drain();
     const double now = monotonic_now();
+    board_timer(now);
     if (!any_enabled()) {
       // paused: keep the time base fresh so that power-on does not replay the pause
       wall0 = now;
       sim0 = sim_->now();
-      transport_.wait(0.005);
+      transport_.wait(std::min(0.005, next_state_ - now));
       continue;
     }
     const double target = sim0 + (now - wall0);
@@ -239,7 +268,7 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
         break;
       }
     }
-    const double next = wall0 + (sim_->now() + dt - sim0);
+    const double next = std::min(wall0 + (sim_->now() + dt - sim0), next_state_);
     transport_.wait(next - monotonic_now());
   }
   drain();

@@ -1,7 +1,8 @@
 #pragma once
 // The robot's side of both protocols, backed by the MuJoCo simulation: it answers as the seven
-// MIT drives and the gripper board would (same frames, same quantization, a reply to every
-// frame), so `reflexgrasp run --backend=can` can be run hardware-in-the-loop style.
+// MIT drives and the gripper board would (same frames, same quantization; a drive answers every
+// frame, the board sends its state on its timer), so `reflexgrasp run --backend=can` can be run
+// hardware-in-the-loop style.
 //
 // Physics runs in real time (one physics step per model timestep of wall time, the drives' PD at
 // the scenario's arm/finger rates) while any device is in motor mode, and pauses while all are
@@ -40,11 +41,15 @@ struct EmulatedDrive {
 };
 
 struct EmulatedBoard {
-  bool enabled = false;
+  bool enabled = false;  // current control selected (mode frame FC)
   GripperCommand command{};
-  bool damped_before_disable = false;  // every joint kp = 0, kd > 0 before the last disable
+  JointTarget wrist;
+  // eb563df has no disable: the controller's stop is an all-zero (limp) command
+  bool damped_before_disable = false;  // every joint kp = 0, kd > 0 before the last limp command
   int enables = 0, disables = 0, commands = 0;
-  GripperState replied;  // the exact state behind the last state frame
+  GripperJoints replied;           // the exact joint state behind the last joint-state frame
+  GripperSensors replied_sensors;  // the exact sensors behind the last sensor frame
+  int state_frames = 0;
 };
 
 // Hardware-side faults the emulator injects into its replies (`reflexgrasp emulate --fault-...`),
@@ -100,7 +105,7 @@ class Emulator {
   void handle_board(const CanFrame& f);
   bool step();
   void reply_drive(int i);
-  void reply_board();
+  void send_board_state();
   bool any_enabled() const;
   // Sends a reply through the injected faults (which may swallow or corrupt it).
   void send_reply(const CanFrame& frame, int device, bool misnamed = false);
@@ -114,9 +119,10 @@ class Emulator {
   std::array<EmulatedDrive, kArmJoints> drives_;
   std::array<double, kArmJoints> zero_offset_{};  // [motor rad] set by the zero frame
   EmulatedBoard board_;
+  GripperCommand last_pair_{};  // the last complete left + right command
   std::array<std::atomic<bool>, kDevices> muted_{};
   DecodeStats decode_;
-  std::uint8_t sequence_ = 0;
+  double next_state_ = 0.0;  // [s] monotonic: the board's next timer tick
   std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0;
   EmulatorFaults faults_;
   std::mt19937_64 fault_rng_;

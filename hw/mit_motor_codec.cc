@@ -48,13 +48,19 @@ CanFrame encode_motor_reply(std::uint32_t master_id, const MotorReply& reply,
                             const MotorRanges& r) {
   CanFrame f;
   f.id = master_id;
-  f.len = 6;
+  f.len = static_cast<std::uint8_t>(r.reply_bytes == 7 ? 7 : 6);
+  const int p = firmware_float_to_int(reply.p, r.p, kPositionBits);
+  const int v = firmware_float_to_int(reply.v, r.v, kFieldBits);
+  const int t = firmware_float_to_int(reply.t, r.t_reply, kFieldBits);
+  // the firmware's byte expressions on int, stored into uint8_t (so out of range wraps)
   f.data[0] = reply.id;
-  const std::uint32_t p = float_to_uint(reply.p, r.p, kPositionBits);
   f.data[1] = static_cast<std::uint8_t>(p >> 8);
-  f.data[2] = static_cast<std::uint8_t>(p);
-  pack12x2(float_to_uint(reply.v, r.v, kFieldBits), float_to_uint(reply.i, r.i, kFieldBits),
-           &f.data[3]);
+  f.data[2] = static_cast<std::uint8_t>(p & 0xFF);
+  f.data[3] = static_cast<std::uint8_t>(v >> 4);
+  f.data[4] = static_cast<std::uint8_t>(((v & 0xF) << 4) + (t >> 8));
+  f.data[5] = static_cast<std::uint8_t>(t & 0xFF);
+  if (f.len == 7)
+    f.data[6] = static_cast<std::uint8_t>(firmware_float_to_int(reply.vb, kBusVoltageRange, 8));
   return f;
 }
 
@@ -91,18 +97,20 @@ DecodeResult decode_motor_reply(const CanFrame& f, std::uint32_t master_id, int 
   DecodeResult result = DecodeResult::kOk;
   if (f.id != master_id || (f.flags & CanFrame::kExtended)) {
     result = DecodeResult::kWrongId;
-  } else if (f.fd() || f.len != 6) {
+  } else if (f.fd() || (f.len != 6 && f.len != 7)) {
     result = DecodeResult::kWrongLength;
   } else if (motor_id < 0 || f.data[0] != motor_id) {
     result = DecodeResult::kOutOfRange;
   }
   if (!stats.record(result)) return result;
   out.id = f.data[0];
-  std::uint32_t v, i;
+  out.bytes = f.len;
+  out.vb = f.len == 7 ? uint_to_float(f.data[6], kBusVoltageRange, 8) : 0.0;
+  std::uint32_t v, t;
   out.p = uint_to_float((std::uint32_t{f.data[1]} << 8) | f.data[2], r.p, kPositionBits);
-  unpack12x2(&f.data[3], v, i);
+  unpack12x2(&f.data[3], v, t);
   out.v = uint_to_float(v, r.v, kFieldBits);
-  out.i = uint_to_float(i, r.i, kFieldBits);
+  out.t = uint_to_float(t, r.t_reply, kFieldBits);
   return DecodeResult::kOk;
 }
 

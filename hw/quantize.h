@@ -25,6 +25,16 @@ inline std::uint32_t float_to_uint(double x, Range r, int bits) {
   return u >= top ? (1u << bits) - 1 : static_cast<std::uint32_t>(u);
 }
 
+// The firmware's own float_to_uint (motorcontrol Core/Src/math_ops.c): float maths, truncated
+// toward zero by the int cast, no clamping. Only the robot's side (the emulator) packs this way.
+inline int firmware_float_to_int(double x, Range r, int bits) {
+  const float span = static_cast<float>(r.max) - static_cast<float>(r.min);
+  const float top = static_cast<float>((1 << bits) - 1);
+  const float u = (static_cast<float>(x) - static_cast<float>(r.min)) * top / span;
+  if (!(u > -2.0e9f && u < 2.0e9f)) return 0;  // NaN or absurd: what the cast leaves undefined
+  return static_cast<int>(u);
+}
+
 inline double uint_to_float(std::uint32_t u, Range r, int bits) {
   return static_cast<double>(u) * (r.max - r.min) / static_cast<double>((1u << bits) - 1) + r.min;
 }

@@ -25,5 +25,6 @@ void add_merge_command(CLI::App& app, int& exit_code);
 void add_emulate_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_clutter_command(CLI::App& app, int& exit_code);
+void add_hw_check_command(CLI::App& app, int& exit_code);
 
 }  // namespace rg::app

@@ -72,12 +72,14 @@ int run_emulate(const EmulateArgs& args) {
   auto transport = hw::open_transport(args.transport, args.iface, hw::BusSide::kRobot);
   hw::Emulator emulator(s, config, *transport, checked.faults);
   std::printf(
-      "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) and the gripper board (0x%X -> "
-      "0x%X) on %s; Ctrl-C to stop\n",
+      "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) and the gripper board (commands "
+      "on %u, %u, state on %u, %u) on %s; Ctrl-C to stop\n",
       static_cast<unsigned>(config.motors.front().id),
       static_cast<unsigned>(config.motors.back().id), static_cast<unsigned>(config.master_id),
-      static_cast<unsigned>(config.gripper.command_id),
-      static_cast<unsigned>(config.gripper.state_id), transport->name().c_str());
+      static_cast<unsigned>(config.gripper.ids.left_command),
+      static_cast<unsigned>(config.gripper.ids.right_command),
+      static_cast<unsigned>(config.gripper.ids.joint_state),
+      static_cast<unsigned>(config.gripper.ids.sensors), transport->name().c_str());
   std::fflush(stdout);
   hw::StopSignal::install();
   const double duration = args.duration > 0 ? args.duration : hw::kServeForever;

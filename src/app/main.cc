@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   rg::app::add_clutter_command(app, exit_code);
   rg::app::add_merge_command(app, exit_code);
   rg::app::add_emulate_command(app, exit_code);
+  rg::app::add_hw_check_command(app, exit_code);
   rg::app::add_render_command(app, exit_code);
   // CLI11 reads an unknown first word as "A subcommand is required": name it instead
   if (argc > 1 && argv[1][0] != '-') {

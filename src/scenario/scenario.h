@@ -174,6 +174,19 @@ struct ClutterConfig {
   double settle_time = 0.5;               // [s] simulated after each attempt and refill
 };
 
+// The real robot's devices as flashed (hw/README.md "Configuration"): the CAN backend, the emulator
+// and sim.wire_codecs refuse to use a drive whose firmware version, I_MAX, KT or GR is not set.
+struct HwConfig {
+  std::string drive_firmware;           // j1..j7, comma-separated: 90061ee | 63b3d11 | 08bfade
+  std::array<double, 7> drive_i_max{};  // [A] each drive's I_MAX (0: not configured)
+  std::array<double, 7> drive_kt{};     // [N m/A] KT (0: not configured)
+  std::array<double, 7> drive_gr{};     // GR, the drive's gearbox (0: not configured)
+  std::array<double, 7> drive_kd_max = {5, 5, 5, 5, 5, 5, 5};  // [N m s/rad] KD_MAX in flash
+  std::string board_firmware = "eb563df";                      // the gripper board's layout
+  bool board_wrist_bus = false;   // Dynamixel bus 4 (the board's wrist roll) in use
+  double board_state_hz = 500.0;  // [Hz] the board's state timer
+};
+
 struct Scenario {
   std::uint64_t seed = 1;
   ModelConfig model;
@@ -192,6 +205,7 @@ struct Scenario {
   TaskConfig task;
   GridConfig grid;
   ClutterConfig clutter;
+  HwConfig hw;
 };
 
 }  // namespace rg

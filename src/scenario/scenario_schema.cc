@@ -339,6 +339,26 @@ Keys make_keys() {
              "from above: the tips close this far below the object's top [m]");
   add_number(k, "clutter.settle_time", RG_FIELD(clutter.settle_time), {0, 10},
              "simulated after each attempt and refill [s]");
+
+  // the real robot (hw/README.md "Configuration"); checked by the hw layer, which knows the
+  // versions
+  add_string(k, "hw.drive_firmware", RG_FIELD(hw.drive_firmware), {},
+             "arm drives j1..j7: motorcontrol firmware version each runs, comma-separated "
+             "(90061ee|63b3d11|08bfade)");
+  add_vector(k, "hw.drive_i_max", RG_FIELD(hw.drive_i_max), {0, 200},
+             "arm drives j1..j7: I_MAX in flash [A] (0: not configured)");
+  add_vector(k, "hw.drive_kt", RG_FIELD(hw.drive_kt), {0, 10},
+             "arm drives j1..j7: KT in flash [N m/A] (0: not configured)");
+  add_vector(k, "hw.drive_gr", RG_FIELD(hw.drive_gr), {0, 1000},
+             "arm drives j1..j7: GR in flash, the gear ratio (0: not configured)");
+  add_vector(k, "hw.drive_kd_max", RG_FIELD(hw.drive_kd_max), {0, 1000},
+             "arm drives j1..j7: KD_MAX in flash [N m s/rad] (firmware default 5)");
+  add_string(k, "hw.board_firmware", RG_FIELD(hw.board_firmware), {"eb563df"},
+             "gripper board: MIT-ICL_DXL_Board firmware layout");
+  add_bool(k, "hw.board_wrist_bus", RG_FIELD(hw.board_wrist_bus),
+           "gripper board: Dynamixel bus 4 (wrist roll) in use");
+  add_number(k, "hw.board_state_hz", RG_FIELD(hw.board_state_hz), {1, 5000},
+             "gripper board: rate of its state timer [Hz]");
   return k;
 }
 

@@ -6,8 +6,9 @@
 
 namespace rg {
 
-WireQuantizer::WireQuantizer(const Scenario& scenario)
-    : config_(hw::default_can_config(scenario)) {}
+WireQuantizer::WireQuantizer(const Scenario& scenario) : config_(hw::default_can_config(scenario)) {
+  hw::check_can_config(config_);  // the drives' layouts and ranges are the configured ones
+}
 
 JointCommand WireQuantizer::command(const JointCommand& c) const {
   JointCommand out = c;
@@ -26,12 +27,14 @@ JointCommand WireQuantizer::command(const JointCommand& c) const {
   hw::GripperCommand g;
   for (int i = 0; i < kFingerJoints; ++i) g[i] = c.finger[i];
   const hw::GripperConfig& gc = config_.gripper;
-  const hw::CanFrame f = hw::encode_gripper_command(gc.command_id, g, gc.ranges);
-  hw::GripperFrameKind kind;
-  RG_CHECK(hw::decode_gripper_frame(f, gc.command_id, gc.ranges, kind, g, stats) ==
-                   hw::DecodeResult::kOk &&
-               kind == hw::GripperFrameKind::kCommand,
-           "wire round trip: gripper command not decodable");
+  JointTarget wrist;
+  for (const hw::CanFrame& f : hw::encode_gripper_command(gc.ids, g, wrist, gc.ranges)) {
+    hw::BoardFrameKind kind;
+    hw::BoardMode mode;
+    RG_CHECK(hw::decode_board_frame(f, gc.ids, gc.ranges, kind, mode, g, wrist, stats) ==
+                 hw::DecodeResult::kOk,
+             "wire round trip: gripper command not decodable");
+  }
   for (int i = 0; i < kFingerJoints; ++i) out.finger[i] = g[i];
   return out;
 }
@@ -52,13 +55,23 @@ void WireQuantizer::state(RobotState& state, SensorFrame& sensors) const {
     state.arm_qd[i] = j.qd;
     state.arm_tau[i] = j.tau;
   }
-  const hw::GripperState s = hw::gripper_state_of(state, sensors, true);
   const hw::GripperConfig& gc = config_.gripper;
-  const hw::CanFrame f = hw::encode_gripper_state(gc.state_id, s, gc.ranges);
-  hw::GripperState got;
-  RG_CHECK(hw::decode_gripper_state(f, gc.state_id, gc.ranges, got, stats) == hw::DecodeResult::kOk,
-           "wire round trip: gripper state not decodable");
-  hw::apply_gripper_state(got, state, sensors);
+  hw::GripperJoints joints;
+  joints.q = state.finger_q;
+  joints.qd = state.finger_qd;
+  joints.tau = state.finger_tau;
+  RG_CHECK(hw::decode_gripper_joints(hw::encode_gripper_joints(gc.ids, joints, gc.ranges), gc.ids,
+                                     gc.ranges, joints, stats) == hw::DecodeResult::kOk,
+           "wire round trip: gripper joint state not decodable");
+  state.finger_q = joints.q;
+  state.finger_qd = joints.qd;
+  state.finger_tau = joints.tau;
+  hw::GripperSensors raw;
+  RG_CHECK(hw::decode_gripper_sensors(
+               hw::encode_gripper_sensors(gc.ids, hw::gripper_sensors_of(sensors), gc.ranges),
+               gc.ids, gc.ranges, raw, stats) == hw::DecodeResult::kOk,
+           "wire round trip: gripper sensors not decodable");
+  hw::apply_gripper_sensors(raw, gc.ranges, gc.contact_force, sensors);
 }
 
 }  // namespace rg

@@ -53,10 +53,10 @@ TEST(FuzzCorpus, ScenarioInputsKeepTheirProperties) {
   EXPECT_GE(replay("scenario", scenario_one_input), 5);
 }
 TEST(FuzzCorpus, MitMotorInputsKeepTheirProperties) {
-  EXPECT_GE(replay("mit_motor", mit_motor_one_input), 4);
+  EXPECT_GE(replay("mit_motor", mit_motor_one_input), 6);
 }
 TEST(FuzzCorpus, GripperInputsKeepTheirProperties) {
-  EXPECT_GE(replay("gripper", gripper_one_input), 3);
+  EXPECT_GE(replay("gripper", gripper_one_input), 6);
 }
 TEST(FuzzCorpus, UdpFramingInputsKeepTheirProperties) {
   EXPECT_GE(replay("udp_framing", udp_framing_one_input), 4);
@@ -79,13 +79,19 @@ TEST(FuzzCorpus, CodecSeedsAreFramesTheirDecoderAccepts) {
     if (!is_seed(input)) continue;
     const hw::CanFrame f = can_frame_of(input.bytes.data(), input.bytes.size());
     hw::DecodeStats stats;
-    hw::GripperFrameKind kind;
+    const hw::BoardIds ids;
+    hw::BoardFrameKind kind;
+    hw::BoardMode mode;
     hw::GripperCommand c;
-    hw::GripperState s;
-    const bool command =
-        hw::decode_gripper_frame(f, 0x20, {}, kind, c, stats) == hw::DecodeResult::kOk;
-    const bool state = hw::decode_gripper_state(f, 0x21, {}, s, stats) == hw::DecodeResult::kOk;
-    EXPECT_TRUE(command || state) << input.name;
+    JointTarget wrist;
+    hw::GripperJoints joints;
+    hw::GripperSensors sensors;
+    const bool board =
+        hw::decode_board_frame(f, ids, {}, kind, mode, c, wrist, stats) == hw::DecodeResult::kOk;
+    const bool state =
+        hw::decode_gripper_joints(f, ids, {}, joints, stats) == hw::DecodeResult::kOk ||
+        hw::decode_gripper_sensors(f, ids, {}, sensors, stats) == hw::DecodeResult::kOk;
+    EXPECT_TRUE(board || state) << input.name;
   }
   for (const Input& input : corpus("udp_framing")) {
     if (!is_seed(input)) continue;

@@ -3,8 +3,11 @@
 // Input: a CAN frame (can_frame_input.h). Properties, for the DESIGN.md §11 ranges and for the
 // widened kd range hw/can_config.cc uses:
 //  - a rejected frame leaves the output untouched, and every frame is counted once;
-//  - an accepted command or reply has every field finite and in range, and encodes back to the
-//    very bytes it was decoded from (decoding loses nothing the wire carries).
+//  - an accepted command or reply has every field finite and in range; a command encodes back
+//    to the very bytes it was decoded from (decoding loses nothing the wire carries); a reply,
+//    packed again as the drive packs it (float maths, truncated), lands on each field's code or
+//    the one below (the firmware's float rounding, e.g. t exactly +21.84 N m -> 4094), and
+//    keeps byte 0 and the bus-voltage byte.
 
 #include <string>
 
@@ -16,6 +19,15 @@ namespace rg::fuzz {
 namespace {
 
 constexpr std::uint32_t kMotorId = 1, kMasterId = 0;
+
+struct ReplyCodes {
+  int p, v, t;
+};
+ReplyCodes reply_codes(const hw::CanFrame& f) {
+  return {(f.data[1] << 8) | f.data[2], (f.data[3] << 4) | (f.data[4] >> 4),
+          ((f.data[4] & 0xF) << 8) | f.data[5]};
+}
+bool same_or_one_below(int want, int got) { return got == want || got == want - 1; }
 
 void check_driver_side(const hw::CanFrame& f, const hw::MotorRanges& r) {
   hw::DecodeStats stats;
@@ -52,20 +64,33 @@ void check_controller_side(const hw::CanFrame& f, const hw::MotorRanges& r) {
     RG_FUZZ_CHECK(reply.id == 7 && reply.p == -1e300, "a rejected reply leaves out alone");
     return;
   }
-  RG_FUZZ_CHECK(f.id == kMasterId && f.len == 6 && f.data[0] == kMotorId, "ours only");
-  RG_FUZZ_CHECK(in_range(reply.p, r.p) && in_range(reply.v, r.v) && in_range(reply.i, r.i),
+  RG_FUZZ_CHECK(f.id == kMasterId && (f.len == 6 || f.len == 7) && f.data[0] == kMotorId,
+                "ours only");
+  RG_FUZZ_CHECK(reply.bytes == f.len, "the length it came with");
+  RG_FUZZ_CHECK(in_range(reply.p, r.p) && in_range(reply.v, r.v) && in_range(reply.t, r.t_reply) &&
+                    in_range(reply.vb, hw::kBusVoltageRange),
                 "reply fields in range");
-  RG_FUZZ_CHECK(same_payload(hw::encode_motor_reply(kMasterId, reply, r), f),
-                "reply decode -> encode is lossless");
+  hw::MotorRanges same_length = r;
+  same_length.reply_bytes = f.len;
+  const hw::CanFrame back = hw::encode_motor_reply(kMasterId, reply, same_length);
+  RG_FUZZ_CHECK(back.len == f.len && back.data[0] == f.data[0], "id byte and length kept");
+  RG_FUZZ_CHECK(f.len == 6 || back.data[6] == f.data[6], "bus voltage kept");
+  const ReplyCodes want = reply_codes(f), got = reply_codes(back);
+  RG_FUZZ_CHECK(same_or_one_below(want.p, got.p) && same_or_one_below(want.v, got.v) &&
+                    same_or_one_below(want.t, got.t),
+                "reply decode -> firmware encode keeps each code or the one below");
 }
 
 }  // namespace
 
 int mit_motor_one_input(const std::uint8_t* data, std::size_t size) {
   const hw::CanFrame f = can_frame_of(data, size);
-  hw::MotorRanges wide_kd;
-  wide_kd.kd = {0.0, 12.0};  // hw/can_config.cc widens kd to carry j1, j2 damping of 12
-  for (const hw::MotorRanges& r : {hw::MotorRanges{}, wide_kd}) {
+  // the defaults, and a lab drive (08bfade, 7-byte replies, +-21.84 N m) with kd widened to 12
+  hw::MotorRanges lab;
+  lab.kd = {0.0, 12.0};
+  lab.t = lab.t_reply = {-static_cast<double>(21.84f), static_cast<double>(21.84f)};
+  lab.reply_bytes = 7;
+  for (const hw::MotorRanges& r : {hw::MotorRanges{}, lab}) {
     check_driver_side(f, r);
     check_controller_side(f, r);
   }

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 #include "emulated_robot.h"
 
@@ -51,7 +54,10 @@ TEST(CanBackend, ActivateEntersMotorModeInOrderAndDeactivateDampsThenExits) {
     EXPECT_FALSE(robot.emulator().drive(i).enabled) << i;
     EXPECT_TRUE(robot.emulator().drive(i).damped_before_exit) << i;
   }
-  EXPECT_FALSE(robot.emulator().board().enabled);
+  // eb563df has no disable: the board is left in current control with an all-zero (limp)
+  // command, after damping
+  EXPECT_EQ(robot.emulator().board().disables, 1);
+  EXPECT_TRUE(robot.emulator().board().damped_before_disable);
   EXPECT_TRUE(b.fault().empty()) << b.fault();
 }
 
@@ -75,36 +81,46 @@ TEST(CanBackend, HoldAndCloseOverUdpMatchesTheSimulationWithinQuantization) {
   robot.stop();
   ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
   const Emulator& e = robot.emulator();
+  // the drives and the board pack in float (no clamp, truncated): a value lands at most one code
+  // below the truth, or a float rounding of the range above it
+  auto tol = [](Range r, int bits) {
+    return quantum(r, bits) + 1e-6 * std::max(std::abs(r.min), std::abs(r.max));
+  };
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config.motors[i];
     const JointReading& truth = e.drive(i).replied;
-    const double tol = 1e-9;
-    EXPECT_NEAR(state.arm_q[i], truth.q, quantum(m.ranges.p, 16) + tol) << i;
-    EXPECT_NEAR(state.arm_qd[i], truth.qd, quantum(m.ranges.v, 12) + tol) << i;
-    EXPECT_NEAR(state.arm_tau[i], truth.tau, quantum(m.ranges.i, 12) * m.kt * m.gear_ratio + tol)
-        << i;
+    const double tr = std::abs(m.transmission);
+    EXPECT_NEAR(state.arm_q[i], truth.q, tol(m.ranges.p, 16) / tr) << i;
+    EXPECT_NEAR(state.arm_qd[i], truth.qd, tol(m.ranges.v, 12) / tr) << i;
+    EXPECT_NEAR(state.arm_tau[i], truth.tau, tol(m.ranges.t_reply, 12) * tr) << i;
     // the hold holds: gravity feed-forward, stiff gains
     EXPECT_NEAR(state.arm_q[i], first.arm_q[i], 0.05) << i;
   }
-  const GripperState& g = e.board().replied;
+  const GripperJoints& g = e.board().replied;
   const GripperRanges& r = config.gripper.ranges;
   for (int i = 0; i < kFingerJoints; ++i) {
-    EXPECT_NEAR(state.finger_q[i], g.q[i], quantum(r.p, 16) + 1e-9) << i;
-    EXPECT_NEAR(state.finger_qd[i], g.qd[i], quantum(r.v, 12) + 1e-9) << i;
-    EXPECT_NEAR(state.finger_tau[i], g.tau[i], quantum(r.t, 12) + 1e-9) << i;
+    EXPECT_NEAR(state.finger_q[i], g.q[i], tol(r.p, 16)) << i;
+    EXPECT_NEAR(state.finger_qd[i], g.qd[i], tol(r.v, 12)) << i;
+    EXPECT_NEAR(state.finger_tau[i], g.tau[i], tol(r.t, 12)) << i;
   }
+  // the sensors: forces and angles within a code (angles travel in degrees), the ToF bytes and
+  // so the proximity channels exactly as the board sent them
+  const GripperSensors& raw = e.board().replied_sensors;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  SensorFrame want;
+  apply_gripper_sensors(raw, r, config.gripper.contact_force, want);
   for (int t = 0; t < 2; ++t) {
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(sensors.tip[t].force[c], g.tip[t].force[c], quantum(r.force, 12) + 1e-9);
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(sensors.tip[t].force[c], raw.tip[t].force[c], tol(r.force_t, 12));
     }
-    EXPECT_NEAR(sensors.tip[t].theta, g.tip[t].theta, quantum(r.theta, 12) + 1e-9);
-    EXPECT_NEAR(sensors.tip[t].phi, g.tip[t].phi, quantum(r.phi, 12) + 1e-9);
-    EXPECT_EQ(sensors.tip[t].in_contact, g.tip[t].in_contact);
-    EXPECT_EQ(sensors.tip_valid[t], g.tip_valid[t]);
+    EXPECT_NEAR(sensors.tip[t].force[2], raw.tip[t].force[2], tol(r.force_n, 12));
+    EXPECT_NEAR(sensors.tip[t].theta, raw.tip[t].theta, tol(r.angle, 12) * kDeg);
+    EXPECT_NEAR(sensors.tip[t].phi, raw.tip[t].phi, tol(r.angle, 12) * kDeg);
+    EXPECT_TRUE(sensors.tip_valid[t]);
   }
   for (int i = 0; i < kNumProximity; ++i) {
-    EXPECT_NEAR(sensors.proximity[i], g.proximity[i], 0.5e-3 + 1e-9) << i;
-    EXPECT_EQ(sensors.proximity_valid[i], g.proximity_valid[i]) << i;
+    EXPECT_EQ(sensors.proximity[i], want.proximity[i]) << i;
+    EXPECT_EQ(sensors.proximity_valid[i], want.proximity_valid[i]) << i;
   }
   // the hand closed towards its target (cable-driven flexion, soft gains)
   for (int f = 0; f < 2; ++f) {

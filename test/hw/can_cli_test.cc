@@ -21,6 +21,47 @@ using rg::testing::run_cli;
 using Result = rg::testing::CliResult;
 
 const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup.yaml";
+// the drives as test/support/lab_drives.h flashes them (08bfade, I_MAX 40 A, KT 0.091, GR 6;
+// KD_MAX widened to the scenario's arm.kd where that is above 5)
+std::string lab_drives(const std::string& firmware =
+                           "08bfade,08bfade,08bfade,08bfade,08bfade,"
+                           "08bfade,08bfade") {
+  return " --set hw.drive_firmware=" + firmware +
+         " --set hw.drive_i_max=[40,40,40,40,40,40,40]"
+         " --set hw.drive_kt=[0.091,0.091,0.091,0.091,0.091,0.091,0.091]"
+         " --set hw.drive_gr=[6,6,6,6,6,6,6] --set hw.drive_kd_max=[12,12,6,6,5,5,5]";
+}
+
+// Starts `reflexgrasp emulate` on a free UDP port for at most 20 s and waits until it answers;
+// returns the bus ("udp:127.0.0.1:PORT") and leaves its pid in `pid_file`.
+std::string start_emulator(const std::string& out_file, const std::string& pid_file) {
+  int port = 0;
+  {
+    rg::hw::UdpTransport probe("127.0.0.1", 0, rg::hw::UdpTransport::Role::kBind);
+    port = probe.local_port();
+  }
+  const std::string bus = "udp:127.0.0.1:" + std::to_string(port);
+  // the emulator serves for a bounded time, so a failed run cannot leave it behind
+  const std::string emulate = std::string(RG_CLI_PATH) + " emulate --scenario " + kScenario +
+                              lab_drives() + " --transport " + bus + " --duration 20 >" + out_file +
+                              " 2>&1 & echo $! >" + pid_file;
+  if (std::system(emulate.c_str()) != 0) return "";
+  // wait until it answers a ping (an exit-motor-mode frame to j1: harmless)
+  rg::hw::UdpTransport ping("127.0.0.1", port, rg::hw::UdpTransport::Role::kConnect);
+  rg::hw::RxFrame rx;
+  for (int i = 0; i < 200; ++i) {
+    // until it has bound the port, the ping comes back as "connection refused"
+    ping.send(rg::hw::encode_motor_special(1, rg::hw::MotorFrameKind::kExit));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (ping.receive(rx) == rg::hw::RxResult::kFrame) return bus;
+  }
+  return "";
+}
+
+// Ctrl-C for the emulator (by its pid): it prints its summary and exits
+void stop_emulator(const std::string& pid_file) {
+  std::system(("kill -INT $(cat " + pid_file + ")").c_str());
+}
 
 TEST(CanCli, MissingSocketCanIsOneLineAndExitCode2) {
   const Result r = run_cli("run --scenario " + kScenario + " --backend=can --iface rgcan9");
@@ -49,49 +90,56 @@ TEST(CanCli, NoEmulatorListeningIsOneLineAndExitCode2) {
     rg::hw::UdpTransport probe("127.0.0.1", 0, rg::hw::UdpTransport::Role::kBind);
     port = probe.local_port();
   }
-  const Result r = run_cli("run --scenario " + kScenario +
+  const Result r = run_cli("run --scenario " + kScenario + lab_drives() +
                            " --backend=can --transport udp:127.0.0.1:" + std::to_string(port));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("emulate"), std::string::npos) << r.err;
 }
 
 TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
-  int port = 0;
-  {
-    rg::hw::UdpTransport probe("127.0.0.1", 0, rg::hw::UdpTransport::Role::kBind);
-    port = probe.local_port();
-  }
-  const std::string bus = "udp:127.0.0.1:" + std::to_string(port);
   const std::string emu_out = rg::testing::test_temp_path(".emu"),
                     emu_pid = rg::testing::test_temp_path(".pid");
-  // the emulator serves for a bounded time, so a failed run cannot leave it behind
-  const std::string emulate = std::string(RG_CLI_PATH) + " emulate --scenario " + kScenario +
-                              " --transport " + bus + " --duration 20 >" + emu_out +
-                              " 2>&1 & echo $! >" + emu_pid;
-  ASSERT_EQ(std::system(emulate.c_str()), 0);
-  // wait until it answers a ping (an exit-motor-mode frame to j1: harmless)
-  {
-    rg::hw::UdpTransport ping("127.0.0.1", port, rg::hw::UdpTransport::Role::kConnect);
-    rg::hw::RxFrame rx;
-    bool answered = false;
-    for (int i = 0; i < 200 && !answered; ++i) {
-      // until it has bound the port, the ping comes back as "connection refused"
-      ping.send(rg::hw::encode_motor_special(1, rg::hw::MotorFrameKind::kExit));
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      answered = ping.receive(rx) == rg::hw::RxResult::kFrame;
-    }
-    ASSERT_TRUE(answered) << rg::testing::slurp(emu_out);
-  }
+  const std::string bus = start_emulator(emu_out, emu_pid);
+  ASSERT_FALSE(bus.empty()) << rg::testing::slurp(emu_out);
   // the emulator is not a real-time process: on a loaded test machine its replies can be late
-  const Result r = run_cli("run --scenario " + kScenario + " --backend=can --transport " + bus +
-                           " --realtime=ignore --watchdog-ms 500 --set task.time_limit=0.6");
-  // Ctrl-C for the emulator (by its pid): it prints its summary and exits
-  std::system(("kill -INT $(cat " + emu_pid + ")").c_str());
+  const Result r =
+      run_cli("run --scenario " + kScenario + lab_drives() + " --backend=can --transport " + bus +
+              " --realtime=ignore --watchdog-ms 500 --set task.time_limit=0.6");
+  stop_emulator(emu_pid);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("loop: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("jitter p99"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 rejected"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stop: deactivated"), std::string::npos) << r.out;
+}
+
+TEST(CanCli, HwCheckAgreesWithTheEmulatorAndRefusesAWrongFirmwareVersion) {
+  const std::string emu_out = rg::testing::test_temp_path(".emu"),
+                    emu_pid = rg::testing::test_temp_path(".pid");
+  const std::string bus = start_emulator(emu_out, emu_pid);
+  ASSERT_FALSE(bus.empty()) << rg::testing::slurp(emu_out);
+  const std::string check =
+      "hw-check --scenario " + kScenario + " --backend=can --transport " + bus;
+  const Result ok = run_cli(check + lab_drives());
+  // j3 configured as 63b3d11 (6-byte replies) while the drive sends 08bfade's 7 bytes
+  const Result wrong = run_cli(check + lab_drives("08bfade,08bfade,63b3d11,08bfade,08bfade,"
+                                                  "08bfade,08bfade"));
+  stop_emulator(emu_pid);
+  EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
+  EXPECT_TRUE(ok.err.empty()) << ok.err;
+  EXPECT_NE(ok.out.find("motor j7 (CAN id 7): firmware 08bfade (7-byte replies)"),
+            std::string::npos)
+      << ok.out;
+  EXPECT_NE(ok.out.find("t -21.84..21.84 N m"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("gripper board: firmware eb563df"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("every device agrees"), std::string::npos) << ok.out;
+  EXPECT_EQ(wrong.code, 2) << wrong.out << wrong.err;
+  EXPECT_EQ(wrong.err.find('\n'), wrong.err.size() - 1) << wrong.err;  // exactly one line
+  EXPECT_NE(wrong.err.find("motor j3 (CAN id 3) replies with 7 bytes but hw.drive_firmware names "
+                           "63b3d11"),
+            std::string::npos)
+      << wrong.err;
+  EXPECT_NE(wrong.err.find("fix: "), std::string::npos) << wrong.err;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "hw/can_backend.h"
 #include "hw/emulator.h"
 #include "hw/udp_transport.h"
+#include "support/lab_drives.h"
 
 namespace rg::hw::testing {
 
@@ -52,7 +53,7 @@ class HoldAndClose final : public Controller {
 
 // Timings generous enough for a loaded CI machine; tests that time the watchdog set their own.
 inline CanConfig test_config(const Scenario& s) {
-  CanConfig c = default_can_config(s);
+  CanConfig c = default_can_config(rg::testing::with_lab_drives(s));
   c.watchdog_timeout = 0.25;
   c.answer_timeout = 0.5;
   c.damping_time = 0.03;

@@ -59,7 +59,8 @@ void expect_all_damped_then_off(const Emulator& e) {
     EXPECT_FALSE(e.drive(i).enabled) << i;
     EXPECT_TRUE(e.drive(i).damped_before_exit) << i;
   }
-  EXPECT_FALSE(e.board().enabled);
+  // eb563df has no disable: the stop leaves the board in current control with a limp command
+  EXPECT_GE(e.board().disables, 1);
   EXPECT_TRUE(e.board().damped_before_disable);
 }
 
@@ -106,8 +107,13 @@ TEST(HwFaults, LostRepliesTripTheWatchdogAndAreCounted) {
   const LoopResult r = run_until_stop(robot);
   expect_stop_in_time(r, config, robot);
   const std::string& fault = robot.backend().fault();
-  EXPECT_EQ(fault.rfind("watchdog: motor j", 0), 0u) << fault;
-  EXPECT_NE(fault.find("of its replies missing"), std::string::npos) << fault;
+  // every device falls silent at once; the board's state timer (500 Hz) and the drives'
+  // replies (one per cycle) race for the first trip
+  if (fault.rfind("watchdog: motor j", 0) == 0) {
+    EXPECT_NE(fault.find("of its replies missing"), std::string::npos) << fault;
+  } else {
+    EXPECT_EQ(fault.rfind("watchdog: gripper board", 0), 0u) << fault;
+  }
   EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u);
   robot.stop();
   expect_all_damped_then_off(robot.emulator());
@@ -130,9 +136,9 @@ TEST(HwFaults, APartOfTheRepliesLostIsCountedAtItsRate) {
   // 4200 requests, binomial sigma = sqrt(0.21 / 4200) = 0.7 %; 2.5 % clean cycles, the last two
   // cycles in flight
   EXPECT_NEAR(static_cast<double>(missing) / (kArmJoints * cycles), 0.3, 0.05);
-  const double board = static_cast<double>(robot.backend().missing_replies()[kArmJoints]);
-  EXPECT_NEAR(board / cycles, 0.3,
-              0.07);  // 600 frames: sigma 1.9 %  // from the board's sequence numbers
+  // the board's frames carry no sequence number in eb563df and come on its own timer, so their
+  // losses cannot be counted (only a silence trips the watchdog)
+  EXPECT_EQ(robot.backend().missing_replies()[kArmJoints], 0u);
   EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u);
 }
 
@@ -171,7 +177,9 @@ TEST(HwFaults, CorruptFramesAreCountedNotUsedAndTripTheWatchdog) {
   EXPECT_EQ(fault.rfind("watchdog: ", 0), 0u) << fault;
   EXPECT_NE(fault.find("corrupt frames"), std::string::npos) << fault;
   EXPECT_GT(robot.backend().transport().stats().rejected, 0u);
-  EXPECT_LT(r.q5_error, 0.01);
+  // a used corrupt reply (one bit of p16 flipped at bit 10 or above) moves q5 by 0.39 rad or more;
+  // the hold itself drifts by up to 13 mrad on a loaded 2-core machine (measured)
+  EXPECT_LT(r.q5_error, 0.05);
   robot.stop();
   expect_all_damped_then_off(robot.emulator());
 }
@@ -190,7 +198,7 @@ TEST(HwFaults, ASilentGripperBoardTripsTheWatchdogByName) {
             0u)
       << fault;
   robot.stop();
-  // the silent board still obeys: it was damped, then disabled
+  // the silent board still obeys: it was damped, then sent limp
   expect_all_damped_then_off(robot.emulator());
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -45,21 +46,40 @@ TEST(MitMotorCodec, CommandRoundTripWithinOneStepOverEachRange) {
   EXPECT_EQ(stats.accepted, static_cast<std::uint64_t>(n));
 }
 
+// The drive packs its reply in float (firmware_float_to_int): a value lands at most one step
+// below, never more than float rounding of the range's magnitude above.
+void expect_within_float_step(double x, double back, Range r, int bits) {
+  const double step = quantum(r, bits);
+  const double eps = 1e-6 * std::max(std::abs(r.min), std::abs(r.max));
+  EXPECT_LE(back, x + eps) << x;
+  EXPECT_GT(back, x - step - eps) << x;
+}
+
 TEST(MitMotorCodec, ReplyRoundTripWithinOneStepOverEachRange) {
   MotorRanges r;
   r.p = {-4.0, 7.0};  // per-motor ranges are honoured
+  r.t_reply = {-21.84, 21.84};
   DecodeStats stats;
-  for (int k = 0; k <= 5000; ++k) {
-    const double a = k / 5000.0;
-    const MotorReply m{9, r.p.min + a * (r.p.max - r.p.min), r.v.max - a * (r.v.max - r.v.min),
-                       r.i.min + a * (r.i.max - r.i.min)};
-    MotorReply back;
-    ASSERT_EQ(decode_motor_reply(encode_motor_reply(0, m, r), 0, 9, r, back, stats),
-              DecodeResult::kOk);
-    EXPECT_EQ(back.id, 9);
-    expect_within_step(m.p, back.p, r.p, kPositionBits);
-    expect_within_step(m.v, back.v, r.v, kFieldBits);
-    expect_within_step(m.i, back.i, r.i, kFieldBits);
+  for (int bytes : {6, 7}) {
+    r.reply_bytes = bytes;
+    for (int k = 0; k <= 5000; ++k) {
+      const double a = k / 5000.0;
+      const MotorReply m{9, r.p.min + a * (r.p.max - r.p.min), r.v.max - a * (r.v.max - r.v.min),
+                         r.t_reply.min + a * (r.t_reply.max - r.t_reply.min), 40.0 * a};
+      MotorReply back;
+      ASSERT_EQ(decode_motor_reply(encode_motor_reply(0, m, r), 0, 9, r, back, stats),
+                DecodeResult::kOk);
+      EXPECT_EQ(back.id, 9);
+      EXPECT_EQ(back.bytes, bytes);
+      expect_within_float_step(m.p, back.p, r.p, kPositionBits);
+      expect_within_float_step(m.v, back.v, r.v, kFieldBits);
+      expect_within_float_step(m.t, back.t, r.t_reply, kFieldBits);
+      if (bytes == 7) {
+        expect_within_float_step(m.vb, back.vb, kBusVoltageRange, 8);
+      } else {
+        EXPECT_EQ(back.vb, 0.0);
+      }
+    }
   }
 }
 
@@ -83,8 +103,14 @@ TEST(MitMotorCodec, ReplyBytesFollowTheLayout) {
   const CanFrame f = encode_motor_reply(0, {3, 0.0, 0.0, 0.0}, r);
   EXPECT_EQ(f.id, 0u);
   EXPECT_EQ(bytes(f), (std::vector<std::uint8_t>{0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF}));
-  const CanFrame g = encode_motor_reply(0, {7, 12.5, -65.0, 40.0}, r);
+  // default ranges: the reply torque over +-18 N m (36 * 4095 / 36 is exact in float)
+  const CanFrame g = encode_motor_reply(0, {7, 12.5, -65.0, 18.0}, r);
   EXPECT_EQ(bytes(g), (std::vector<std::uint8_t>{0x07, 0xFF, 0xFF, 0x00, 0x0F, 0xFF}));
+  // the drive does not clamp: 40 N m is 58 * 4095 / 36 = 6597.5 -> 6597 = 0x19C5; t >> 8 = 0x19
+  // is added onto byte 4 (over the velocity nibble, here 0), so the reply reads garbage
+  const CanFrame h = encode_motor_reply(0, {7, 0.0, -65.0, 40.0}, r);
+  EXPECT_EQ(h.data[4], 0x19);
+  EXPECT_EQ(h.data[5], 0xC5);
 }
 
 TEST(MitMotorCodec, SpecialFrames) {

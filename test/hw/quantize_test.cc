@@ -23,13 +23,18 @@ void expect_codes_survive(Range r, int bits) {
 TEST(Quantize, EveryMotorCodeDecodesAndEncodesBackToItself) {
   const MotorRanges m;
   expect_codes_survive(m.p, kPositionBits);
-  for (Range r : {m.v, m.kp, m.kd, m.t, m.i, Range{0.0, 12.0}}) expect_codes_survive(r, kFieldBits);
+  // t and t_reply of the lab drives (08bfade, I_MAX 40 A, KT 0.091, GR 6) and a widened kd
+  for (Range r : {m.v, m.kp, m.kd, m.t, m.t_reply, Range{-21.84, 21.84}, Range{0.0, 12.0}}) {
+    expect_codes_survive(r, kFieldBits);
+  }
 }
 
 TEST(Quantize, EveryGripperCodeDecodesAndEncodesBackToItself) {
   const GripperRanges g;
   expect_codes_survive(g.p, kPositionBits);
-  for (Range r : {g.v, g.kp, g.kd, g.t, g.force, g.theta, g.phi}) {
+  // gains and torque travel times the board scale (KP 0..500, KD 0..10, T -72..72)
+  const auto s = [&](Range r) { return Range{r.min * g.scale, r.max * g.scale}; };
+  for (Range r : {g.v, g.kp, g.kd, g.t, s(g.kp), s(g.kd), s(g.t), g.force_t, g.force_n, g.angle}) {
     expect_codes_survive(r, kFieldBits);
   }
 }

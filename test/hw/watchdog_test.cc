@@ -58,7 +58,8 @@ void expect_all_damped_then_off(const Emulator& e) {
     EXPECT_EQ(e.drive(i).exits, 1) << i;
     EXPECT_TRUE(e.drive(i).damped_before_exit) << i;
   }
-  EXPECT_FALSE(e.board().enabled);
+  // eb563df has no disable: the stop leaves the board in current control with a limp command
+  EXPECT_GE(e.board().disables, 1);
   EXPECT_TRUE(e.board().damped_before_disable);
 }
 

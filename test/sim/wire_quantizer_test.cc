@@ -10,6 +10,7 @@
 #include "control/arm_ik.h"
 #include "hw/quantize.h"
 #include "sim/sim_backend.h"
+#include "support/lab_drives.h"
 
 namespace rg {
 namespace {
@@ -38,7 +39,7 @@ JointCommand odd_command(const std::array<double, kArmJoints>& arm_q) {
 class WireCodecs : public ::testing::Test {
  protected:
   Scenario with(bool on) const {
-    Scenario s;
+    Scenario s = rg::testing::with_lab_drives(Scenario{});
     s.sim.wire_codecs = on;
     return s;
   }
@@ -120,18 +121,18 @@ TEST_F(WireCodecs, OffChangesNothing) {
 }
 
 TEST(WireQuantizer, SaturatesWhatTheWireCannotCarry) {
-  const Scenario s;
+  const Scenario s = rg::testing::with_lab_drives(Scenario{});
   const WireQuantizer wire(s);
   JointCommand c;
   // the drive's kd field spans 0..max(5, the scenario's kd): j5 (kd 1) saturates at 5, j1 at
   // its scenario kd of 12
   c.arm[4] = {0.1, 0.0, 300.0, 12.0, 0.0};
   c.arm[0] = {0.1, 0.0, 300.0, 25.0, 0.0};
-  c.finger[0] = {0.1, 0.0, 50.0, 0.05, 0.0};  // kp above the board's 20 N m/rad
+  c.finger[0] = {0.1, 0.0, 50.0, 0.05, 0.0};  // kp above the board's 500 / KP_SCALE = 10
   const JointCommand q = wire.command(c);
   EXPECT_NEAR(q.arm[4].kd, 5.0, 1e-12);
   EXPECT_NEAR(q.arm[0].kd, s.arm.kd[0], 1e-12);
-  EXPECT_NEAR(q.finger[0].kp, 20.0, 1e-12);
+  EXPECT_NEAR(q.finger[0].kp, 10.0, 1e-12);
 }
 
 }  // namespace
