@@ -26,5 +26,6 @@ void add_emulate_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_clutter_command(CLI::App& app, int& exit_code);
 void add_view_command(CLI::App& app, int& exit_code);
+void add_hw_check_command(CLI::App& app, int& exit_code);
 
 }  // namespace rg::app
