@@ -55,7 +55,9 @@ CanConfig default_can_config(const Scenario& scenario) {
 void check_can_config(const CanConfig& config) {
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config.motors[i];
-    const std::string j = "j" + std::to_string(i + 1);
+    // appended, not "j" + to_string: GCC 12 warns falsely (-Wrestrict) on that operator+
+    std::string j = "j";
+    j += std::to_string(i + 1);
     if (m.firmware == DriveFirmware::kUnset) {
       throw ConfigError("hw.drive_firmware: drive " + j + " (CAN id " + std::to_string(m.id) +
                         ") has no firmware version configured, so it is not enabled; fix: set "

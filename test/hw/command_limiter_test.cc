@@ -48,7 +48,10 @@ TEST_F(CommandLimiterTest, LimitViolationsAreClampedPerField) {
   EXPECT_EQ(c.arm[3].kd, 0.0);
   EXPECT_EQ(c.finger[kAbd].q_des, g_.finger.q_max[kAbd]);
   EXPECT_EQ(c.finger[kAbd].kp, config_.gripper.ranges.kp.max);
-  EXPECT_EQ(c.finger[kAbd].tau_ff, g_.finger.motor_tau_max);
+  // the XM430 is rated 4.1 N m but the board's torque field carries 72 / 50 N m (eb563df's
+  // T_MAX and its x50 torque scale, hw/README.md)
+  EXPECT_LT(72.0 / 50.0, g_.finger.motor_tau_max);
+  EXPECT_DOUBLE_EQ(c.finger[kAbd].tau_ff, 72.0 / 50.0);
   EXPECT_EQ(r.clamped, 5 + 3 + 3);
   EXPECT_EQ(r.clamped_by_joint[0], 5);
   EXPECT_EQ(r.clamped_by_joint[kArmJoints], 3);
