@@ -47,6 +47,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# the derivative-free optimiser of `reflexgrasp tune` (Debian libnlopt-cxx-dev)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 # where the CLI and tests find models/ and scenarios/ when run from the build tree.
 set(RG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -73,7 +75,7 @@ file(GLOB RG_CLUTTER_SRC CONFIGURE_DEPENDS src/experiment/clutter_*.cc)
 list(REMOVE_ITEM RG_SIM_SRC ${RG_CLUTTER_SRC})
 add_library(rg_sim STATIC ${RG_SIM_SRC})
 target_link_libraries(rg_sim PUBLIC rg_control rg_wire mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
-                                     PkgConfig::CAIRO Threads::Threads)
+                                     PkgConfig::CAIRO PkgConfig::NLOPT Threads::Threads)
 target_compile_definitions(rg_sim PUBLIC RG_SOURCE_DIR="${RG_SOURCE_DIR}")
 
 # offscreen rendering and the RGB-D camera: the only layer that needs GL (OSMesa by default)

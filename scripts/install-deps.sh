@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   jq valgrind                         # bench.sh, robustness.sh: JSON; bench.sh: callgrind
   libosmesa6-dev libcairo2-dev libpng-dev ffmpeg
+  libnlopt-cxx-dev                    # reflexgrasp tune: BOBYQA / CRS2
   clang-14 libclang-rt-14-dev         # libFuzzer and the sanitizers (scripts/fuzz.sh)
 )
 

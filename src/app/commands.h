@@ -17,6 +17,18 @@ struct ScenarioArgs {
 // --scenario FILE and --set k=v..., shared by every subcommand that runs a scenario.
 void add_scenario_options(CLI::App* cmd, ScenarioArgs& args, bool required);
 
+// What the sweeps of grid studies (bandwidth, prob, tune) share with `grid`.
+struct SweepArgs {
+  std::string controllers;  // comma-separated; empty: the scenario's grid.controllers
+  int jobs = 1;
+  std::string out;
+  bool quiet = false;
+  double step = 0.025;  // [m] the coarse grid
+};
+void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& default_controllers);
+// "a,b,,c" -> {a, b, c}
+std::vector<std::string> split_list(const std::string& text);
+
 void add_info_command(CLI::App& app, int& exit_code);
 void add_keys_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);
@@ -24,6 +36,9 @@ void add_grid_command(CLI::App& app, int& exit_code);
 void add_merge_command(CLI::App& app, int& exit_code);
 void add_emulate_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
+void add_bandwidth_command(CLI::App& app, int& exit_code);
+void add_prob_command(CLI::App& app, int& exit_code);
+void add_tune_command(CLI::App& app, int& exit_code);
 void add_clutter_command(CLI::App& app, int& exit_code);
 
 }  // namespace rg::app

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <sstream>
 #include <string>
 
 #include "app/commands.h"
@@ -15,6 +16,29 @@ void add_scenario_options(CLI::App* cmd, ScenarioArgs& args, bool required) {
   cmd->add_option("--set", args.overrides,
                   "override a scenario key, e.g. --set rates.controller_hz=1000 (repeatable)")
       ->take_all();
+}
+
+void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& default_controllers) {
+  cmd->add_option(
+      "--controllers", args.controllers,
+      "comma-separated, e.g. baseline,partial,full (default: " + default_controllers + ")");
+  cmd->add_option("--jobs", args.jobs, "parallel trials (one MuJoCo data each)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--out", args.out, "output directory (one grid study per variant inside)")
+      ->required();
+  cmd->add_option("--step", args.step,
+                  "grid cell size [m] (replaces grid.step; 0.0125: the paper's)")
+      ->check(CLI::Range(0.001, 0.2));
+  cmd->add_flag("--quiet", args.quiet, "no progress line");
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
 }
 
 }  // namespace rg::app
@@ -31,6 +55,9 @@ int main(int argc, char** argv) {
   rg::app::add_merge_command(app, exit_code);
   rg::app::add_emulate_command(app, exit_code);
   rg::app::add_render_command(app, exit_code);
+  rg::app::add_bandwidth_command(app, exit_code);
+  rg::app::add_prob_command(app, exit_code);
+  rg::app::add_tune_command(app, exit_code);
   // CLI11 reads an unknown first word as "A subcommand is required": name it instead
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;

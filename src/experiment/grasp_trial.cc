@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "control/arm_ik.h"
 #include "control/finger_ik.h"
@@ -84,8 +85,19 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   GraspController controller(geometry, config);
 
   SimBackend backend(model_, s, seed);
-  backend.place_object("object", goal_.target[0] + offset[0], goal_.target[1] + offset[1],
-                       s.object.yaw, s.scene.surface_z);
+  // seeded placement variation (scenario `variation.*`): its own stream of the trial seed, so it
+  // neither shifts the sensor noise nor changes a trial without variation
+  double jitter_x = 0.0, jitter_y = 0.0, jitter_yaw = 0.0;
+  if (s.variation.placement > 0 || s.variation.yaw_deg > 0) {
+    std::mt19937_64 rng(splitmix64(seed ^ 0x7661726961746eull));
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    jitter_x = s.variation.placement * unit(rng);
+    jitter_y = s.variation.placement * unit(rng);
+    jitter_yaw = s.variation.yaw_deg * kDeg * unit(rng);
+  }
+  backend.place_object("object", goal_.target[0] + offset[0] + jitter_x,
+                       goal_.target[1] + offset[1] + jitter_y, s.object.yaw + jitter_yaw,
+                       s.scene.surface_z);
   // start in the home pose with the hand already open in the controller's nominal pose
   std::array<double, kFingerJoints> finger_q{};
   for (Finger f : {kLeft, kRight}) {

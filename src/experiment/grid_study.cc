@@ -153,7 +153,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   const ModelPtr model = build_model(s);
   const GraspTrialRunner runner(model.get(), s);
   std::unique_ptr<TrialCsvWriter> writer;  // opened with the claim, at the first row
-  ProgressBar progress(tasks.size() + finished.size(), "grid", finished.size(), stderr,
+  ProgressBar progress(tasks.size() + finished.size(), o.progress_label, finished.size(), stderr,
                        o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
 
   // workers take tasks in order; finished rows wait in `pending` until every earlier task is

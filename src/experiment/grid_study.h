@@ -27,6 +27,7 @@ struct GridStudyOptions {
   int shard_index = 0;
   int shard_count = 1;
   bool allow_large = false;  // --allow-large: run a study above the trial limit (grid_study.cc)
+  std::string progress_label = "grid";  // the progress line's label (a sweep names its point)
 };
 
 struct GridCellSpec {

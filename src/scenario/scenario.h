@@ -61,6 +61,14 @@ struct ObjectConfig {
   double scale = 1.0;     // uniform size scale of the model file's geometry
 };
 
+// Seeded variation of each trial, as a real trial varies (the success-probability study, `prob`):
+// drawn from the trial seed, so any --jobs gives the same trials; all 0 (the default) leaves a
+// trial bit-identical to one without it.
+struct VariationConfig {
+  double placement = 0.0;  // [m] the object's x and y each uniform in +-placement about its cell
+  double yaw_deg = 0.0;    // [deg] its yaw uniform in +-yaw_deg about object.yaw
+};
+
 struct SceneConfig {
   double surface_z = 0.70;  // [m] height of the support surface the object rests on
   // sliding friction of the support surfaces against every object (world geoms of priority 2,
@@ -183,6 +191,7 @@ struct Scenario {
   SensorFaultConfig faults;
   SceneConfig scene;
   ObjectConfig object;
+  VariationConfig variation;
   ArmConfig arm;
   FingerConfig finger;
   ControllerConfig controller;

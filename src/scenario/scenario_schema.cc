@@ -45,7 +45,8 @@ void add_number(Keys& keys, const char* name, Get get, Range r, const char* doc)
   keys.push_back(
       {name, std::string(doc) + " " + range_text(r),
        [get, r](Scenario& s, const YAML::Node& n) { get(s) = to_number(n, r); },
-       [get](const Scenario& s, YAML::Emitter& e) { e << get(const_cast<Scenario&>(s)); }});
+       [get](const Scenario& s, YAML::Emitter& e) { e << get(const_cast<Scenario&>(s)); }, r.lo,
+       r.hi});
 }
 
 template <class Get>
@@ -185,6 +186,11 @@ Keys make_keys() {
              "sliding friction; 0 keeps the model file's");
   add_number(k, "object.scale", RG_FIELD(object.scale), {0.2, 5},
              "uniform scale of the object geometry");
+
+  add_number(k, "variation.placement", RG_FIELD(variation.placement), {0, 0.05},
+             "seeded per trial: object x and y each uniform in +-this about the cell [m]");
+  add_number(k, "variation.yaw_deg", RG_FIELD(variation.yaw_deg), {0, 180},
+             "seeded per trial: object yaw uniform in +-this about object.yaw [deg]");
 
   add_vector(k, "arm.kp", RG_FIELD(arm.kp), {0, 5000}, "arm joint stiffness j1..j7 [N m/rad]");
   add_vector(k, "arm.kd", RG_FIELD(arm.kd), {0, 500}, "arm joint damping j1..j7 [N m s/rad]");

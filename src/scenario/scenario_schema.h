@@ -4,6 +4,7 @@
 // so a new parameter is added in exactly one place (scenario_schema.cc).
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,10 @@ struct ScenarioKey {
   std::function<void(Scenario&, const YAML::Node&)> set;
   // write the current value (a scalar or a flow sequence)
   std::function<void(const Scenario&, YAML::Emitter&)> emit;
+  // a number key's allowed range (add_number); NaN for every other key. `tune` bounds its search
+  // inside it
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
 };
 
 const std::vector<ScenarioKey>& scenario_keys();

@@ -1,0 +1,56 @@
+// `reflexgrasp bandwidth`: success area per controller against loop rate, sensor rate and
+// sensing latency (experiment/bandwidth_study.h).
+
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.h"
+#include "experiment/bandwidth_study.h"
+#include "scenario/scenario_loader.h"
+
+namespace rg::app {
+
+void add_bandwidth_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    ScenarioArgs scenario;
+    SweepArgs sweep;
+    BandwidthOptions study;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "bandwidth",
+      "success area per controller against reflex loop rate, sensor rate and sensing latency");
+  add_scenario_options(cmd, args->scenario, true);
+  add_sweep_options(cmd, args->sweep, "grid.controllers");
+  cmd->add_option("--controller-rates", args->study.controller_hz,
+                  "rates.controller_hz values [Hz] (default 30,100,300,1000)")
+      ->delimiter(',');
+  cmd->add_option("--sensor-rates", args->study.sensor_hz,
+                  "rates.sensor_hz values [Hz] (default 50,200,1000)")
+      ->delimiter(',');
+  cmd->add_option("--latencies", args->study.latency_ms,
+                  "sensing latency added to sensors.tof_latency and sensors.force_latency [ms] "
+                  "(default 0,10,25,50)")
+      ->delimiter(',');
+  cmd->callback([args, &exit_code] {
+    Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
+    s.grid.step = args->sweep.step;
+    BandwidthOptions o = args->study;
+    o.grid.scenario_name = args->scenario.scenario;
+    o.grid.controllers = split_list(args->sweep.controllers);
+    o.grid.jobs = args->sweep.jobs;
+    o.grid.out_dir = args->sweep.out;
+    o.grid.progress = !args->sweep.quiet;
+    const BandwidthReport report = run_bandwidth_study(s, o);
+    print_bandwidth_table(stdout, report);
+    std::printf("speed: %d trials in %.1f s wall (%d resumed), %d jobs\n", report.trials_run,
+                report.wall_s, report.trials_resumed, o.grid.jobs);
+    std::printf(
+        "wrote %s/{bandwidth.csv,bandwidth.json,bandwidth.png,bandwidth.svg} and one grid "
+        "study per variant\n",
+        o.grid.out_dir.c_str());
+    exit_code = 0;
+  });
+}
+
+}  // namespace rg::app
