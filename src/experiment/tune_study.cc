@@ -36,6 +36,12 @@ double value_of(const Scenario& s, const ScenarioKey& key) {
   return std::stod(e.c_str());
 }
 
+std::string area_text(double mm2) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f", mm2);
+  return buf;
+}
+
 bool is_stiffness(const std::string& key) { return key.rfind("reflex.k_", 0) == 0; }
 
 std::vector<TuneParam> make_params(const Scenario& s, const TuneOptions& o) {
@@ -97,7 +103,7 @@ void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
   csv << "\n";
   for (std::size_t i = 0; i < r.evals.size(); ++i) {
     const TuneEval& e = r.evals[i];
-    csv << i << "," << e.variant << "," << g4(e.area_mm2) << "," << e.successes;
+    csv << i << "," << e.variant << "," << area_text(e.area_mm2) << "," << e.successes;
     for (double v : e.values) csv << "," << g4(v);
     csv << "\n";
   }
@@ -272,8 +278,9 @@ TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
   std::string header = "# reflexgrasp tune: " + o.controller + " controller, " + o.algorithm +
                        ", " + std::to_string(report.evals.size()) + " evaluations on the " +
                        g4(s.grid.step * 1e3) + " mm grid of " + o.grid.scenario_name + "\n" +
-                       "# area " + g4(report.evals[report.best].area_mm2) + " mm2 (start " +
-                       g4(report.evals.front().area_mm2) + " mm2); every other key as given\n";
+                       "# area " + area_text(report.evals[report.best].area_mm2) + " mm2 (start " +
+                       area_text(report.evals.front().area_mm2) +
+                       " mm2); every other key as given\n";
   write_outputs(report, s, o, header);
   return report;
 }
