@@ -10,6 +10,7 @@ packages=(
   jq valgrind                         # bench.sh, robustness.sh: JSON; bench.sh: callgrind
   libosmesa6-dev libcairo2-dev libpng-dev ffmpeg
   libglfw3-dev xvfb                   # reflexgrasp view: its window; its test (a virtual X server)
+  libnlopt-cxx-dev                    # reflexgrasp tune: BOBYQA / CRS2
   clang-14 libclang-rt-14-dev         # libFuzzer and the sanitizers (scripts/fuzz.sh)
 )
 

@@ -185,7 +185,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   const ModelPtr model = build_model(s, &info.model_files);
   const GraspTrialRunner runner(model.get(), s);
   std::unique_ptr<TrialCsvWriter> writer;  // opened with the claim, at the first row
-  ProgressBar progress(n_mine, "grid", resumed_mine, stderr,
+  ProgressBar progress(n_mine, o.progress_label, resumed_mine, stderr,
                        o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
 
   // workers take trials in order; finished rows wait in `pending` (an empty entry for a trial
