@@ -83,4 +83,8 @@ CartesianTrajectory fit_joint_speeds(const ArmGeometry& arm, const CartesianTraj
   return out;
 }
 
+Eigen::Vector3d front_of_shoulder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z) {
+  return {std::max({a.x(), b.x(), kFrontOfShoulderX}), 0.5 * (a.y() + b.y()), z};
+}
+
 }  // namespace rg

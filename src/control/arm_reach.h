@@ -38,4 +38,10 @@ CartesianTrajectory fit_joint_speeds(const ArmGeometry& arm, const CartesianTraj
                                      double dt, const SwivelSelector& selector,
                                      double speed_fraction, TrajectoryReach& reach);
 
+// A via point for a palm move from a to b that would pass near the shoulder's vertical axis
+// (there a horizontal palm is out of reach, or reached only with the elbow swung low): in front
+// of the shoulder, at least kFrontOfShoulderX [m] ahead of it, half way across, at height z.
+inline constexpr double kFrontOfShoulderX = 0.35;
+Eigen::Vector3d front_of_shoulder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z);
+
 }  // namespace rg

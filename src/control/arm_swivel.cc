@@ -57,6 +57,10 @@ ArmIkResult SwivelSelector::solve(const ArmGeometry& arm, const Eigen::Vector3d&
     for (int k = 0; k <= n && !found; ++k) {
       for (int sign : {1, -1}) {
         const double s = wrap(swivel_ + sign * k * policy_.search_step);
+        if (std::abs(s) > policy_.max_abs) {
+          if (k == 0) break;
+          continue;
+        }
         if (margin_at(arm, palm, yaw, s, r) >= margin) {
           choice = s;
           found = true;
@@ -72,6 +76,10 @@ ArmIkResult SwivelSelector::solve(const ArmGeometry& arm, const Eigen::Vector3d&
     for (int k = 0; k <= n && !found; ++k) {
       for (int sign : {1, -1}) {
         const double s = wrap(swivel_ + sign * k * policy_.search_step);
+        if (std::abs(s) > policy_.max_abs) {
+          if (k == 0) break;
+          continue;
+        }
         if (margin_at(arm, palm, yaw, s, r) >= 0.0) {
           choice = s;
           found = true;

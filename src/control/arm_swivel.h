@@ -3,8 +3,9 @@
 //
 // The paper solves the horizontal-gripper IK analytically; its arm is redundant so that the
 // swivel can keep the joints inside their limits over the shelf and the bin. The rule:
-//   - the zero swivel of the analytic solver (q3 = 0) whenever every joint is at least `margin`
-//     inside its limits there (the grid study never leaves it);
+//   - the zero swivel of the analytic solver (q3 = 0, the elbow up) whenever every joint is at
+//     least `margin` inside its limits there (the grid study never leaves it);
+//   - never more than `max_abs` from it (the elbow never below the horizontal);
 //   - otherwise the swivel nearest the last one with that margin (a search over a grid);
 //   - the swivel moves towards that choice at most `rate_max` per second, so q3 is smooth;
 //   - when the rate-limited swivel is out of the limits the choice is taken at once (a jump,
@@ -21,7 +22,12 @@ struct SwivelPolicy {
   // before a limit is met, so it can turn within its rate
   double margin = 0.15;
   double rate_max = 0.5;      // [rad/s] swivel speed towards the choice (the arm lags a faster one)
-  double search_step = 0.05;  // [rad] grid of the search over (-pi, pi]
+  double search_step = 0.05;  // [rad] grid of the search over [-max_abs, max_abs]
+  // [rad] the elbow stays at or above the horizontal through the shoulder-wrist line: below it
+  // (|swivel| -> pi) it swings into the shelf, the bin and the pedestal; the planner's checks
+  // know no collisions, so those swivels are out of reach. Below pi/2, so the rate-limited
+  // approach never wraps through pi.
+  double max_abs = 1.5;
 };
 
 class SwivelSelector {

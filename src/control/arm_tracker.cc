@@ -39,12 +39,26 @@ bool ArmTracker::track(const CartesianSample& palm, const std::array<double, kAr
       has_last_ = true;
     }
   }
+  write(last_q_, qd_des, q, payload, command);
+  return ik.success;
+}
+
+void ArmTracker::track_joints(const ArmVector& q_des, const ArmVector& qd_des,
+                              const std::array<double, kArmJoints>& q, const ArmPayload& payload,
+                              JointCommand& command) {
+  last_q_ = q_des;
+  has_last_ = true;
+  write(q_des, qd_des, q, payload, command);
+}
+
+void ArmTracker::write(const ArmVector& q_des, const ArmVector& qd_des,
+                       const std::array<double, kArmJoints>& q, const ArmPayload& payload,
+                       JointCommand& command) const {
   ArmVector tau_g = ArmVector::Zero();
   if (gains_.gravity_compensation) tau_g = gravity_torques(arm_, to_arm_vector(q), payload);
   for (int i = 0; i < kArmJoints; ++i) {
-    command.arm[i] = {last_q_[i], qd_des[i], gains_.kp[i], gains_.kd[i], tau_g[i]};
+    command.arm[i] = {q_des[i], qd_des[i], gains_.kp[i], gains_.kd[i], tau_g[i]};
   }
-  return ik.success;
 }
 
 }  // namespace rg

@@ -32,6 +32,11 @@ class ArmTracker {
   // Returns false when no swivel reached the sample and the last target was held.
   bool track(const CartesianSample& palm, const std::array<double, kArmJoints>& q,
              const ArmPayload& payload, double dt, JointCommand& command);
+  // Fills command.arm for a joint-space target (q_des, qd_des), with the same gains and gravity
+  // torques: a move between two configurations where no Cartesian line is reachable.
+  void track_joints(const ArmVector& q_des, const ArmVector& qd_des,
+                    const std::array<double, kArmJoints>& q, const ArmPayload& payload,
+                    JointCommand& command);
   // Forget the last target (a new run); the next failing IK then holds the measured pose q, and
   // the swivel starts from q's.
   void reset(const std::array<double, kArmJoints>& q) {
@@ -46,6 +51,10 @@ class ArmTracker {
   const SwivelSelector& swivel_selector() const { return swivel_; }
 
  private:
+  void write(const ArmVector& q_des, const ArmVector& qd_des,
+             const std::array<double, kArmJoints>& q, const ArmPayload& payload,
+             JointCommand& command) const;
+
   ArmGeometry arm_;
   ArmGains gains_;
   SwivelSelector swivel_;

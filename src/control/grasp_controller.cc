@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/arm_reach.h"
 #include "control/finger_ik.h"
 #include "control/grasp_evaluator.h"
+#include "control/joint_move.h"
 #include "control/potential_field.h"
 
 namespace rg {
@@ -115,38 +117,46 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
       open_q_[f] = reach(f, grasp_depth_, finger_side(f) * tip_y, 0.0);
     }
   }
-  plan_approach({palm.p, yaw0}, state.time);
+  plan_approach(state, {palm.p, yaw0}, state.time);
   finger_mode_ = FingerMode::kOpenWithFields;
   enter(GraspPhase::kApproach, state.time);
 }
 
-void GraspController::plan_approach(const CartesianWaypoint& from, double time) {
+void GraspController::plan_approach(const RobotState& state, const CartesianWaypoint& from,
+                                    double time) {
   const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
-  // side: straight in along the heading; from above: straight down onto the object. Shortened
-  // in quarters when the arm cannot follow (the pre-grasp behind a near object is the part of
-  // the path that leaves the workspace first)
+  // side: straight in along the heading; from above: straight down onto the object. The arm
+  // goes to the pre-grasp in joint space (a Cartesian line from the start pose can pass the
+  // shoulder's axis), then straight in; the straight segment is shortened in quarters when the
+  // arm cannot follow it (the pre-grasp behind a near object leaves the workspace first)
+  in_transit_ = false;
   for (int quarters = 4; quarters >= 1; --quarters) {
     const double distance = 0.25 * quarters * config_.task.approach_distance;
     const Eigen::Vector3d pre = from_above_
                                     ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
                                     : Eigen::Vector3d(palm_grasp_ - distance * axis);
-    trajectory_.reset(from);
-    trajectory_.add({pre, goal_.approach_yaw}, 0.0, config_.task.transport);
-    const double approach_time =
-        min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
-    trajectory_.add({palm_grasp_, goal_.approach_yaw}, approach_time);
-    trajectory_t0_ = time;
-    status_.approach_distance = distance;
+    SwivelSelector at_pre(config_.swivel);
+    const ArmIkResult pre_q = at_pre.solve(geometry_.arm, pre, goal_.approach_yaw, 0.0);
+    if (!pre_q.success) continue;
+    trajectory_.reset({pre, goal_.approach_yaw});
+    trajectory_.add(
+        {palm_grasp_, goal_.approach_yaw},
+        min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
     TrajectoryReach r;
-    const CartesianTrajectory fitted =
-        fit_joint_speeds(geometry_.arm, trajectory_, config_.control_period,
-                         tracker_.swivel_selector(), config_.arm_speed_fraction, r);
-    if (r.reachable) {
-      trajectory_ = fitted;
-      return;
-    }
+    const CartesianTrajectory fitted = fit_joint_speeds(
+        geometry_.arm, trajectory_, config_.control_period, at_pre, config_.arm_speed_fraction, r);
+    if (!r.reachable) continue;
+    trajectory_ = fitted;
+    transit_ =
+        JointMove(geometry_.arm, to_arm_vector(state.arm_q), pre_q.q, config_.arm_speed_fraction);
+    transit_end_q_ = pre_q.q;
+    transit_t0_ = time;
+    in_transit_ = true;
+    trajectory_t0_ = time + transit_.duration();
+    status_.approach_distance = distance;
+    return;
   }
-  // none is: run the full approach, its held samples counted
+  // none is: run the full approach from where the palm is, its held samples counted
   const double distance = config_.task.approach_distance;
   trajectory_.reset(from);
   trajectory_.add({from_above_ ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
@@ -156,6 +166,7 @@ void GraspController::plan_approach(const CartesianWaypoint& from, double time) 
   trajectory_.add(
       {palm_grasp_, goal_.approach_yaw},
       min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
+  trajectory_t0_ = time;
   status_.approach_distance = distance;
   ++status_.plans_unreachable;
 }
@@ -218,15 +229,30 @@ JointCommand GraspController::update(const RobotState& measured,
     tip_speed_[f] = (jac_[f] * qd_[f]).norm();
     q_tip_[f] = fingertip_angle(geometry_.finger, f, frames_[f]);
   }
+  if (in_transit_ && state.time - transit_t0_ >= transit_.duration()) {
+    // at the pre-grasp: the Cartesian approach goes on from the transit's end configuration
+    in_transit_ = false;
+    std::array<double, kArmJoints> q_end{};
+    for (int i = 0; i < kArmJoints; ++i) q_end[i] = transit_end_q_[i];
+    tracker_.reset(q_end);
+  }
   step_phase(state, sensors);
 
   JointCommand cmd;
-  arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
   const double dt = last_update_time_ < 0 ? 0.0 : state.time - last_update_time_;
   last_update_time_ = state.time;
-  tracker_.track(arm_sample_, state.arm_q, {}, dt, cmd);
-  status_.arm_ik_held = tracker_.held();
-  status_.arm_swivel_jumps = tracker_.swivel_jumps();
+  if (in_transit_) {
+    ArmVector q, qd;
+    transit_.sample(state.time - transit_t0_, q, qd);
+    tracker_.track_joints(q, qd, state.arm_q, {}, cmd);
+    const FramePose palm = palm_pose(geometry_.arm, q);
+    arm_sample_ = CartesianSample{};
+    arm_sample_.p = palm.p;
+    arm_sample_.yaw = std::atan2(palm.R(1, 0), palm.R(0, 0));
+  } else {
+    arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
+    tracker_.track(arm_sample_, state.arm_q, {}, dt, cmd);
+  }
   fingers(state, sensors, cmd);
   bounds_.apply(cmd, state);
   return cmd;
@@ -262,10 +288,15 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
       return;
     }
   }
-  if (!config_.reflexes.evaluation && !from_above_) {
+  const bool localised = sensors.proximity[kPalm] < config_.reflex.d_far ||
+                         sensors.proximity[kInL] < config_.reflex.d_in_thresh ||
+                         sensors.proximity[kInR] < config_.reflex.d_in_thresh;
+  if ((!config_.reflexes.evaluation || !localised) && !from_above_) {
     // the baseline: a simple closing maneuver without feedback (Sec. V-A), every flexion joint
     // driven towards the closed pose; the object stops the fingers and the position error
-    // under kp_flex is the grip
+    // under kp_flex is the grip. The reflex controllers close the same way when no sensor
+    // places the object (a target trigger with the object beside the palm ray and behind the
+    // tips): a squeeze on the tips' line would close in front of it
     for (Finger f : {kLeft, kRight}) {
       move_from_[f] = q_[f];
       move_to_[f] = q_[f];
@@ -303,7 +334,8 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   const double elapsed = t - phase_start_;
   switch (status_.phase) {
     case GraspPhase::kApproach: {
-      if (on.triggering && !from_above_) {
+      // the triggers of eq. (6) act on the approach to the target, not on the transit there
+      if (on.triggering && !from_above_ && !in_transit_) {
         TriggerConditions conditions = trigger_conditions(sensors, q_tip_, p);
         if (occlude_answered_) conditions.occlude = false;
         const TriggerCause cause = trigger_cause(conditions);

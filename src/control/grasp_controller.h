@@ -21,6 +21,7 @@
 #include "control/grasp_controller_config.h"
 #include "control/grasp_phase.h"
 #include "control/input_guard.h"
+#include "control/joint_move.h"
 #include "core/controller.h"
 
 namespace rg {
@@ -42,9 +43,9 @@ class GraspController final : public Controller {
   enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove, kFlexClose };
 
   void start(const RobotState& state, const Goal& goal);
-  // from the current arm sample to the pre-grasp and straight in, the straight segment shortened
-  // until the arm can follow the whole path (recorded in status_)
-  void plan_approach(const CartesianWaypoint& from, double time);
+  // to the pre-grasp in joint space, then straight in, the straight segment shortened until the
+  // arm can follow it (recorded in status_); `from` is where the palm is
+  void plan_approach(const RobotState& state, const CartesianWaypoint& from, double time);
   // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
   // limit of the config); counts it in status_ otherwise
   bool check_plan();
@@ -87,6 +88,10 @@ class GraspController final : public Controller {
   CartesianTrajectory trajectory_;
   double trajectory_t0_ = 0.0;
   CartesianSample arm_sample_{};
+  JointMove transit_;  // start pose -> pre-grasp, in joint space
+  ArmVector transit_end_q_ = ArmVector::Zero();
+  double transit_t0_ = 0.0;
+  bool in_transit_ = false;
   double last_update_time_ = -1.0;  // [s] of the previous update (the arm tracker's dt)
 
   FingerMode finger_mode_ = FingerMode::kOpenWithFields;

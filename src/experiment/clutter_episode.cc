@@ -7,6 +7,7 @@
 #include "control/arm_ik.h"
 #include "control/arm_reach.h"
 #include "control/finger_ik.h"
+#include "control/joint_move.h"
 #include "core/error.h"
 #include "experiment/clutter_planner.h"
 #include "experiment/clutter_scene.h"
@@ -22,9 +23,6 @@ constexpr double kRetryWait = 0.2;  // [s] simulated between images that showed 
 // a retry on an object that failed before turns the approach by this much, alternating sides: the
 // planner changes what it does, as a person would, rather than repeat the same failure
 constexpr double kRetryYaw = 0.35;  // [rad], 20 degrees
-// [m] world x of the via point in front of the shoulder for moves between attempts: at the
-// shoulder's height a palm nearer than ~0.25 m to its vertical axis is out of reach
-constexpr double kFrontX = 0.35;
 
 // Holds the hand open and moves the arm between attempts: to the camera-clear pose before each
 // picture (the paper's grasps start about 35 cm from the objects, out of the camera's view).
@@ -47,10 +45,12 @@ class ArmMover {
   }
   // Moves the palm to `goal` (yaw [rad]) on a minimum-jerk line, first up to the goal's height
   // when the palm is below it (it leaves the shelf upwards), then holds for `settle` [s]. The
-  // path is checked before it runs: `reachable` false when the arm cannot follow all of it;
-  // `held` counts the ticks that held the last target. False on a fault.
-  bool move(SimBackend& backend, const Eigen::Vector3d& goal, double yaw, double settle,
-            RobotState& state, SensorFrame& sensors, int& held, bool& reachable) {
+  // path is checked before it runs; when the arm cannot follow all of it (`reachable` false),
+  // the arm moves in joint space to `goal_q` instead, the goal's configuration, so the next
+  // attempt starts from the same wrist branch. `held` counts the ticks that held the last
+  // target. False on a fault.
+  bool move(SimBackend& backend, const Eigen::Vector3d& goal, double yaw, const ArmVector& goal_q,
+            double settle, RobotState& state, SensorFrame& sensors, int& held, bool& reachable) {
     const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
     tracker_.reset(state.arm_q);
     // straight there, or through a point in front of the shoulder when the straight line
@@ -64,9 +64,7 @@ class ArmMover {
                  config_.task.transport);
       }
       if (via_front) {
-        const Eigen::Vector3d front(std::max({palm.p.x(), goal.x(), kFrontX}),
-                                    0.5 * (palm.p.y() + goal.y()), goal.z());
-        path.add({front, yaw}, 0.0, config_.task.transport);
+        path.add({front_of_shoulder(palm.p, goal, goal.z()), yaw}, 0.0, config_.task.transport);
       }
       path.add({goal, yaw}, 0.0, config_.task.transport);
       fitted = fit_joint_speeds(geometry_.arm, path, config_.control_period,
@@ -74,12 +72,38 @@ class ArmMover {
       if (reach.reachable) break;
     }
     reachable = reach.reachable;
-    const CartesianTrajectory& run_path = reachable ? fitted : path;
-    return run(backend, run_path, run_path.duration() + settle, state, sensors, held);
+    if (!reachable) return move_joints(backend, goal_q, settle, state, sensors);
+    return run(backend, fitted, fitted.duration() + settle, state, sensors, held);
   }
   const std::array<FingerVector, 2>& open() const { return open_; }
 
  private:
+  // A minimum-jerk joint-space move to q_goal (control/joint_move.h), then `settle` [s].
+  bool move_joints(SimBackend& backend, const ArmVector& q_goal, double settle, RobotState& state,
+                   SensorFrame& sensors) {
+    const JointMove move(geometry_.arm, to_arm_vector(state.arm_q), q_goal,
+                         config_.arm_speed_fraction);
+    const double t0 = state.time, end = state.time + move.duration() + settle;
+    while (state.time < end - 1e-9) {
+      ArmVector q, qd;
+      move.sample(state.time - t0, q, qd);
+      JointCommand cmd;
+      tracker_.track_joints(q, qd, state.arm_q, {}, cmd);
+      open_hand(cmd);
+      if (backend.write(cmd) != Status::kOk) return false;
+      if (backend.read(state, sensors) != Status::kOk) return false;
+    }
+    tracker_.reset(state.arm_q);
+    return true;
+  }
+  void open_hand(JointCommand& cmd) const {
+    for (Finger f : {kLeft, kRight}) {
+      for (int j = 0; j < kFingerJointsPerFinger; ++j) {
+        const double kp = j == kAbd ? config_.finger.kp_abd : config_.finger.kp_flex;
+        cmd.finger[f * kFingerJointsPerFinger + j] = {open_[f][j], 0.0, kp, config_.finger.kd, 0.0};
+      }
+    }
+  }
   bool run(SimBackend& backend, const CartesianTrajectory& path, double duration, RobotState& state,
            SensorFrame& sensors, int& held) {
     tracker_.reset(state.arm_q);
@@ -90,13 +114,7 @@ class ArmMover {
       if (!tracker_.track(path.sample(state.time - t0), state.arm_q, {}, state.time - last, cmd))
         ++held;
       last = state.time;
-      for (Finger f : {kLeft, kRight}) {
-        for (int j = 0; j < kFingerJointsPerFinger; ++j) {
-          const double kp = j == kAbd ? config_.finger.kp_abd : config_.finger.kp_flex;
-          cmd.finger[f * kFingerJointsPerFinger + j] = {open_[f][j], 0.0, kp, config_.finger.kd,
-                                                        0.0};
-        }
-      }
+      open_hand(cmd);
       if (backend.write(cmd) != Status::kOk) return false;
       if (backend.read(state, sensors) != Status::kOk) return false;
     }
@@ -310,8 +328,9 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     const GraspStatus& g = controller.status();
     // back to the camera-clear pose: the next picture is taken with the arm out of view
     bool home_reachable = true;
-    if (status == Status::kOk && !mover.move(backend, home_palm, s.task.approach_yaw, c.settle_time,
-                                             state, sensors, a.return_held, home_reachable)) {
+    if (status == Status::kOk &&
+        !mover.move(backend, home_palm, s.task.approach_yaw, home.q, c.settle_time, state, sensors,
+                    a.return_held, home_reachable)) {
       status = Status::kError;
     }
     if (hooks.end) hooks.end(a.attempt, backend);
@@ -322,7 +341,8 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     }
     if (a.trigger.empty()) a.trigger = to_string(g.trigger);
     a.approach_distance = g.approach_distance;
-    a.arm_plans_unreachable = g.plans_unreachable + (home_reachable ? 0 : 1);
+    a.arm_plans_unreachable = g.plans_unreachable;
+    a.return_joint_space = !home_reachable;
     a.arm_ik_held = g.arm_ik_held;
     if (g.grasp_time >= 0) a.pick_time = g.grasp_time - t0;
     if (g.grasp_time >= 0 && release_at >= 0) a.place_time = release_at - g.grasp_time;

@@ -88,6 +88,7 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
   j["scene_ends"] = s.scene_ends;
   j["counted"] = {{"arm_plans_unreachable", s.arm_plans_unreachable},
                   {"arm_ik_held_ticks", s.arm_ik_held},
+                  {"home_joint_moves", s.home_joint_moves},
                   {"retries", s.retries},
                   {"objects_given_up", s.gave_up},
                   {"arm_pixels_in_detection_boxes", s.arm_pixels_in_boxes}};
@@ -115,7 +116,7 @@ const char* const kClutterCsvHeader =
     "scene,attempt,object,label,strategy,detections,target_x,target_y,target_z,true_x,true_y,"
     "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault,"
     "approach_yaw_deg,approach_distance_m,retry,regrasp_kinds,trigger_hits,arm_plans_unreachable,"
-    "arm_ik_held,return_held,object_end,gave_up";
+    "arm_ik_held,return_held,return_joint_space,object_end,gave_up";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
   std::ostringstream r;
@@ -130,7 +131,8 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << ',' << a.fault << ',' << fmt(a.approach_yaw * 180.0 / M_PI, 1) << ','
     << fmt(a.approach_distance, 3) << ',' << a.retry << ',' << a.regrasp_kinds << ','
     << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
-    << a.return_held << ',' << a.object_end << ',' << (a.gave_up ? 1 : 0);
+    << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.object_end << ','
+    << (a.gave_up ? 1 : 0);
   return r.str();
 }
 
@@ -147,6 +149,7 @@ ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
     ++s.outcomes[to_string(a.outcome)];
     s.arm_plans_unreachable += a.arm_plans_unreachable;
     s.arm_ik_held += a.arm_ik_held + a.return_held;
+    s.home_joint_moves += a.return_joint_space;
     s.retries += a.retry > 0;
     s.gave_up += a.gave_up;
     if (a.target_error >= 0) {
@@ -338,10 +341,11 @@ void print_clutter_table(std::FILE* out, const ClutterSummary& s) {
   std::fprintf(out, "  mean target error (horizontal, vs the true centre): %.1f mm\n",
                s.mean_target_error * 1e3);
   std::fprintf(out,
-               "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d "
-               "retries with a turned approach, %d objects given up, %d arm pixels in detection "
-               "boxes\n",
-               s.arm_plans_unreachable, s.arm_ik_held, s.retries, s.gave_up, s.arm_pixels_in_boxes);
+               "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d moves "
+               "home in joint space, %d retries with a turned approach, %d objects given up, %d "
+               "arm pixels in detection boxes\n",
+               s.arm_plans_unreachable, s.arm_ik_held, s.home_joint_moves, s.retries, s.gave_up,
+               s.arm_pixels_in_boxes);
   for (const std::string& e : s.scene_ends) std::fprintf(out, "  %s\n", e.c_str());
 }
 

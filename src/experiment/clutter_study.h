@@ -43,10 +43,11 @@ struct ClutterSummary {
   std::map<std::string, int> outcomes;
   std::vector<std::string> scene_ends;  // why scenes ended early
   // what the attempts met on the way (each counted, never silent): arm paths not reachable,
-  // controller ticks that held the arm, retries with a turned approach, objects given up, and
-  // robot pixels in detection boxes over every picture
+  // controller ticks that held the arm, joint-space moves home, retries with a turned approach,
+  // objects given up, and robot pixels in detection boxes over every picture
   int arm_plans_unreachable = 0;
   int arm_ik_held = 0;
+  int home_joint_moves = 0;  // moves home in joint space: no Cartesian path was reachable
   int retries = 0;
   int gave_up = 0;
   int arm_pixels_in_boxes = 0;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "control/joint_move.h"
+
 namespace rg {
 namespace {
 
@@ -92,6 +94,57 @@ TEST(ArmReach, SlowingAPathLowersItsJointSpeedsInProportion) {
       fit_joint_speeds(arm, path, kDt, SwivelSelector{}, 0.5 * fast.peak_speed_ratio, fitted);
   EXPECT_LE(fitted.peak_speed_ratio, 0.5 * fast.peak_speed_ratio);
   EXPECT_GT(f.duration(), path.duration());
+}
+
+TEST(ArmSwivel, NeverSwingsTheElbowBelowTheHorizontal) {
+  // near the shoulder's axis only large swivels reach a horizontal palm; beyond max_abs the
+  // elbow would swing into the shelf and the pedestal, so those poses are out of reach
+  const ArmGeometry arm;
+  SwivelPolicy wide;
+  wide.max_abs = 3.1;
+  SwivelPolicy bounded;
+  int bounded_only_unreachable = 0;
+  for (double x = 0.10; x <= 0.30; x += 0.01) {
+    for (double y = -0.15; y <= 0.15; y += 0.01) {
+      SwivelSelector a(wide), b(bounded);
+      const ArmIkResult ra = a.solve(arm, {x, y, 0.76}, 0.0, 0.0);
+      const ArmIkResult rb = b.solve(arm, {x, y, 0.76}, 0.0, 0.0);
+      if (rb.success) {
+        EXPECT_LE(std::abs(b.swivel()), bounded.max_abs + 1e-9);
+      }
+      if (ra.success && !rb.success) ++bounded_only_unreachable;
+      EXPECT_FALSE(rb.success && !ra.success) << "the bound only removes solutions";
+    }
+  }
+  EXPECT_GT(bounded_only_unreachable, 0) << "the grid reaches the elbow-low region";
+}
+
+TEST(JointMove, StartsAndEndsAtRestWithinTheSpeedLimit) {
+  const ArmGeometry arm;
+  ArmVector q0 = ArmVector::Zero(), q1 = ArmVector::Zero();
+  q0 << -1.2, -0.8, 0.0, 2.0, -1.2, 1.2, 0.0;
+  q1 << 0.3, 0.4, 0.2, 1.5, -0.6, 0.6, 0.5;
+  const double fraction = 0.3;
+  const JointMove move(arm, q0, q1, fraction);
+  ArmVector q, qd;
+  move.sample(0.0, q, qd);
+  EXPECT_EQ(q, q0);
+  EXPECT_LT(qd.norm(), 1e-12);
+  move.sample(move.duration(), q, qd);
+  EXPECT_LT((q - q1).norm(), 1e-12);
+  EXPECT_LT(qd.norm(), 1e-12);
+  double peak = 0.0;
+  for (double t = 0; t <= move.duration(); t += 1e-3) {
+    move.sample(t, q, qd);
+    for (int i = 0; i < kArmJoints; ++i) {
+      peak = std::max(peak, std::abs(qd[i]) / arm.qd_max[i]);
+      // between the ends: inside the box the ends span
+      EXPECT_GE(q[i], std::min(q0[i], q1[i]) - 1e-12);
+      EXPECT_LE(q[i], std::max(q0[i], q1[i]) + 1e-12);
+    }
+  }
+  EXPECT_LE(peak, fraction + 1e-6);
+  EXPECT_GT(peak, 0.95 * fraction) << "no slower than the limit asks";
 }
 
 }  // namespace

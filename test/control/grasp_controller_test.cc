@@ -193,5 +193,61 @@ TEST(GraspController, GivesUpAfterTFailWithoutAGrasp) {
   EXPECT_EQ(c.status().phase, GraspPhase::kRetract);
 }
 
+TEST(GraspController, AReflexCloseWithNothingSensedFlexesTheFingers) {
+  // at the target with no sensor placing the object (beside the palm ray, behind the tips) a
+  // squeeze on the tips' line would close in front of it: the reflex controllers flex instead
+  const GraspControllerConfig cfg = config_of(ControllerKind::kPartial);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  const SensorFrame f = empty_frame();
+  JointCommand cmd;
+  int i = 0;
+  for (; i < 6000 && c.status().phase == GraspPhase::kApproach; ++i) {
+    s.time = i / 300.0;
+    cmd = c.update(s, f, nominal_goal());
+  }
+  ASSERT_EQ(c.status().trigger, TriggerCause::kTarget);
+  for (int k = 0; k < 300 * cfg.grasp.flex_close_time + 3; ++k, ++i) {
+    s.time = i / 300.0;
+    cmd = c.update(s, f, nominal_goal());
+  }
+  for (int k : {kMcp, kPip}) {
+    EXPECT_NEAR(cmd.finger[k].q_des, cfg.grasp.flex_close, 1e-9) << k;
+    EXPECT_EQ(cmd.finger[k].tau_ff, 0.0) << k;
+  }
+  // and it still evaluates: eq. (10) cannot hold on an empty frame, so no lift
+  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
+}
+
+TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail) {
+  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kFwdL] = 0.03;  // a neighbour ahead of the left finger: beta_occlude
+  c.update(s, f, nominal_goal());
+  ASSERT_EQ(c.status().trigger, TriggerCause::kOcclude);
+  f.proximity[kFwdL] = 0.2;
+  // the fingers close fully and touch nothing
+  for (int fi = 0; fi < 2; ++fi) {
+    s.finger_q[fi * kFingerJointsPerFinger + kMcp] = 1.2;
+    s.finger_q[fi * kFingerJointsPerFinger + kPip] = 1.2;
+    s.finger_q[fi * kFingerJointsPerFinger + kDip] = 0.8;
+  }
+  double reopened = -1;
+  for (int i = 151; i < 3000 && reopened < 0; ++i) {
+    s.time = i / 300.0;
+    c.update(s, f, nominal_goal());
+    if (c.status().phase == GraspPhase::kApproach) reopened = s.time;
+  }
+  ASSERT_GT(reopened, 0) << "an empty close must not wait out t_fail";
+  EXPECT_LT(reopened - 0.5, 0.5 * cfg.reflex.t_fail);
+  EXPECT_EQ(c.status().regrasps, 1);
+  EXPECT_EQ(c.status().regrasp_kinds[0], RegraspKind::kReopen);
+  EXPECT_EQ(c.status().regrasp_reasons[0], RegraspReason::kEmptyEarly);
+}
+
 }  // namespace
 }  // namespace rg
