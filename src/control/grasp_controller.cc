@@ -109,6 +109,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   grasp_depth_ = from_above_ && goal.palm_depth > 0 ? goal.palm_depth : config_.task.grasp_depth;
   palm_grasp_ = target - grasp_depth_ * axis;
   occlude_answered_ = false;
+  triggers_from_ = state.time;
   open_q_ = nominal_q_;
   if (from_above_) {
     // the tips open around the object at its centre line, the gap the planner asked for
@@ -184,18 +185,20 @@ bool GraspController::check_plan() {
   return r.reachable;
 }
 
-void GraspController::reopen(double time) {
+void GraspController::reopen(double time, RegraspReason reason) {
   status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = RegraspKind::kReopen;
-  status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] =
-      RegraspReason::kEmptyEarly;
+  status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = reason;
   ++status_.regrasps;
   occlude_answered_ = status_.trigger == TriggerCause::kOcclude || occlude_answered_;
   status_.trigger = TriggerCause::kNone;
   have_object_ = false;
   open_q_ = nominal_q_;
   finger_mode_ = FingerMode::kOpenWithFields;
-  // on from where the palm is to the grasp pose, at the approach speed
+  // the hand opens where it is (its closed tips sit in the palm ray: no trigger meanwhile),
+  // then goes on to the grasp pose at the approach speed
   trajectory_.reset({arm_sample_.p, arm_sample_.yaw});
+  trajectory_.add({arm_sample_.p, arm_sample_.yaw}, config_.grasp.regrasp_move_time);
+  triggers_from_ = time + config_.grasp.regrasp_move_time;
   const double distance = (palm_grasp_ - arm_sample_.p).norm();
   trajectory_.add(
       {palm_grasp_, goal_.approach_yaw},
@@ -335,7 +338,7 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   switch (status_.phase) {
     case GraspPhase::kApproach: {
       // the triggers of eq. (6) act on the approach to the target, not on the transit there
-      if (on.triggering && !from_above_ && !in_transit_) {
+      if (on.triggering && !from_above_ && !in_transit_ && t >= triggers_from_) {
         TriggerConditions conditions = trigger_conditions(sensors, q_tip_, p);
         if (occlude_answered_) conditions.occlude = false;
         const TriggerCause cause = trigger_cause(conditions);
@@ -386,14 +389,18 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
         const bool closed =
             q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
         const bool early = status_.trigger != TriggerCause::kTarget;
-        if (!touching && closed && early && on.regrasp && !from_above_ &&
-            status_.regrasps < config_.grasp.max_regrasps) {
-          reopen(t);
+        const bool may_regrasp =
+            on.regrasp && !from_above_ && status_.regrasps < config_.grasp.max_regrasps;
+        if (!touching && closed && early && may_regrasp) {
+          reopen(t, RegraspReason::kEmptyEarly);
         } else if (!touching && closed) {
           status_.failed_empty = true;
           begin_retract(t, true);
-        } else if (on.regrasp && !from_above_ && status_.regrasps < config_.grasp.max_regrasps) {
-          begin_regrasp(sensors, t);
+        } else if (may_regrasp && begin_regrasp(sensors, t) == RegraspStart::kNoPlan && early) {
+          // an early close stopped on something the contacts do not place as one object (a
+          // neighbour in a finger's lane, the shelf): re-open and go on to the target, as after
+          // an empty close
+          reopen(t, RegraspReason::kBlockedEarly);
         }
       }
       break;
@@ -442,7 +449,8 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   if (status_.phase != GraspPhase::kApproach) status_.field_active = {};
 }
 
-void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
+GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& sensors,
+                                                             double time) {
   const ReflexParams& p = config_.reflex;
   std::array<ContactGeometry, 2> contacts, seen;
   for (Finger f : {kLeft, kRight}) {
@@ -457,20 +465,21 @@ void GraspController::begin_regrasp(const SensorFrame& sensors, double time) {
     }
   }
   object_ = estimate_object(contacts, seen);
-  if (!object_.valid) return;
+  if (!object_.valid) return RegraspStart::kNoPlan;
   // antipodal contacts that the palm sees: the grasp is geometrically fine, keep squeezing
   const bool antipodal = object_.two_contacts && object_.antipodal_error[0] < p.gamma_a &&
                          object_.antipodal_error[1] < p.gamma_a;
-  if (antipodal && sensors.proximity[kPalm] < p.d_far) return;
+  if (antipodal && sensors.proximity[kPalm] < p.d_far) return RegraspStart::kKeepSqueezing;
   plan_ =
       plan_regrasp(object_, {frames_[kLeft].tip, frames_[kRight].tip}, p, config_.regrasp_geometry);
-  if (plan_.kind == RegraspKind::kNone) return;
+  if (plan_.kind == RegraspKind::kNone) return RegraspStart::kNoPlan;
   status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = plan_.kind;
   status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = plan_.reason;
   ++status_.regrasps;
   plan_waypoint_ = 0;
   start_move(0, time);
   enter(GraspPhase::kRegrasp, time);
+  return RegraspStart::kPlanned;
 }
 
 void GraspController::start_move(int waypoint, double time) {

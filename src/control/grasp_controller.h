@@ -49,12 +49,14 @@ class GraspController final : public Controller {
   // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
   // limit of the config); counts it in status_ otherwise
   bool check_plan();
-  // an early-triggered close found nothing: open the hand and go on to the grasp pose
-  void reopen(double time);
+  // an early-triggered close found nothing (or nothing it can place): open the hand and go on
+  // to the grasp pose
+  void reopen(double time, RegraspReason reason);
   void enter(GraspPhase phase, double time);
   void step_phase(const RobotState& state, const SensorFrame& sensors);
   void trigger(TriggerCause cause, const SensorFrame& sensors, double time);
-  void begin_regrasp(const SensorFrame& sensors, double time);
+  enum class RegraspStart { kPlanned, kKeepSqueezing, kNoPlan };
+  RegraspStart begin_regrasp(const SensorFrame& sensors, double time);
   void start_move(int waypoint, double time);
   void start_squeeze();
   // joint angles that put finger f's tip at (x, y) with the heading nearest `heading`; a target
@@ -109,6 +111,8 @@ class GraspController final : public Controller {
   std::array<Eigen::Vector3d, 2> squeeze_hold_{};   // tip position the squeeze line runs through
   std::array<Eigen::Vector3d, 2> squeeze_slide_{};  // how far that line slides (pull re-grasp)
   bool from_above_ = false;                         // GraspApproach::kFromAbove
+  // [s] no trigger before: a re-opened hand first opens (its closed tips are in the palm ray)
+  double triggers_from_ = 0.0;
   bool occlude_answered_ = false;  // a reopen followed an occluded close: beta_occlude is spent
   Eigen::Vector3d palm_grasp_ = Eigen::Vector3d::Zero();  // [m] palm at the grasp pose, world
   double grasp_depth_ = 0.0;                              // [m] palm -> object centre at the grasp

@@ -32,6 +32,8 @@ const char* to_string(RegraspReason reason) {
       return "straddle";
     case RegraspReason::kEmptyEarly:
       return "empty_early";
+    case RegraspReason::kBlockedEarly:
+      return "blocked_early";
     case RegraspReason::kNone:
       break;
   }
@@ -60,6 +62,7 @@ RegraspKind regrasp_kind_of(RegraspReason reason) {
     case RegraspReason::kStraddle:
       return RegraspKind::kPower;
     case RegraspReason::kEmptyEarly:
+    case RegraspReason::kBlockedEarly:
       return RegraspKind::kReopen;
     case RegraspReason::kNone:
       break;

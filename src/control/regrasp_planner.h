@@ -25,11 +25,12 @@ const char* to_string(RegraspKind kind);
 // Which branch of eqs. (7)-(9) chose the plan (trials.csv `regrasp_reasons`).
 enum class RegraspReason {
   kNone,
-  kBeyondTips,   // (7) x_obj beyond both tips
-  kBehindSmall,  // (8) behind both tips, r_obj < r_power
-  kBehindLarge,  // (9) behind both tips, r_obj >= r_power
-  kStraddle,     // (9) the tips straddle x_obj
-  kEmptyEarly,   // the close an early trigger started ended empty before the target (kReopen)
+  kBeyondTips,    // (7) x_obj beyond both tips
+  kBehindSmall,   // (8) behind both tips, r_obj < r_power
+  kBehindLarge,   // (9) behind both tips, r_obj >= r_power
+  kStraddle,      // (9) the tips straddle x_obj
+  kEmptyEarly,    // the close an early trigger started ended empty before the target (kReopen)
+  kBlockedEarly,  // that close stopped on contacts that place no object (a neighbour; kReopen)
 };
 const char* to_string(RegraspReason reason);
 
