@@ -427,7 +427,7 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
       if (tt >= trajectory_.duration()) {
         finger_mode_ = FingerMode::kOpen;
         enter(GraspPhase::kRelease, t);
-      } else if (tt >= trajectory_.segment_start_time(2)) {
+      } else if (tt >= trajectory_.segment_start_time(trajectory_.size() - 1)) {
         status_.phase = GraspPhase::kPlace;
       } else if (tt >= trajectory_.segment_start_time(1)) {
         status_.phase = GraspPhase::kTransport;
@@ -515,15 +515,51 @@ void GraspController::begin_transport(double time) {
     lateral = object_.centre.y();
   }
   const Eigen::Vector3d place(goal_.place.data());
-  Eigen::Vector3d palm_place = place - depth * axis - lateral * side;
-  palm_place.z() = place.z() + task.place_clearance;
   const Eigen::Vector3d lifted = arm_sample_.p + Eigen::Vector3d(0, 0, task.lift_height);
-  const Eigen::Vector3d above = palm_place + Eigen::Vector3d(0, 0, task.lift_height);
+  // the quickest reachable of: the hand at the place turned as it was grasped, or pointing
+  // away from the shoulder (a place beside the arm is reached from the front); each straight
+  // across, or through a point in front of the shoulder
+  const double radial = std::atan2(place.y(), place.x());
+  CartesianTrajectory best;
+  double best_duration = -1.0;
+  for (double yaw : {goal_.approach_yaw, radial}) {
+    const Eigen::Vector3d a = yaw_axis(yaw), across(-a.y(), a.x(), 0.0);
+    Eigen::Vector3d palm_place = place - depth * a - lateral * across;
+    palm_place.z() = place.z() + task.place_clearance;
+    const Eigen::Vector3d above = palm_place + Eigen::Vector3d(0, 0, task.lift_height);
+    for (bool via_front : {false, true}) {
+      CartesianTrajectory path({arm_sample_.p, arm_sample_.yaw});
+      path.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
+      if (via_front) {
+        path.add({front_of_shoulder(lifted, above, lifted.z()), 0.5 * (goal_.approach_yaw + yaw)},
+                 0.0, task.transport);
+      }
+      path.add({above, yaw}, 0.0, task.transport);
+      path.add({palm_place, yaw}, 0.0, task.transport);
+      TrajectoryReach r;
+      const CartesianTrajectory fitted =
+          fit_joint_speeds(geometry_.arm, path, config_.control_period, tracker_.swivel_selector(),
+                           config_.arm_speed_fraction, r);
+      if (r.reachable && (best_duration < 0 || fitted.duration() < best_duration)) {
+        best = fitted;
+        best_duration = fitted.duration();
+      }
+    }
+  }
   hold_arm(time);
-  trajectory_.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
-  trajectory_.add({above, goal_.approach_yaw}, 0.0, task.transport);
-  trajectory_.add({palm_place, goal_.approach_yaw}, 0.0, task.transport);
-  check_plan();
+  if (best_duration >= 0) {
+    trajectory_ = best;
+  } else {
+    // none is: the straight path at the grasp's heading runs, counted
+    Eigen::Vector3d palm_place = place - depth * axis - lateral * side;
+    palm_place.z() = place.z() + task.place_clearance;
+    trajectory_.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
+    trajectory_.add({palm_place + Eigen::Vector3d(0, 0, task.lift_height), goal_.approach_yaw}, 0.0,
+                    task.transport);
+    trajectory_.add({palm_place, goal_.approach_yaw}, 0.0, task.transport);
+    ++status_.plans_unreachable;
+  }
+  trajectory_t0_ = time;
   enter(GraspPhase::kLift, time);
 }
 

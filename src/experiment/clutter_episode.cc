@@ -46,9 +46,9 @@ class ArmMover {
   // Moves the palm to `goal` (yaw [rad]) on a minimum-jerk line, first up to the goal's height
   // when the palm is below it (it leaves the shelf upwards), then holds for `settle` [s]. The
   // path is checked before it runs; when the arm cannot follow all of it (`reachable` false),
-  // the arm moves in joint space to `goal_q` instead, the goal's configuration, so the next
-  // attempt starts from the same wrist branch. `held` counts the ticks that held the last
-  // target. False on a fault.
+  // the palm goes up (where it can) and the arm moves in joint space to `goal_q`, the goal's
+  // configuration, so the next attempt starts from the same wrist branch. `held` counts the ticks
+  // that held the last target. False on a fault.
   bool move(SimBackend& backend, const Eigen::Vector3d& goal, double yaw, const ArmVector& goal_q,
             double settle, RobotState& state, SensorFrame& sensors, int& held, bool& reachable) {
     const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
@@ -72,8 +72,27 @@ class ArmMover {
       if (reach.reachable) break;
     }
     reachable = reach.reachable;
-    if (!reachable) return move_joints(backend, goal_q, settle, state, sensors);
-    return run(backend, fitted, fitted.duration() + settle, state, sensors, held);
+    if (reachable) {
+      // then into the home configuration itself: the same palm pose at another swivel would
+      // leave the elbow in the camera's view
+      return run(backend, fitted, fitted.duration(), state, sensors, held) &&
+             move_joints(backend, goal_q, settle, state, sensors);
+    }
+    // first up out of the shelf where that much is reachable (a joint-space move from inside it
+    // would sweep the hand through the objects), then in joint space
+    if (palm.p.z() < goal.z() - 0.01) {
+      CartesianTrajectory up({palm.p, std::atan2(palm.R(1, 0), palm.R(0, 0))});
+      up.add({Eigen::Vector3d(palm.p.x(), palm.p.y(), goal.z()), up.start().yaw}, 0.0,
+             config_.task.transport);
+      TrajectoryReach up_reach;
+      const CartesianTrajectory lift =
+          fit_joint_speeds(geometry_.arm, up, config_.control_period, tracker_.swivel_selector(),
+                           config_.arm_speed_fraction, up_reach);
+      if (up_reach.reachable && !run(backend, lift, lift.duration(), state, sensors, held)) {
+        return false;
+      }
+    }
+    return move_joints(backend, goal_q, settle, state, sensors);
   }
   const std::array<FingerVector, 2>& open() const { return open_; }
 
@@ -254,7 +273,8 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     gl.make_current();
     camera.capture(backend.data(), frame);
     detector.detect(frame, detections);
-    result.arm_pixels_in_boxes += arm_pixels_in_boxes(frame, detections, robot_root);
+    const int arm_pixels = arm_pixels_in_boxes(frame, detections, robot_root);
+    result.arm_pixels_in_boxes += arm_pixels;
     PlannedGrasp plan = plan_clutter_grasp(frame, detections, c, scene.bin(), scene.shelf_z(),
                                            1 + static_cast<int>(result.attempts.size()));
     if (!plan.valid) {
@@ -284,6 +304,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
       plan.goal.approach_yaw += (a.retry % 2 == 1 ? 1.0 : -1.0) * kRetryYaw * ((a.retry + 1) / 2);
     }
     a.approach_yaw = plan.goal.approach_yaw;
+    a.arm_pixels_in_boxes = arm_pixels;
     if (hooks.picture) hooks.picture(a.attempt, frame, detections, plan.detection);
     const Detection& d = detections[plan.detection];
     a.label = d.label;

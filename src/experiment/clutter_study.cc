@@ -116,7 +116,7 @@ const char* const kClutterCsvHeader =
     "scene,attempt,object,label,strategy,detections,target_x,target_y,target_z,true_x,true_y,"
     "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault,"
     "approach_yaw_deg,approach_distance_m,retry,regrasp_kinds,trigger_hits,arm_plans_unreachable,"
-    "arm_ik_held,return_held,return_joint_space,object_end,gave_up";
+    "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
   std::ostringstream r;
@@ -131,8 +131,8 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << ',' << a.fault << ',' << fmt(a.approach_yaw * 180.0 / M_PI, 1) << ','
     << fmt(a.approach_distance, 3) << ',' << a.retry << ',' << a.regrasp_kinds << ','
     << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
-    << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.object_end << ','
-    << (a.gave_up ? 1 : 0);
+    << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.arm_pixels_in_boxes << ','
+    << a.object_end << ',' << (a.gave_up ? 1 : 0);
   return r.str();
 }
 
