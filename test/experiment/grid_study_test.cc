@@ -62,11 +62,10 @@ TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
   const double baseline = summary["controllers"]["baseline"]["area_mm2"];
   const double partial = summary["controllers"]["partial"]["area_mm2"];
   const double full = summary["controllers"]["full"]["area_mm2"];
-  // the reflexes widen the set (the paper: +29 % partial over baseline); re-grasping does not yet
-  // add cells on this platform (README, "Results"), so full >= partial is what holds, and the
-  // paper's strict full > partial is the open goal
+  // the paper's ordering, strictly: contour following widens the set (+29 % partial over
+  // baseline), re-grasping widens it further (+20 % full over partial)
   EXPECT_GT(partial, baseline);
-  EXPECT_GE(full, partial);
+  EXPECT_GT(full, partial);
   EXPECT_GT(baseline, 0.0);  // every controller grasps at the nominal location
 
   // every number in the summary comes back from trials.csv
