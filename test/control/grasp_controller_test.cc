@@ -142,33 +142,53 @@ TEST(GraspController, AnUnreachableFingerTargetIsCountedNeverClamped) {
   EXPECT_EQ(c.status().ik_unreachable, 2);
 }
 
-TEST(GraspController, TheBaselineClosesByFlexionWithoutFeedback) {
-  const GraspControllerConfig cfg = config_of(ControllerKind::kBaseline);
-  GraspController c(PlatformGeometry{}, cfg);
+// Runs c on an empty frame until it reaches the target and closes, then for the closing
+// flexion's time: the commands at the start of the close and at its end.
+struct CloseAtTarget {
+  JointCommand open, closed;
+  TriggerCause trigger = TriggerCause::kNone;
+};
+CloseAtTarget close_at_target(GraspController& c, const GraspControllerConfig& cfg) {
+  CloseAtTarget r;
   RobotState s = at_home();
   const SensorFrame f = empty_frame();
-  JointCommand cmd;
   int i = 0;
   for (; i < 6000 && c.status().phase == GraspPhase::kApproach; ++i) {
     s.time = i / 300.0;
-    cmd = c.update(s, f, nominal_goal());
+    r.open = c.update(s, f, nominal_goal());
   }
-  ASSERT_EQ(c.status().phase, GraspPhase::kClosing);
-  const JointCommand open = cmd;
+  r.trigger = c.status().trigger;
+  r.closed = r.open;
   for (int k = 0; k < 300 * cfg.grasp.flex_close_time + 3; ++k, ++i) {
     s.time = i / 300.0;
-    cmd = c.update(s, f, nominal_goal());
+    r.closed = c.update(s, f, nominal_goal());
   }
-  for (int fi = 0; fi < 2; ++fi) {
-    for (int j : {1, 2, 3}) {
-      const int k = fi * kFingerJointsPerFinger + j;
-      // s.finger_q stays at zero here, so the closed pose is zero + flex_close (within limits)
-      EXPECT_NEAR(cmd.finger[k].q_des, std::min(cfg.grasp.flex_close, FingerGeometry{}.q_max[j]),
-                  1e-9)
-          << k;
-      EXPECT_GE(cmd.finger[k].q_des, open.finger[k].q_des - 1e-12) << k;
-      EXPECT_EQ(cmd.finger[k].tau_ff, 0.0) << "no force control in the baseline's close";
+  return r;
+}
+
+TEST(GraspController, WithNothingSensedEveryControllerClosesByFlexion) {
+  // the baseline always (the paper's "simple closing maneuver"); the reflex controllers when no
+  // sensor places the object at the target (beside the palm ray, behind the tips), where a
+  // squeeze on the tips' line would close in front of it
+  for (ControllerKind kind :
+       {ControllerKind::kBaseline, ControllerKind::kPartial, ControllerKind::kFull}) {
+    const GraspControllerConfig cfg = config_of(kind);
+    GraspController c(PlatformGeometry{}, cfg);
+    const CloseAtTarget r = close_at_target(c, cfg);
+    ASSERT_EQ(r.trigger, TriggerCause::kTarget) << to_string(kind);
+    for (int fi = 0; fi < 2; ++fi) {
+      for (int j : {1, 2, 3}) {
+        const int k = fi * kFingerJointsPerFinger + j;
+        // s.finger_q stays at zero here, so the closed pose is zero + flex_close (within limits)
+        EXPECT_NEAR(r.closed.finger[k].q_des,
+                    std::min(cfg.grasp.flex_close, FingerGeometry{}.q_max[j]), 1e-9)
+            << to_string(kind) << " " << k;
+        EXPECT_GE(r.closed.finger[k].q_des, r.open.finger[k].q_des - 1e-12) << k;
+        EXPECT_EQ(r.closed.finger[k].tau_ff, 0.0) << "no force control in this close";
+      }
     }
+    // the reflex controllers still evaluate: eq. (10) cannot hold on an empty frame, no lift
+    if (kind != ControllerKind::kBaseline) EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
   }
 }
 
@@ -191,32 +211,6 @@ TEST(GraspController, GivesUpAfterTFailWithoutAGrasp) {
     }
   }
   EXPECT_EQ(c.status().phase, GraspPhase::kRetract);
-}
-
-TEST(GraspController, AReflexCloseWithNothingSensedFlexesTheFingers) {
-  // at the target with no sensor placing the object (beside the palm ray, behind the tips) a
-  // squeeze on the tips' line would close in front of it: the reflex controllers flex instead
-  const GraspControllerConfig cfg = config_of(ControllerKind::kPartial);
-  GraspController c(PlatformGeometry{}, cfg);
-  RobotState s = at_home();
-  const SensorFrame f = empty_frame();
-  JointCommand cmd;
-  int i = 0;
-  for (; i < 6000 && c.status().phase == GraspPhase::kApproach; ++i) {
-    s.time = i / 300.0;
-    cmd = c.update(s, f, nominal_goal());
-  }
-  ASSERT_EQ(c.status().trigger, TriggerCause::kTarget);
-  for (int k = 0; k < 300 * cfg.grasp.flex_close_time + 3; ++k, ++i) {
-    s.time = i / 300.0;
-    cmd = c.update(s, f, nominal_goal());
-  }
-  for (int k : {kMcp, kPip}) {
-    EXPECT_NEAR(cmd.finger[k].q_des, cfg.grasp.flex_close, 1e-9) << k;
-    EXPECT_EQ(cmd.finger[k].tau_ff, 0.0) << k;
-  }
-  // and it still evaluates: eq. (10) cannot hold on an empty frame, so no lift
-  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
 }
 
 TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail) {
