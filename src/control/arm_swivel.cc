@@ -52,43 +52,23 @@ ArmIkResult SwivelSelector::solve(const ArmGeometry& arm, const Eigen::Vector3d&
   bool found = margin_at(arm, palm, yaw, 0.0, r) >= margin;
   // out of reach or not finite: no swivel changes the shoulder-wrist distance
   if (r.status != ArmIkStatus::kOk && r.status != ArmIkStatus::kJointLimit) return r;
-  if (!found) {
+  // the swivel nearest the last one (within max_abs) whose margin is at least `needed`
+  auto nearest = [&](double needed) {
     const int n = static_cast<int>(std::ceil(kPi / policy_.search_step));
-    for (int k = 0; k <= n && !found; ++k) {
+    for (int k = 0; k <= n; ++k) {
       for (int sign : {1, -1}) {
         const double s = wrap(swivel_ + sign * k * policy_.search_step);
-        if (std::abs(s) > policy_.max_abs) {
-          if (k == 0) break;
-          continue;
-        }
-        if (margin_at(arm, palm, yaw, s, r) >= margin) {
+        if (std::abs(s) <= policy_.max_abs && margin_at(arm, palm, yaw, s, r) >= needed) {
           choice = s;
-          found = true;
-          break;
+          return true;
         }
         if (k == 0) break;
       }
     }
-  }
-  if (!found) {
-    // no swivel keeps the margin: the nearest that is inside the limits at all
-    const int n = static_cast<int>(std::ceil(kPi / policy_.search_step));
-    for (int k = 0; k <= n && !found; ++k) {
-      for (int sign : {1, -1}) {
-        const double s = wrap(swivel_ + sign * k * policy_.search_step);
-        if (std::abs(s) > policy_.max_abs) {
-          if (k == 0) break;
-          continue;
-        }
-        if (margin_at(arm, palm, yaw, s, r) >= 0.0) {
-          choice = s;
-          found = true;
-          break;
-        }
-        if (k == 0) break;
-      }
-    }
-  }
+    return false;
+  };
+  // else, when no swivel keeps the margin, the nearest that is inside the limits at all
+  if (!found) found = nearest(margin) || nearest(0.0);
   if (!found) {
     r.success = false;
     if (r.status == ArmIkStatus::kOk) r.status = ArmIkStatus::kJointLimit;
