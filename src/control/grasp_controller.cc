@@ -256,6 +256,8 @@ JointCommand GraspController::update(const RobotState& measured,
     arm_sample_ = trajectory_.sample(state.time - trajectory_t0_);
     tracker_.track(arm_sample_, state.arm_q, {}, dt, cmd);
   }
+  status_.arm_ik_held = tracker_.held();
+  status_.arm_swivel_jumps = tracker_.swivel_jumps();
   fingers(state, sensors, cmd);
   bounds_.apply(cmd, state);
   return cmd;

@@ -243,5 +243,19 @@ TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail)
   EXPECT_EQ(c.status().regrasp_reasons[0], RegraspReason::kEmptyEarly);
 }
 
+TEST(GraspController, AnArmTargetOutOfReachIsHeldAndCounted) {
+  // a goal 1.5 m away: no approach is reachable, the plan runs and every held tick is reported
+  GraspController c(PlatformGeometry{}, config_of(ControllerKind::kFull));
+  RobotState s = at_home();
+  Goal far = nominal_goal();
+  far.target = {1.5, 0.0, 0.755};
+  for (int i = 0; i < 900; ++i) {
+    s.time = i / 300.0;
+    c.update(s, empty_frame(), far);
+  }
+  EXPECT_EQ(c.status().plans_unreachable, 1);
+  EXPECT_GT(c.status().arm_ik_held, 0);
+}
+
 }  // namespace
 }  // namespace rg
