@@ -188,7 +188,9 @@ TEST(GraspController, WithNothingSensedEveryControllerClosesByFlexion) {
       }
     }
     // the reflex controllers still evaluate: eq. (10) cannot hold on an empty frame, no lift
-    if (kind != ControllerKind::kBaseline) EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
+    if (kind != ControllerKind::kBaseline) {
+      EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
+    }
   }
 }
 
