@@ -20,7 +20,8 @@ sensors:
 scene:
   surface_z: 0.70
 arm:
-  home_palm: [0.20, -0.30, 0.90]   # waits by the bin, out of the camera's view
+  home_palm: [0.10, -0.35, 0.92]   # waits by the bin, out of the camera's view,
+  home_yaw: -1.3                   # the hand turned away from the shelf
 controller:
   kind: full
 task:

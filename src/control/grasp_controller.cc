@@ -61,6 +61,22 @@ const char* to_string(GraspPhase phase) {
   return "failed";
 }
 
+const char* to_string(TransitPath path) {
+  switch (path) {
+    case TransitPath::kNone:
+      return "none";
+    case TransitPath::kJoint:
+      return "joint";
+    case TransitPath::kJointOver:
+      return "joint_over";
+    case TransitPath::kLine:
+      return "line";
+    case TransitPath::kJointSweeping:
+      break;
+  }
+  return "joint_sweeping";
+}
+
 namespace {
 
 Eigen::Vector3d yaw_axis(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
@@ -131,6 +147,13 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
   // shoulder's axis), then straight in; the straight segment is shortened in quarters when the
   // arm cannot follow it (the pre-grasp behind a near object leaves the workspace first)
   in_transit_ = false;
+  const auto approach_time = [&](double distance) {
+    return min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
+  };
+  // the fallback: the longest reachable approach whose joint transit sweeps ahead (counted)
+  JointMove sweeping;
+  CartesianTrajectory sweeping_approach;
+  double sweeping_distance = -1.0;
   for (int quarters = 4; quarters >= 1; --quarters) {
     const double distance = 0.25 * quarters * config_.task.approach_distance;
     const Eigen::Vector3d pre = from_above_
@@ -139,22 +162,91 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
     SwivelSelector at_pre(config_.swivel);
     const ArmIkResult pre_q = at_pre.solve(geometry_.arm, pre, goal_.approach_yaw, 0.0);
     if (!pre_q.success) continue;
-    trajectory_.reset({pre, goal_.approach_yaw});
-    trajectory_.add(
-        {palm_grasp_, goal_.approach_yaw},
-        min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
+    CartesianTrajectory approach({pre, goal_.approach_yaw});
+    approach.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
     TrajectoryReach r;
     const CartesianTrajectory fitted = fit_joint_speeds(
-        geometry_.arm, trajectory_, config_.control_period, at_pre, config_.arm_speed_fraction, r);
+        geometry_.arm, approach, config_.control_period, at_pre, config_.arm_speed_fraction, r);
     if (!r.reachable) continue;
-    trajectory_ = fitted;
-    transit_ =
-        JointMove(geometry_.arm, to_arm_vector(state.arm_q), pre_q.q, config_.arm_speed_fraction);
-    transit_end_q_ = pre_q.q;
+    status_.approach_distance = distance;
+    // the hand may not pass the plane its tips reach at the pre-grasp before the approach
+    const Eigen::Vector3d toward = from_above_ ? Eigen::Vector3d(0, 0, -1) : axis;
+    const double plane = hand_ahead(pre_q.q, toward) + kTransitMargin;
+    const JointMove joint(geometry_.arm, to_arm_vector(state.arm_q), pre_q.q,
+                          config_.arm_speed_fraction);
+    if (joint_move_clear(joint, toward, plane)) {
+      trajectory_ = fitted;
+      transit_ = joint;
+      transit_end_q_ = pre_q.q;
+      transit_t0_ = time;
+      in_transit_ = true;
+      trajectory_t0_ = time + transit_.duration();
+      status_.transit = TransitPath::kJoint;
+      return;
+    }
+    // over the objects: in joint space to above the pre-grasp at the planner's clearance
+    // height, straight down to it, then the approach
+    if (std::isfinite(goal_.transit_clear_z) && !from_above_) {
+      // a joint move sags between its ends: the first of a few heights it clears all the way
+      for (double extra : kOverHeights) {
+        const Eigen::Vector3d up(pre.x(), pre.y(),
+                                 std::max(pre.z(), goal_.transit_clear_z + kHandBelowPalm + extra));
+        SwivelSelector at_up(config_.swivel);
+        const ArmIkResult up_q = at_up.solve(geometry_.arm, up, goal_.approach_yaw, 0.0);
+        if (!up_q.success) continue;
+        const JointMove over(geometry_.arm, to_arm_vector(state.arm_q), up_q.q,
+                             config_.arm_speed_fraction);
+        if (!joint_move_clear(over, toward, plane)) continue;
+        CartesianTrajectory down({up, goal_.approach_yaw});
+        down.add({pre, goal_.approach_yaw}, 0.0, config_.task.transport);
+        down.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
+        TrajectoryReach dr;
+        const CartesianTrajectory down_fitted = fit_joint_speeds(
+            geometry_.arm, down, config_.control_period, at_up, config_.arm_speed_fraction, dr);
+        if (!dr.reachable) continue;
+        trajectory_ = down_fitted;
+        transit_ = over;
+        transit_end_q_ = up_q.q;
+        transit_t0_ = time;
+        in_transit_ = true;
+        trajectory_t0_ = time + transit_.duration();
+        triggers_from_ = trajectory_t0_ + down_fitted.segment_start_time(1);
+        status_.transit = TransitPath::kJointOver;
+        return;
+      }
+    }
+    // a straight palm line from where the palm is, then the approach, no trigger before its end
+    CartesianTrajectory line(from);
+    line.add({pre, goal_.approach_yaw}, 0.0, config_.task.transport);
+    line.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
+    TrajectoryReach lr;
+    const CartesianTrajectory line_fitted =
+        fit_joint_speeds(geometry_.arm, line, config_.control_period, tracker_.swivel_selector(),
+                         config_.arm_speed_fraction, lr);
+    // (a line past the shoulder's axis swings the elbow over: a swivel jump the arm lags behind)
+    if (lr.reachable && lr.swivel_jumps == 0) {
+      trajectory_ = line_fitted;
+      trajectory_t0_ = time;
+      triggers_from_ = time + line_fitted.segment_start_time(1);
+      status_.transit = TransitPath::kLine;
+      return;
+    }
+    if (sweeping_distance < 0) {
+      sweeping = joint;
+      sweeping_approach = fitted;
+      sweeping_distance = distance;
+      transit_end_q_ = pre_q.q;
+    }
+  }
+  if (sweeping_distance > 0) {
+    trajectory_ = sweeping_approach;
+    transit_ = sweeping;
     transit_t0_ = time;
     in_transit_ = true;
     trajectory_t0_ = time + transit_.duration();
-    status_.approach_distance = distance;
+    status_.approach_distance = sweeping_distance;
+    status_.transit = TransitPath::kJointSweeping;
+    ++status_.plans_unreachable;
     return;
   }
   // none is: run the full approach from where the palm is, its held samples counted
@@ -170,6 +262,42 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
   trajectory_t0_ = time;
   status_.approach_distance = distance;
   ++status_.plans_unreachable;
+}
+
+bool GraspController::hand_clear(const ArmVector& q, const Eigen::Vector3d& toward,
+                                 double plane) const {
+  // above the planner's clearance height the hand may cross the plane (over the objects)
+  const FramePose palm = palm_pose(geometry_.arm, q);
+  const auto clear = [&](const Eigen::Vector3d& p) {
+    return p.dot(toward) <= plane || p.z() - kHandBelowPalm > goal_.transit_clear_z;
+  };
+  if (!clear(palm.p)) return false;
+  for (Finger f : {kLeft, kRight}) {
+    const Eigen::Vector3d tip = finger_forward_kinematics(geometry_.finger, f, open_q_[f]).tip;
+    if (!clear(palm.p + palm.R * tip)) return false;
+  }
+  return true;
+}
+
+double GraspController::hand_ahead(const ArmVector& q, const Eigen::Vector3d& toward) const {
+  const FramePose palm = palm_pose(geometry_.arm, q);
+  double ahead = palm.p.dot(toward);
+  for (Finger f : {kLeft, kRight}) {
+    const Eigen::Vector3d tip = finger_forward_kinematics(geometry_.finger, f, open_q_[f]).tip;
+    ahead = std::max(ahead, (palm.p + palm.R * tip).dot(toward));
+  }
+  return ahead;
+}
+
+bool GraspController::joint_move_clear(const JointMove& move, const Eigen::Vector3d& toward,
+                                       double plane) const {
+  ArmVector q, qd;
+  const int n = std::max(2, static_cast<int>(std::ceil(move.duration() / kTransitCheckPeriod)));
+  for (int i = 0; i <= n; ++i) {
+    move.sample(move.duration() * i / n, q, qd);
+    if (!hand_clear(q, toward, plane)) return false;
+  }
+  return true;
 }
 
 bool GraspController::check_plan() {

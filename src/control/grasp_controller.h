@@ -43,12 +43,25 @@ class GraspController final : public Controller {
   enum class FingerMode { kOpenWithFields, kOpen, kSqueeze, kMove, kFlexClose };
 
   void start(const RobotState& state, const Goal& goal);
-  // to the pre-grasp in joint space, then straight in, the straight segment shortened until the
-  // arm can follow it (recorded in status_); `from` is where the palm is
+  // to the pre-grasp, then straight in, the straight segment shortened until the arm can follow
+  // it (recorded in status_); `from` is where the palm is. The transit to the pre-grasp is a
+  // joint move when the hand stays behind the pre-grasp's tips all the way, else a palm line
+  // (TransitPath)
   void plan_approach(const RobotState& state, const CartesianWaypoint& from, double time);
   // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
   // limit of the config); counts it in status_ otherwise
   bool check_plan();
+  // the farthest the hand (palm and open fingertips) reaches along `toward` [m, world] with the
+  // arm at q; whether every point of it is behind `plane` along `toward` or higher than the
+  // goal's transit_clear_z, at q and over a joint move (sampled every kTransitCheckPeriod)
+  double hand_ahead(const ArmVector& q, const Eigen::Vector3d& toward) const;
+  bool hand_clear(const ArmVector& q, const Eigen::Vector3d& toward, double plane) const;
+  bool joint_move_clear(const JointMove& move, const Eigen::Vector3d& toward, double plane) const;
+  static constexpr double kTransitMargin = 0.01;       // [m] tolerated past the pre-grasp's tips
+  static constexpr double kTransitCheckPeriod = 0.02;  // [s]
+  static constexpr double kHandBelowPalm = 0.05;       // [m] the wrist housing under the palm
+  // [m] above transit_clear_z + kHandBelowPalm, tried in turn for the transit over the objects
+  static constexpr std::array<double, 4> kOverHeights = {0.02, 0.06, 0.10, 0.15};
   // an early-triggered close found nothing (or nothing it can place): open the hand and go on
   // to the grasp pose
   void reopen(double time, RegraspReason reason);

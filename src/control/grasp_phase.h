@@ -23,6 +23,20 @@ enum class GraspPhase {
 };
 const char* to_string(GraspPhase phase);
 
+// How the arm went from its start pose to the approach's pre-grasp. Nothing but the approach
+// itself may pass the plane of the pre-grasp's fingertips (the objects are beyond it) below the
+// goal's transit_clear_z: a joint move that would is replaced by one over the objects, else by a
+// palm line, and when none is reachable the joint move runs and is counted
+// (GraspStatus::plans_unreachable).
+enum class TransitPath {
+  kNone,           // no transit (the start was the pre-grasp, or no pre-grasp was reachable)
+  kJoint,          // joint space, the hand behind the plane all the way
+  kJointOver,      // joint space to above the pre-grasp, over the objects, then straight down
+  kLine,           // a straight palm line (the joint move would have swept ahead)
+  kJointSweeping,  // joint space, sweeping ahead of the plane: nothing else was reachable
+};
+const char* to_string(TransitPath path);
+
 struct GraspStatus {
   GraspPhase phase = GraspPhase::kApproach;
   TriggerCause trigger = TriggerCause::kNone;
@@ -43,6 +57,7 @@ struct GraspStatus {
   // reachable (they run, and their held samples count in arm_ik_held)
   double approach_distance = 0.0;
   int plans_unreachable = 0;
+  TransitPath transit = TransitPath::kNone;
   std::array<std::array<bool, 3>, 2> field_active{};  // per finger: out, forward, in
   bool failed_empty = false;                          // gave up because the hand closed on nothing
   bool finished() const { return phase == GraspPhase::kDone || phase == GraspPhase::kFailed; }

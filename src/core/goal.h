@@ -2,6 +2,7 @@
 // What the planner (< 1 Hz) hands the reflex controller: where the object is and where it goes.
 
 #include <array>
+#include <limits>
 
 namespace rg {
 
@@ -23,6 +24,10 @@ struct Goal {
   // while the hand comes down [m]; the tips then close at that depth.
   double palm_depth = 0.0;
   double open_gap = 0.0;
+  // [m] world z above which the hand may cross the space in front of the target on its way to
+  // the approach (the planner's highest object top and a margin); +inf: nowhere, the hand stays
+  // behind the approach's start (the grid study, whose planner sees no scene)
+  double transit_clear_z = std::numeric_limits<double>::infinity();
   // incremented by the planner for every new target; the controller restarts on a change.
   int id = 0;
 };

@@ -216,7 +216,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
 
   ArmMover mover(config, geometry);
   const Eigen::Vector3d home_palm(s.arm.home_palm.data());
-  const ArmIkResult home = solve_arm_ik_horizontal(geometry.arm, home_palm, s.task.approach_yaw);
+  const ArmIkResult home = solve_arm_ik_horizontal(geometry.arm, home_palm, s.arm.home_yaw);
   if (!home.success) throw ConfigError("arm.home_palm: no IK solution; choose a reachable palm");
   std::array<double, kArmJoints> home_q{};
   for (int i = 0; i < kArmJoints; ++i) home_q[i] = home.q[i];
@@ -350,7 +350,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     // back to the camera-clear pose: the next picture is taken with the arm out of view
     bool home_reachable = true;
     if (status == Status::kOk &&
-        !mover.move(backend, home_palm, s.task.approach_yaw, home.q, c.settle_time, state, sensors,
+        !mover.move(backend, home_palm, s.arm.home_yaw, home.q, c.settle_time, state, sensors,
                     a.return_held, home_reachable)) {
       status = Status::kError;
     }
@@ -362,6 +362,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     }
     if (a.trigger.empty()) a.trigger = to_string(g.trigger);
     a.approach_distance = g.approach_distance;
+    a.transit = to_string(g.transit);
     a.arm_plans_unreachable = g.plans_unreachable;
     a.return_joint_space = !home_reachable;
     a.arm_ik_held = g.arm_ik_held;

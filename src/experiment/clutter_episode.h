@@ -55,6 +55,7 @@ struct ClutterAttempt {
   // the plan and the arm
   double approach_yaw = 0.0;        // [rad] about world z
   double approach_distance = 0.0;   // [m] the straight segment after any shortening
+  std::string transit = "none";     // how the arm reached the pre-grasp (TransitPath)
   int retry = 0;                    // failed attempts on this object before (a retry turns the yaw)
   int arm_plans_unreachable = 0;    // paths no shortening made reachable (they ran, counted)
   int arm_ik_held = 0;              // controller ticks that held the last arm target

@@ -10,16 +10,20 @@ constexpr double kOpenMargin = 0.008;     // [m] between the open tips/palm and 
 constexpr double kPlaceClearance = 0.01;  // [m] the object is let go this far above the bin
 constexpr double kTopBand = 0.003;  // [m] points this close to the highest are the top surface
 constexpr double kTopPercentile = 0.98;
+constexpr double kClearMargin = 0.03;  // [m] the hand's transit over the highest object top
 
 }  // namespace
 
-Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
-                                const TargetEstimate& estimate, const ClassShape& shape,
-                                double shelf_z) {
+namespace {
+
+// the object's own points in its box: near the trimmed mean (neighbours and the shelf's walls
+// in the box lie farther off), and the height of its top among them (a high percentile, so a
+// stem or a stray pixel does not count); false when the box holds none
+bool object_points(const RgbdFrame& frame, const PixelBox& box, const TargetEstimate& estimate,
+                   const ClassShape& shape, std::vector<Eigen::Vector3d>& points, double& top) {
   const CameraIntrinsics& k = frame.intrinsics;
-  // the object's own points: near the trimmed mean (neighbours in the box lie farther off)
   const double reach = std::hypot(shape.radius, 0.5 * shape.height) + 0.03;
-  std::vector<Eigen::Vector3d> points;
+  points.clear();
   std::vector<double> heights;
   for (int v = std::max(box.v0, 0); v <= std::min(box.v1, k.height - 1); ++v) {
     for (int u = std::max(box.u0, 0); u <= std::min(box.u1, k.width - 1); ++u) {
@@ -31,11 +35,21 @@ Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
       heights.push_back(p.z());
     }
   }
-  if (points.empty()) return estimate.point;
-  // the top: a high percentile, so a stem or a stray pixel does not count
+  if (points.empty()) return false;
   auto nth = heights.begin() + static_cast<long>(kTopPercentile * (heights.size() - 1));
   std::nth_element(heights.begin(), nth, heights.end());
-  const double top = *nth;
+  top = *nth;
+  return true;
+}
+
+}  // namespace
+
+Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
+                                const TargetEstimate& estimate, const ClassShape& shape,
+                                double shelf_z) {
+  std::vector<Eigen::Vector3d> points;
+  double top = 0.0;
+  if (!object_points(frame, box, estimate, shape, points, top)) return estimate.point;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int n = 0;
   for (const Eigen::Vector3d& p : points) {
@@ -46,6 +60,21 @@ Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
   Eigen::Vector3d c = sum / n;
   c.z() = 0.5 * (top + shelf_z);
   return c;
+}
+
+double highest_top(const RgbdFrame& frame, const std::vector<Detection>& detections,
+                   const std::vector<TargetEstimate>& estimates, double shelf_z) {
+  double highest = shelf_z;
+  std::vector<Eigen::Vector3d> points;
+  for (size_t i = 0; i < detections.size() && i < estimates.size(); ++i) {
+    double top = 0.0;
+    if (!estimates[i].valid) continue;
+    if (object_points(frame, detections[i].box, estimates[i], class_shape(detections[i].label),
+                      points, top)) {
+      highest = std::max(highest, top);
+    }
+  }
+  return highest;
 }
 
 ClassShape class_shape(const std::string& label) {
@@ -88,6 +117,8 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
     g.open_gap = 2.0 * (shape.radius + kOpenMargin);
     g.target[2] = shelf_z + shape.height - config.top_down_depth;
   }
+  // the arm may swing to the approach over every detected object, not through them
+  g.transit_clear_z = highest_top(frame, detections, estimates, shelf_z) + kClearMargin;
   // the grasped point goes to the bin centre at the height it had above the shelf
   g.place = {bin.x, bin.y, bin.bottom_z + (g.target[2] - shelf_z) + kPlaceClearance};
   return plan;

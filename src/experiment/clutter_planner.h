@@ -41,6 +41,11 @@ Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
                                 const TargetEstimate& estimate, const ClassShape& shape,
                                 double shelf_z);
 
+// The highest object top [m] (as centre_from_top finds a top) over every detection whose
+// estimate is valid, at least shelf_z: the planner's Goal::transit_clear_z, less its margin.
+double highest_top(const RgbdFrame& frame, const std::vector<Detection>& detections,
+                   const std::vector<TargetEstimate>& estimates, double shelf_z);
+
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
                                 const ClutterConfig& config, const BinGeometry& bin, double shelf_z,
                                 int goal_id);

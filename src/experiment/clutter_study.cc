@@ -115,7 +115,8 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
 const char* const kClutterCsvHeader =
     "scene,attempt,object,label,strategy,detections,target_x,target_y,target_z,true_x,true_y,"
     "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault,"
-    "approach_yaw_deg,approach_distance_m,retry,regrasp_kinds,trigger_hits,arm_plans_unreachable,"
+    "approach_yaw_deg,approach_distance_m,transit,retry,regrasp_kinds,trigger_hits,arm_plans_"
+    "unreachable,"
     "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
@@ -129,8 +130,8 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << (a.pick_time >= 0 ? fmt(a.pick_time, 3) : "") << ','
     << (a.place_time >= 0 ? fmt(a.place_time, 3) : "") << ',' << a.regrasps << ',' << a.trigger
     << ',' << a.fault << ',' << fmt(a.approach_yaw * 180.0 / M_PI, 1) << ','
-    << fmt(a.approach_distance, 3) << ',' << a.retry << ',' << a.regrasp_kinds << ','
-    << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
+    << fmt(a.approach_distance, 3) << ',' << a.transit << ',' << a.retry << ',' << a.regrasp_kinds
+    << ',' << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
     << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.arm_pixels_in_boxes << ','
     << a.object_end << ',' << (a.gave_up ? 1 : 0);
   return r.str();
@@ -191,7 +192,7 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
   check_output_dir(o.out_dir, "--out");
   if (!o.video_dir.empty()) check_output_dir(o.video_dir, "--video");
   if (!solve_arm_ik_horizontal(PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()),
-                               s.task.approach_yaw)
+                               s.arm.home_yaw)
            .success) {
     throw ConfigError(
         "arm.home_palm: no IK solution for the home pose; fix: choose a reachable "

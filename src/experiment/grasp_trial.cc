@@ -68,7 +68,7 @@ GraspTrialRunner::GraspTrialRunner(const mjModel* model, const Scenario& s)
   goal_.approach_yaw = s.task.approach_yaw;
   goal_.id = 1;
   const ArmIkResult home = solve_arm_ik_horizontal(
-      PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.task.approach_yaw);
+      PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.arm.home_yaw);
   if (!home.success) {
     throw ConfigError(std::string("arm.home_palm: no IK solution (") + to_string(home.status) +
                       "); choose a palm position inside the workspace");

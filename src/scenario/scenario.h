@@ -81,6 +81,7 @@ struct ArmConfig {
   std::array<double, 7> kd = {12, 12, 6, 6, 1.0, 1.0, 0.6};     // [N m s/rad]
   bool gravity_compensation = true;
   std::array<double, 3> home_palm = {0.25, 0.0, 0.85};  // [m] palm position at start, world
+  double home_yaw = 0.0;  // [rad] palm heading about world z there, the palm horizontal
 };
 
 struct FingerConfig {

@@ -198,6 +198,8 @@ Keys make_keys() {
            "feed-forward gravity torques from the controller's own model");
   add_vector(k, "arm.home_palm", RG_FIELD(arm.home_palm), {-5, 5},
              "palm position at the start of a run, world [m]");
+  add_number(k, "arm.home_yaw", RG_FIELD(arm.home_yaw), {-3.2, 3.2},
+             "palm heading about world z at the start of a run (the palm horizontal) [rad]");
 
   add_number(k, "finger.kp_abd", RG_FIELD(finger.kp_abd), {0, 100},
              "abduction stiffness [N m/rad]");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "control/arm_ik.h"
 #include "control/grasp_controller_config.h"
@@ -33,6 +34,9 @@ Goal nominal_goal() {
   g.id = 1;
   return g;
 }
+
+// where the open hand's tips are, about, in the gripper frame [m]
+constexpr double kOpenTipX = 0.12, kOpenTipY = 0.09;
 
 GraspControllerConfig config_of(ControllerKind kind) {
   GraspControllerConfig c;
@@ -257,6 +261,66 @@ TEST(GraspController, AnArmTargetOutOfReachIsHeldAndCounted) {
   }
   EXPECT_EQ(c.status().plans_unreachable, 1);
   EXPECT_GT(c.status().arm_ik_held, 0);
+}
+
+// The hand's transit from a pose beside the objects (the clutter study's camera-clear pose) to
+// the approach of a target on the far side, the arm following its commands exactly: before the
+// straight approach the palm and the open fingertips stay behind the plane of the pre-grasp's
+// tips, or above the goal's clearance height; the joint move straight there would sweep the
+// hand across the objects' space.
+struct TransitSweep {
+  TransitPath path = TransitPath::kNone;
+  double worst = -1.0;  // [m] farthest past the plane, below the clearance, before the approach
+  int plans_unreachable = 0;
+};
+
+TransitSweep transit_sweep(double clear_z) {
+  const PlatformGeometry geometry;
+  GraspController c(geometry, config_of(ControllerKind::kFull));
+  RobotState s;
+  const ArmIkResult home = solve_arm_ik_horizontal(geometry.arm, {0.10, -0.35, 0.92}, -1.3);
+  for (int i = 0; i < kArmJoints; ++i) s.arm_q[i] = home.q[i];
+  Goal g = nominal_goal();
+  g.target = {0.47, 0.20, 0.75};
+  g.transit_clear_z = clear_z;
+  TransitSweep out;
+  double plane = 0.0;
+  for (int i = 0; i < 3000 && c.status().phase == GraspPhase::kApproach; ++i) {
+    s.time = i / 300.0;
+    const JointCommand cmd = c.update(s, empty_frame(), g);
+    if (i == 0) {
+      out.path = c.status().transit;
+      out.plans_unreachable = c.status().plans_unreachable;
+      const double pre_x = g.target[0] - c.config().task.grasp_depth - c.status().approach_distance;
+      plane = pre_x + kOpenTipX + 0.01;  // the controller's margin
+    }
+    for (int j = 0; j < kArmJoints; ++j) s.arm_q[j] = cmd.arm[j].q_des;
+    const FramePose palm = palm_pose(geometry.arm, to_arm_vector(s.arm_q));
+    const bool on_approach_line =
+        std::abs(palm.p.y() - g.target[1]) < 1e-3 && std::abs(palm.p.z() - g.target[2]) < 1e-3;
+    if (on_approach_line) continue;
+    for (double side : {-1.0, 0.0, 1.0}) {
+      const Eigen::Vector3d p =
+          palm.p + palm.R * Eigen::Vector3d(std::abs(side) * kOpenTipX, side * kOpenTipY, 0.0);
+      if (p.z() - 0.05 > clear_z) continue;
+      out.worst = std::max(out.worst, p.x() - plane);
+    }
+  }
+  return out;
+}
+
+TEST(GraspController, TheTransitToTheApproachNeverSweepsThroughTheObjects) {
+  // with the planner's clearance height the arm goes over the objects, without one it stays
+  // behind them; within 1.5 cm of the plane (the open tips approximated here)
+  const TransitSweep over = transit_sweep(0.88);
+  EXPECT_EQ(over.path, TransitPath::kJointOver);
+  EXPECT_LT(over.worst, 0.015);
+  // without one, from this pose no path stays behind (a line passes the shoulder's axis): the
+  // sweeping joint move runs and is counted, never passed off as clear
+  const TransitSweep blind = transit_sweep(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(blind.path, TransitPath::kJointSweeping) << to_string(blind.path);
+  EXPECT_EQ(blind.plans_unreachable, 1);
+  EXPECT_GT(blind.worst, 0.05);
 }
 
 }  // namespace

@@ -63,8 +63,8 @@ TEST_F(ClutterVisionTest, TargetOfAnObjectAloneIsItsCentre) {
   RgbdCamera camera(model.get(), "d435i", cc);
   RgbdFrame frame;
   std::vector<Detection> detections;
-  const ArmIkResult home =
-      solve_arm_ik_horizontal(PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()), 0.0);
+  const ArmIkResult home = solve_arm_ik_horizontal(
+      PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.arm.home_yaw);
   ASSERT_TRUE(home.success);
   std::array<double, kArmJoints> home_q{};
   for (int j = 0; j < kArmJoints; ++j) home_q[j] = home.q[j];
@@ -91,6 +91,9 @@ TEST_F(ClutterVisionTest, TargetOfAnObjectAloneIsItsCentre) {
       // noise off: what is left is the estimator's own bias (top surface seen from one side)
       EXPECT_LT(std::hypot(e.x(), e.y()), 0.010) << o.kind;
       EXPECT_LT(std::abs(e.z()), 0.010) << o.kind;
+      // the arm swings over the object's top, 3 cm above it (within a centimetre)
+      const double top = s.scene.surface_z + class_shape(o.kind).height;
+      EXPECT_NEAR(plan.goal.transit_clear_z, top + 0.03, 0.01) << o.kind;
     }
   }
 }
