@@ -172,20 +172,9 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
     // the hand may not pass the plane its tips reach at the pre-grasp before the approach
     const Eigen::Vector3d toward = from_above_ ? Eigen::Vector3d(0, 0, -1) : axis;
     const double plane = hand_ahead(pre_q.q, toward) + kTransitMargin;
-    const JointMove joint(geometry_.arm, to_arm_vector(state.arm_q), pre_q.q,
-                          config_.arm_speed_fraction);
-    if (joint_move_clear(joint, toward, plane)) {
-      trajectory_ = fitted;
-      transit_ = joint;
-      transit_end_q_ = pre_q.q;
-      transit_t0_ = time;
-      in_transit_ = true;
-      trajectory_t0_ = time + transit_.duration();
-      status_.transit = TransitPath::kJoint;
-      return;
-    }
     // over the objects: in joint space to above the pre-grasp at the planner's clearance
-    // height, straight down to it, then the approach
+    // height, straight down to it, then the approach (the hand travels high, clear of the
+    // objects and of the bin it waited by, and comes down where nothing is)
     if (std::isfinite(goal_.transit_clear_z) && !from_above_) {
       // a joint move sags between its ends: the first of a few heights it clears all the way
       for (double extra : kOverHeights) {
@@ -214,6 +203,19 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
         status_.transit = TransitPath::kJointOver;
         return;
       }
+    }
+    const JointMove joint(geometry_.arm, to_arm_vector(state.arm_q), pre_q.q,
+                          config_.arm_speed_fraction);
+    // else straight there in joint space, if the hand stays behind the plane
+    if (joint_move_clear(joint, toward, plane)) {
+      trajectory_ = fitted;
+      transit_ = joint;
+      transit_end_q_ = pre_q.q;
+      transit_t0_ = time;
+      in_transit_ = true;
+      trajectory_t0_ = time + transit_.duration();
+      status_.transit = TransitPath::kJoint;
+      return;
     }
     // a straight palm line from where the palm is, then the approach, no trigger before its end
     CartesianTrajectory line(from);

@@ -44,9 +44,9 @@ class GraspController final : public Controller {
 
   void start(const RobotState& state, const Goal& goal);
   // to the pre-grasp, then straight in, the straight segment shortened until the arm can follow
-  // it (recorded in status_); `from` is where the palm is. The transit to the pre-grasp is a
-  // joint move when the hand stays behind the pre-grasp's tips all the way, else a palm line
-  // (TransitPath)
+  // it (recorded in status_); `from` is where the palm is. The transit to the pre-grasp goes
+  // over the objects when the goal gives their height, else in joint space when the hand stays
+  // behind the pre-grasp's tips all the way, else along a palm line (TransitPath)
   void plan_approach(const RobotState& state, const CartesianWaypoint& from, double time);
   // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
   // limit of the config); counts it in status_ otherwise

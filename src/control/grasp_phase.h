@@ -25,9 +25,9 @@ const char* to_string(GraspPhase phase);
 
 // How the arm went from its start pose to the approach's pre-grasp. Nothing but the approach
 // itself may pass the plane of the pre-grasp's fingertips (the objects are beyond it) below the
-// goal's transit_clear_z: a joint move that would is replaced by one over the objects, else by a
-// palm line, and when none is reachable the joint move runs and is counted
-// (GraspStatus::plans_unreachable).
+// goal's transit_clear_z: over the objects when the goal gives that height, else a joint move
+// that stays behind the plane, else a palm line, and when none is reachable the joint move runs
+// and is counted (GraspStatus::plans_unreachable).
 enum class TransitPath {
   kNone,           // no transit (the start was the pre-grasp, or no pre-grasp was reachable)
   kJoint,          // joint space, the hand behind the plane all the way
