@@ -53,6 +53,12 @@ TEST(ClutterStudy, ShortRunMakesItsAttemptsAndReportsARate) {
     // (no bound on target_error_mm here: in clutter a box also holds its occluders, so the
     // error is what it is; the alone-on-the-shelf bound is in clutter_vision_test)
     EXPECT_TRUE(rows[i][col("object")] == "none" || !rows[i][col("target_error_mm")].empty());
+    // every path of these attempts was planned inside the workspace and kept out of the shelf
+    // until the approach: nothing ran unreachable, nothing held the arm
+    EXPECT_EQ(rows[i][col("arm_plans_unreachable")], "0") << i;
+    EXPECT_EQ(rows[i][col("arm_ik_held")], "0") << i;
+    const std::string transit = rows[i][col("transit")];
+    EXPECT_TRUE(transit == "joint_over" || transit == "joint" || transit == "line") << transit;
   }
   const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["attempts"], 4);
