@@ -41,6 +41,17 @@ struct CartesianLimits {
 inline constexpr double kMinJerkPeakVelocity = 1.875;
 inline constexpr double kMinJerkPeakAcceleration = 5.773502691896258;  // 10 / sqrt(3)
 
+// the minimum-jerk blend s(u) = 10u^3 - 15u^4 + 6u^5 of the normalised time u (clamped to
+// [0, 1]), and its rate ds/du.
+inline double min_jerk(double u) {
+  u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+}
+inline double min_jerk_rate(double u) {
+  u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+  return 30.0 * u * u * (1.0 - u) * (1.0 - u);
+}
+
 // shortest duration [s] for a rest-to-rest minimum-jerk move of length distance whose peak speed
 // and acceleration stay within v_max and a_max (non-positive limits are ignored).
 double min_jerk_duration(double distance, double v_max, double a_max);

@@ -81,11 +81,6 @@ namespace {
 
 Eigen::Vector3d yaw_axis(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
 
-double min_jerk(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-}
-
 }  // namespace
 
 GraspController::GraspController(const PlatformGeometry& geometry,
@@ -152,6 +147,7 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
   };
   // the fallback: the longest reachable approach whose joint transit sweeps ahead (counted)
   JointMove sweeping;
+  ArmVector sweeping_end = ArmVector::Zero();
   CartesianTrajectory sweeping_approach;
   double sweeping_distance = -1.0;
   for (int quarters = 4; quarters >= 1; --quarters) {
@@ -193,14 +189,8 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
         const CartesianTrajectory down_fitted = fit_joint_speeds(
             geometry_.arm, down, config_.control_period, at_up, config_.arm_speed_fraction, dr);
         if (!dr.reachable) continue;
-        trajectory_ = down_fitted;
-        transit_ = over;
-        transit_end_q_ = up_q.q;
-        transit_t0_ = time;
-        in_transit_ = true;
-        trajectory_t0_ = time + transit_.duration();
+        begin_transit(over, up_q.q, down_fitted, time, TransitPath::kJointOver);
         triggers_from_ = trajectory_t0_ + down_fitted.segment_start_time(1);
-        status_.transit = TransitPath::kJointOver;
         return;
       }
     }
@@ -208,13 +198,7 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
                           config_.arm_speed_fraction);
     // else straight there in joint space, if the hand stays behind the plane
     if (joint_move_clear(joint, toward, plane)) {
-      trajectory_ = fitted;
-      transit_ = joint;
-      transit_end_q_ = pre_q.q;
-      transit_t0_ = time;
-      in_transit_ = true;
-      trajectory_t0_ = time + transit_.duration();
-      status_.transit = TransitPath::kJoint;
+      begin_transit(joint, pre_q.q, fitted, time, TransitPath::kJoint);
       return;
     }
     // a straight palm line from where the palm is, then the approach, no trigger before its end
@@ -235,19 +219,14 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
     }
     if (sweeping_distance < 0) {
       sweeping = joint;
+      sweeping_end = pre_q.q;
       sweeping_approach = fitted;
       sweeping_distance = distance;
-      transit_end_q_ = pre_q.q;
     }
   }
   if (sweeping_distance > 0) {
-    trajectory_ = sweeping_approach;
-    transit_ = sweeping;
-    transit_t0_ = time;
-    in_transit_ = true;
-    trajectory_t0_ = time + transit_.duration();
+    begin_transit(sweeping, sweeping_end, sweeping_approach, time, TransitPath::kJointSweeping);
     status_.approach_distance = sweeping_distance;
-    status_.transit = TransitPath::kJointSweeping;
     ++status_.plans_unreachable;
     return;
   }
@@ -264,6 +243,18 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
   trajectory_t0_ = time;
   status_.approach_distance = distance;
   ++status_.plans_unreachable;
+}
+
+void GraspController::begin_transit(const JointMove& move, const ArmVector& end_q,
+                                    const CartesianTrajectory& after, double time,
+                                    TransitPath path) {
+  transit_ = move;
+  transit_end_q_ = end_q;
+  transit_t0_ = time;
+  in_transit_ = true;
+  trajectory_ = after;
+  trajectory_t0_ = time + move.duration();
+  status_.transit = path;
 }
 
 bool GraspController::hand_clear(const ArmVector& q, const Eigen::Vector3d& toward,

@@ -51,6 +51,9 @@ class GraspController final : public Controller {
   // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
   // limit of the config); counts it in status_ otherwise
   bool check_plan();
+  // the joint move runs from `time`, then `after` (the rest of the way to the grasp pose)
+  void begin_transit(const JointMove& move, const ArmVector& end_q,
+                     const CartesianTrajectory& after, double time, TransitPath path);
   // the farthest the hand (palm and open fingertips) reaches along `toward` [m, world] with the
   // arm at q; whether every point of it is behind `plane` along `toward` or higher than the
   // goal's transit_clear_z, at q and over a joint move (sampled every kTransitCheckPeriod)
