@@ -638,7 +638,9 @@ void GraspController::begin_transport(double time) {
     lateral = object_.centre.y();
   }
   const Eigen::Vector3d place(goal_.place.data());
-  const Eigen::Vector3d lifted = arm_sample_.p + Eigen::Vector3d(0, 0, task.lift_height);
+  // lifted (and carried) high enough that the object clears the others (Goal::carry_clear_z)
+  Eigen::Vector3d lifted = arm_sample_.p + Eigen::Vector3d(0, 0, task.lift_height);
+  lifted.z() = std::max(lifted.z(), goal_.carry_clear_z);
   // the quickest reachable of: the hand at the place turned as it was grasped, or pointing
   // away from the shoulder (a place beside the arm is reached from the front); each straight
   // across, or through a point in front of the shoulder
@@ -649,7 +651,8 @@ void GraspController::begin_transport(double time) {
     const Eigen::Vector3d a = yaw_axis(yaw), across(-a.y(), a.x(), 0.0);
     Eigen::Vector3d palm_place = place - depth * a - lateral * across;
     palm_place.z() = place.z() + task.place_clearance;
-    const Eigen::Vector3d above = palm_place + Eigen::Vector3d(0, 0, task.lift_height);
+    Eigen::Vector3d above = palm_place + Eigen::Vector3d(0, 0, task.lift_height);
+    above.z() = std::max(above.z(), goal_.carry_clear_z);
     for (bool via_front : {false, true}) {
       CartesianTrajectory path({arm_sample_.p, arm_sample_.yaw});
       path.add({lifted, goal_.approach_yaw}, 0.0, task.transport);

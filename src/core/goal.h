@@ -28,6 +28,9 @@ struct Goal {
   // the approach (the planner's highest object top and a margin); +inf: nowhere, the hand stays
   // behind the approach's start (the grid study, whose planner sees no scene)
   double transit_clear_z = std::numeric_limits<double>::infinity();
+  // [m] world z the palm carries the grasped object at, from the lift to above the place, so
+  // that the object's bottom clears the other objects; -inf: the task's lift height only
+  double carry_clear_z = -std::numeric_limits<double>::infinity();
   // incremented by the planner for every new target; the controller restarts on a change.
   int id = 0;
 };

@@ -119,6 +119,8 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
   }
   // the arm may swing to the approach over every detected object, not through them
   g.transit_clear_z = highest_top(frame, detections, estimates, shelf_z) + kClearMargin;
+  // and carries the object with its bottom (on the shelf now) over them
+  g.carry_clear_z = g.transit_clear_z + (g.target[2] - shelf_z);
   // the grasped point goes to the bin centre at the height it had above the shelf
   g.place = {bin.x, bin.y, bin.bottom_z + (g.target[2] - shelf_z) + kPlaceClearance};
   return plan;

@@ -323,5 +323,30 @@ TEST(GraspController, TheTransitToTheApproachNeverSweepsThroughTheObjects) {
   EXPECT_GT(blind.worst, 0.05);
 }
 
+TEST(GraspController, TheTransportCarriesTheObjectAtTheGoalsCarryHeight) {
+  // the baseline lifts after its fixed close without sensing anything; from the lift's end to
+  // above the place the palm stays at the goal's carry height, then comes down to the place
+  const PlatformGeometry geometry;
+  GraspController c(geometry, config_of(ControllerKind::kBaseline));
+  RobotState s = at_home();
+  Goal g = nominal_goal();
+  g.carry_clear_z = 0.92;
+  double lowest = 10.0, highest = 0.0;
+  bool placed = false;
+  for (int i = 0; i < 6000 && !c.status().finished(); ++i) {
+    s.time = i / 300.0;
+    const JointCommand cmd = c.update(s, empty_frame(), g);
+    for (int j = 0; j < kArmJoints; ++j) s.arm_q[j] = cmd.arm[j].q_des;
+    const double z = palm_pose(geometry.arm, to_arm_vector(s.arm_q)).p.z();
+    if (c.status().phase == GraspPhase::kTransport) lowest = std::min(lowest, z);
+    if (c.status().phase != GraspPhase::kApproach) highest = std::max(highest, z);
+    placed = placed || c.status().phase == GraspPhase::kRelease;
+  }
+  ASSERT_TRUE(placed);
+  EXPECT_EQ(c.status().plans_unreachable, 0);
+  EXPECT_GT(lowest, g.carry_clear_z - 0.002);
+  EXPECT_LT(highest, g.carry_clear_z + 0.002);
+}
+
 }  // namespace
 }  // namespace rg
