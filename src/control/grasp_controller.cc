@@ -138,9 +138,9 @@ void GraspController::plan_approach(const RobotState& state, const CartesianWayp
                                     double time) {
   const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
   // side: straight in along the heading; from above: straight down onto the object. The arm
-  // goes to the pre-grasp in joint space (a Cartesian line from the start pose can pass the
-  // shoulder's axis), then straight in; the straight segment is shortened in quarters when the
-  // arm cannot follow it (the pre-grasp behind a near object leaves the workspace first)
+  // reaches the pre-grasp by one of the TransitPath kinds (grasp_phase.h), then goes straight
+  // in; the straight segment is shortened in quarters when the arm cannot follow it (the
+  // pre-grasp behind a near object leaves the workspace first)
   in_transit_ = false;
   const auto approach_time = [&](double distance) {
     return min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
