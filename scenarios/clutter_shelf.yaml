@@ -26,6 +26,9 @@ controller:
   kind: full
 task:
   time_limit: 15
+  # peak palm speed off the approach: at 0.5 m/s the place took 3.6 s (the paper: 2.6 s); above
+  # 0.75 the joints' speed limits bind (README, "Time per grasp")
+  speed: 0.75
 clutter:
   count: 5
   refill_below: 3

@@ -109,6 +109,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   tracker_.reset(state.arm_q);
   last_update_time_ = -1.0;
   have_object_ = false;
+  seen_between_.reset();
   retract_failed_ = false;
   plan_ = RegraspPlan{};
   // approach: from where the palm is, to a point behind the grasp pose, then straight in
@@ -313,6 +314,7 @@ void GraspController::reopen(double time, RegraspReason reason) {
   occlude_answered_ = status_.trigger == TriggerCause::kOcclude || occlude_answered_;
   status_.trigger = TriggerCause::kNone;
   have_object_ = false;
+  seen_between_.reset();
   open_q_ = nominal_q_;
   finger_mode_ = FingerMode::kOpenWithFields;
   // the hand opens where it is (its closed tips sit in the palm ray: no trigger meanwhile),
@@ -396,14 +398,13 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
     const ReflexParams& p = config_.reflex;
     const double d_palm = sensors.proximity[kPalm];
     if (d_palm < p.d_far) {
-      const double gap =
-          (frames_[kLeft].tip - frames_[kRight].tip).norm() - 2.0 * geometry_.finger.tip_radius;
-      const double d_l = sensors.proximity[kInL], d_r = sensors.proximity[kInR];
-      double radius = config_.grasp.default_radius;
-      if (d_l < p.d_in_thresh && d_r < p.d_in_thresh) {
-        radius = std::clamp(0.5 * (gap - d_l - d_r), 0.01, 0.08);
-      }
-      const double x_aim = geometry_.palm.tof_x + d_palm + radius;
+      // the circle the inward rays see now, else the last one they saw on this approach (the
+      // advancing tips have often passed the object's widest line when the palm ray triggers),
+      // else one of the default radius on the palm's axis
+      observe_between_tips(sensors);
+      SeenCircle circle{0.0, config_.grasp.default_radius};
+      if (seen_between_) circle = *seen_between_;
+      const double x_aim = geometry_.palm.tof_x + d_palm + centre_beyond_palm_hit(circle);
       for (Finger f : {kLeft, kRight}) {
         move_from_[f] = q_[f];
         move_to_[f] = reach(f, x_aim, frames_[f].tip.y(), 0.0);
@@ -443,6 +444,28 @@ FingerVector GraspController::reach(Finger f, double x, double y, double heading
   return r.q;
 }
 
+std::array<ContactGeometry, 2> GraspController::inward_surface(const SensorFrame& sensors) const {
+  std::array<ContactGeometry, 2> seen;
+  for (Finger f : {kLeft, kRight}) {
+    // what the inward ray sees: a surface point straight across from the tip
+    const double d_in = f == kLeft ? sensors.proximity[kInL] : sensors.proximity[kInR];
+    if (d_in < config_.reflex.d_in_thresh) {
+      const Eigen::Vector3d e_in = frames_[f].sensor_rotation.col(2);
+      seen[f].in_contact = true;
+      seen[f].point = frames_[f].tip + (geometry_.finger.tip_radius + d_in) * e_in;
+      seen[f].normal = e_in;
+    }
+  }
+  return seen;
+}
+
+void GraspController::observe_between_tips(const SensorFrame& sensors) {
+  const std::array<ContactGeometry, 2> seen = inward_surface(sensors);
+  if (seen[kLeft].in_contact && seen[kRight].in_contact) {
+    seen_between_ = circle_between_tips(seen, 0.01, 0.08);
+  }
+}
+
 void GraspController::start_squeeze() {
   still_since_ = -1.0;
   for (Finger f : {kLeft, kRight}) {
@@ -461,6 +484,7 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
   switch (status_.phase) {
     case GraspPhase::kApproach: {
       // the triggers of eq. (6) act on the approach to the target, not on the transit there
+      if (!in_transit_) observe_between_tips(sensors);
       if (on.triggering && !from_above_ && !in_transit_ && t >= triggers_from_) {
         TriggerConditions conditions = trigger_conditions(sensors, q_tip_, p);
         if (occlude_answered_) conditions.occlude = false;
@@ -575,19 +599,11 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
 GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& sensors,
                                                              double time) {
   const ReflexParams& p = config_.reflex;
-  std::array<ContactGeometry, 2> contacts, seen;
+  std::array<ContactGeometry, 2> contacts;
   for (Finger f : {kLeft, kRight}) {
     contacts[f] = contact_geometry(geometry_.finger, frames_[f], sensors.tip[f]);
-    // what the inward ray sees: a surface point straight across from the tip
-    const double d_in = f == kLeft ? sensors.proximity[kInL] : sensors.proximity[kInR];
-    if (d_in < p.d_in_thresh) {
-      const Eigen::Vector3d e_in = frames_[f].sensor_rotation.col(2);
-      seen[f].in_contact = true;
-      seen[f].point = frames_[f].tip + (geometry_.finger.tip_radius + d_in) * e_in;
-      seen[f].normal = e_in;
-    }
   }
-  object_ = estimate_object(contacts, seen);
+  object_ = estimate_object(contacts, inward_surface(sensors));
   if (!object_.valid) return RegraspStart::kNoPlan;
   // antipodal contacts that the palm sees: the grasp is geometrically fine, keep squeezing
   const bool antipodal = object_.two_contacts && object_.antipodal_error[0] < p.gamma_a &&

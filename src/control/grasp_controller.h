@@ -16,12 +16,15 @@
 // Pure: update() reads only its arguments, never allocates and never blocks; the only clock is
 // RobotState::time. A new Goal (a different id) restarts the machine.
 
+#include <optional>
+
 #include "control/command_bounds.h"
 #include "control/finger_kinematics.h"
 #include "control/grasp_controller_config.h"
 #include "control/grasp_phase.h"
 #include "control/input_guard.h"
 #include "control/joint_move.h"
+#include "control/object_estimate.h"
 #include "core/controller.h"
 
 namespace rg {
@@ -75,6 +78,10 @@ class GraspController final : public Controller {
   RegraspStart begin_regrasp(const SensorFrame& sensors, double time);
   void start_move(int waypoint, double time);
   void start_squeeze();
+  // the surface points the inward rays see (not valid where a ray sees nothing in d_in_thresh)
+  std::array<ContactGeometry, 2> inward_surface(const SensorFrame& sensors) const;
+  // remembers the circle between the tips when both inward rays see it (seen_between_)
+  void observe_between_tips(const SensorFrame& sensors);
   // joint angles that put finger f's tip at (x, y) with the heading nearest `heading`; a target
   // out of reach gives the nearest reachable pose and is counted in status_.ik_unreachable
   FingerVector reach(Finger f, double x, double y, double heading);
@@ -135,6 +142,7 @@ class GraspController final : public Controller {
   std::array<FingerVector, 2> open_q_{};                  // the open hand of this approach
   bool have_object_ = false;                              // an object estimate from the contacts
   ObjectEstimate object_{};
+  std::optional<SeenCircle> seen_between_;  // the last circle both inward rays saw, this approach
 };
 
 }  // namespace rg

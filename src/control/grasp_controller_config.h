@@ -41,7 +41,7 @@ struct TaskMotion {
 };
 
 struct GraspParams {
-  double squeeze_force = 4.0;        // [N] closing force per fingertip (force-controlled close)
+  double squeeze_force = 7.0;        // [N] closing force per fingertip (scenario.h: its sizing)
   double hold_stiffness = 200.0;     // [N/m] holds the tip on its closing line
   double hold_damping = 2.0;         // [N s/m]
   double min_close_time = 0.25;      // [s] closing before a re-grasp may be planned

@@ -65,4 +65,16 @@ ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
   return e;
 }
 
+SeenCircle circle_between_tips(const std::array<ContactGeometry, 2>& in_surface, double min_radius,
+                               double max_radius) {
+  // the rays run across the hand, so the two points are taken as the ends of a diameter
+  const double yl = in_surface[kLeft].point.y(), yr = in_surface[kRight].point.y();
+  return {0.5 * (yl + yr), std::clamp(0.5 * (yl - yr), min_radius, max_radius)};
+}
+
+double centre_beyond_palm_hit(const SeenCircle& c) {
+  // |y| >= r: the palm ray passes beside the circle; its hit is then taken as the centre's depth
+  return std::sqrt(std::max(c.radius * c.radius - c.y * c.y, 0.0));
+}
+
 }  // namespace rg

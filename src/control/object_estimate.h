@@ -37,4 +37,23 @@ ContactGeometry contact_geometry(const FingerGeometry& g, const FingerFrames& fr
 ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
                                const std::array<ContactGeometry, 2>& in_surface);
 
+// The object between the open tips as the proximity rays see it before any contact: the circle
+// through the two points the inward rays see (its centre's lateral offset and radius, gripper
+// frame), and how far its centre lies beyond the point the palm ray sees. The palm ray runs along
+// y = 0 and meets a circle centred at lateral offset y sqrt(r^2 - y^2) before its centre, so an
+// object off the palm's axis is nearer than d_palm + r: aimed at d_palm + r, the tips would close
+// on a chord ahead of its axis and squeeze it back into the palm.
+struct SeenCircle {
+  double y = 0.0;       // [m] centre's lateral offset, gripper frame
+  double radius = 0.0;  // [m]
+};
+
+// The circle through the inward rays' surface points (`point` of each; both must be valid),
+// its radius clamped to [min_radius, max_radius].
+SeenCircle circle_between_tips(const std::array<ContactGeometry, 2>& in_surface, double min_radius,
+                               double max_radius);
+
+// [m] from the palm ray's surface point to the circle's centre along x.
+double centre_beyond_palm_hit(const SeenCircle& c);
+
 }  // namespace rg

@@ -106,7 +106,9 @@ struct ReflexConfig {
 };
 
 struct GraspConfig {
-  double squeeze_force = 4.0;        // [N] per fingertip
+  // [N] per fingertip: holds the heaviest object of the shelf (a full can, 0.35 kg, mu 0.6 against
+  // the tips) at the transport's 2 m/s^2 with a safety factor of 2, m (g + a) S / (2 mu) = 6.9 N
+  double squeeze_force = 7.0;
   double hold_stiffness = 200.0;     // [N/m] keeps a closing tip on its line
   double min_close_time = 0.25;      // [s]
   double baseline_close_time = 0.8;  // [s]

@@ -54,5 +54,46 @@ TEST(ObjectEstimate, OneContactUsesTheOtherFingersRay) {
 
 TEST(ObjectEstimate, NoContactNoEstimate) { EXPECT_FALSE(estimate_object({}, {}).valid); }
 
+TEST(SeenCircle, TheInwardRaysPointsGiveTheOffsetAndTheRadius) {
+  for (double y : {-0.025, 0.0, 0.01, 0.025}) {
+    for (double r : {0.029, 0.0325, 0.04}) {
+      const Eigen::Vector3d c(0.1, y, 0.0);
+      // the left ray meets the circle's left side, the right ray its right side
+      const SeenCircle s =
+          circle_between_tips({on_circle(c, r, M_PI / 2), on_circle(c, r, -M_PI / 2)}, 0.01, 0.08);
+      EXPECT_NEAR(s.y, y, 1e-12);
+      EXPECT_NEAR(s.radius, r, 1e-12);
+      // the palm ray (y = 0) meets the circle at x = c.x - sqrt(r^2 - y^2): from there the
+      // centre is centre_beyond_palm_hit ahead, and on the axis that is the radius
+      const double palm_hit = c.x() - std::sqrt(r * r - y * y);
+      EXPECT_NEAR(palm_hit + centre_beyond_palm_hit(s), c.x(), 1e-12);
+      if (y == 0.0) {
+        EXPECT_NEAR(centre_beyond_palm_hit(s), r, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(SeenCircle, AnOffAxisObjectIsNearerThanThePalmReadingPlusItsRadius) {
+  // the 58.5 mm cup 25 mm off the palm's axis: d_palm + r would aim the tips 14 mm ahead of
+  // its axis, on a chord that squeezes it back into the palm
+  const SeenCircle s{0.025, 0.02925};
+  EXPECT_NEAR(s.radius - centre_beyond_palm_hit(s), 0.0141, 0.0005);
+  // beside the palm ray (|y| >= r) the ray does not meet the circle: no depth beyond the hit
+  EXPECT_EQ(centre_beyond_palm_hit({0.04, 0.03}), 0.0);
+}
+
+TEST(SeenCircle, TheRadiusIsClamped) {
+  const Eigen::Vector3d c(0.1, 0.0, 0.0);
+  EXPECT_EQ(
+      circle_between_tips({on_circle(c, 0.2, M_PI / 2), on_circle(c, 0.2, -M_PI / 2)}, 0.01, 0.08)
+          .radius,
+      0.08);
+  EXPECT_EQ(circle_between_tips({on_circle(c, 0.001, M_PI / 2), on_circle(c, 0.001, -M_PI / 2)},
+                                0.01, 0.08)
+                .radius,
+            0.01);
+}
+
 }  // namespace
 }  // namespace rg
