@@ -30,6 +30,8 @@ rows=(
   "depth_hi|nominal grasp depth 112 mm|task.grasp_depth=0.112"
   "set_down_lo|set-down tolerance 3 cm|task.set_down_tolerance=0.03"
   "set_down_hi|set-down tolerance 8 cm|task.set_down_tolerance=0.08"
+  "squeeze_lo|squeeze force 5 N|grasp.squeeze_force=5"
+  "squeeze_hi|squeeze force 10 N|grasp.squeeze_force=10"
   "table1_k10|field stiffnesses 10x Table I|reflex.k_out=200 reflex.k_fwd=300 reflex.k_in=120"
   # variations of the object (not unknowns: other objects); the planner hands the baseline the
   # object's width, as the paper's does

@@ -25,9 +25,27 @@ TEST_F(GraspTrialTest, EveryControllerPicksAndPlacesTheCupAtTheNominalLocation) 
     EXPECT_TRUE(r.record.success) << to_string(kind) << ": " << to_string(r.record.outcome);
     EXPECT_EQ(r.status.phase, GraspPhase::kDone);
     EXPECT_GT(r.record.time_to_grasp, 0.0);
-    // a firm grasp, not a crushing one: a few newtons per tip (squeeze force 4 N)
+    // a firm grasp, not a crushing one: a few newtons per tip (squeeze force 7 N)
     EXPECT_GT(r.record.peak_force, 1.0);
     EXPECT_LT(r.record.peak_force, 20.0);
+  }
+}
+
+// A cup 25 mm off the palm's axis: the palm ray meets its side behind its widest line, so a
+// close aimed at d_palm + r pinched it on a chord ahead of its axis and a 0.3 kg cup pivoted out
+// of the pinch on the lift (14 of the 16 cells of these two rows dropped). Aimed at the circle the
+// inward rays saw, the pinch holds it.
+TEST_F(GraspTrialTest, AnOffAxisHeavyCupIsPinchedAtItsWidestLine) {
+  Scenario heavy = s_;
+  heavy.object.mass = 0.3;
+  ModelPtr model = build_model(heavy);
+  GraspTrialRunner runner{model.get(), heavy};
+  for (double x : {-0.10, -0.15}) {
+    for (double y : {-0.025, 0.025}) {
+      const TrialResult r = runner.run(ControllerKind::kPartial, {x, y}, 1);
+      EXPECT_TRUE(r.record.success) << x << ", " << y << ": " << to_string(r.record.outcome);
+      EXPECT_EQ(r.status.trigger, TriggerCause::kNear) << x << ", " << y;
+    }
   }
 }
 
