@@ -398,10 +398,9 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
     const ReflexParams& p = config_.reflex;
     const double d_palm = sensors.proximity[kPalm];
     if (d_palm < p.d_far) {
-      // the circle the inward rays see now, else the last one they saw on this approach (the
+      // the last circle the inward rays saw on this approach, this tick's included (the
       // advancing tips have often passed the object's widest line when the palm ray triggers),
       // else one of the default radius on the palm's axis
-      observe_between_tips(sensors);
       SeenCircle circle{0.0, config_.grasp.default_radius};
       if (seen_between_) circle = *seen_between_;
       const double x_aim = geometry_.palm.tof_x + d_palm + centre_beyond_palm_hit(circle);

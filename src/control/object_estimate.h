@@ -40,7 +40,7 @@ ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
 // The object between the open tips as the proximity rays see it before any contact: the circle
 // through the two points the inward rays see (its centre's lateral offset and radius, gripper
 // frame), and how far its centre lies beyond the point the palm ray sees. The palm ray runs along
-// y = 0 and meets a circle centred at lateral offset y sqrt(r^2 - y^2) before its centre, so an
+// y = 0 and meets a circle centred at lateral offset y at sqrt(r^2 - y^2) before its centre, so an
 // object off the palm's axis is nearer than d_palm + r: aimed at d_palm + r, the tips would close
 // on a chord ahead of its axis and squeeze it back into the palm.
 struct SeenCircle {
