@@ -29,6 +29,10 @@ task:
   # peak palm speed off the approach: at 0.5 m/s the place took 3.6 s (the paper: 2.6 s); above
   # 0.75 the joints' speed limits bind (README, "Time per grasp")
   speed: 0.75
+  # the carry passes its via points (lifted, above the bin) without stopping: 0.25 took the place
+  # from 3.1 to 2.7 s at the same success; 0.5 (2.2 s) let 6 objects pivot out of the pinch
+  # under the lift's and the carry's accelerations at once (README, "Time per grasp")
+  transport_blend: 0.25
 clutter:
   count: 5
   refill_below: 3

@@ -54,7 +54,8 @@ CartesianTrajectory scaled_in_time(const CartesianTrajectory& path, double facto
   for (int i = 0; i < path.size(); ++i) {
     const MinJerkSegment& s = path.segment(i);
     // a zero-duration step stays a step
-    out.add(s.goal, s.duration > 0 ? s.duration * factor : 0.0, CartesianLimits{0, 0, 0, 0, 0});
+    out.add(s.goal, s.duration > 0 ? s.duration * factor : 0.0, CartesianLimits{0, 0, 0, 0, 0},
+            path.segment_blend(i));
   }
   return out;
 }

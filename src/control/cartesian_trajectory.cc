@@ -64,16 +64,24 @@ void CartesianTrajectory::reset(const CartesianWaypoint& start) {
 }
 
 bool CartesianTrajectory::add(const CartesianWaypoint& goal, double duration,
-                              const CartesianLimits& limits) {
-  if (count_ >= kMaxSegments || !finite(goal) || !std::isfinite(duration)) return false;
+                              const CartesianLimits& limits, double blend) {
+  if (count_ >= kMaxSegments || !finite(goal) || !std::isfinite(duration) ||
+      !std::isfinite(blend)) {
+    return false;
+  }
   MinJerkSegment& seg = segments_[count_];
   seg.start = count_ == 0 ? start_ : segments_[count_ - 1].goal;
   // keep the yaw continuous: the stored goal yaw is the unwrapped end of this segment.
   seg.goal = goal;
   seg.goal.yaw = seg.start.yaw + wrap_angle(goal.yaw - seg.start.yaw);
   seg.duration = duration > 0.0 ? duration : segment_duration(seg.start, seg.goal, limits);
-  start_times_[count_] = total_duration_;
-  total_duration_ += seg.duration;
+  blend = count_ == 0 ? 0.0 : std::clamp(blend, 0.0, 1.0);
+  const double overlap =
+      count_ == 0 ? 0.0 : blend * std::min(seg.duration, segments_[count_ - 1].duration);
+  blends_[count_] = blend;
+  start_times_[count_] = total_duration_ - overlap;
+  // a blended move never ends before the one it overlaps
+  total_duration_ = std::max(total_duration_, start_times_[count_] + seg.duration);
   ++count_;
   return true;
 }
@@ -92,7 +100,21 @@ CartesianSample CartesianTrajectory::sample(double t) const {
   // the last segment that has started (segments are few; a linear scan is cheapest).
   int i = 0;
   while (i + 1 < count_ && t >= start_times_[i + 1]) ++i;
-  return segments_[i].sample(t - start_times_[i]);
+  CartesianSample out = segments_[i].sample(t - start_times_[i]);
+  // a blend: the earlier segments still running add what they have left to go
+  for (int j = i - 1; j >= 0; --j) {
+    const MinJerkSegment& seg = segments_[j];
+    const double tj = t - start_times_[j];
+    if (tj >= seg.duration) continue;
+    const CartesianSample sj = seg.sample(tj);
+    out.p += sj.p - seg.goal.p;
+    out.v += sj.v;
+    out.a += sj.a;
+    out.yaw += sj.yaw - seg.goal.yaw;
+    out.yaw_rate += sj.yaw_rate;
+    out.yaw_acceleration += sj.yaw_acceleration;
+  }
+  return out;
 }
 
 }  // namespace rg

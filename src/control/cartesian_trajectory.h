@@ -5,9 +5,12 @@
 //   s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5,  tau = t / T,
 // so velocity and acceleration are zero at both ends and continuous everywhere; the yaw follows
 // the same s(tau) the short way round. A CartesianTrajectory chains up to kMaxSegments of them
-// (approach, lift, transport, ...), each starting where the previous one ends. Fixed capacity,
-// no heap. Positions in metres (world frame), yaw in radians about world z, time in seconds
-// measured from the trajectory's start.
+// (approach, lift, transport, ...), each starting where the previous one ends. A segment may
+// start before the previous one has ended (a blend): the trajectory is then the sum of the
+// segments' displacements, p(t) = p0 + sum_i (g_i - g_{i-1}) s((t - t_i) / T_i), which cuts the
+// via point's corner instead of stopping at it and still ends at rest on the last goal. Fixed
+// capacity, no heap. Positions in metres (world frame), yaw in radians about world z, time in
+// seconds measured from the trajectory's start.
 
 #include <Eigen/Core>
 #include <array>
@@ -79,9 +82,12 @@ class CartesianTrajectory {
 
   // drop every segment and start (and hold) at start.
   void reset(const CartesianWaypoint& start);
-  // append a move to goal taking duration [s]; duration <= 0 picks it from limits.
-  // False (and nothing added) when full or an input is not finite.
-  bool add(const CartesianWaypoint& goal, double duration, const CartesianLimits& limits = {});
+  // append a move to goal taking duration [s]; duration <= 0 picks it from limits. blend in
+  // [0, 1]: the move starts blend x the shorter of its and the previous move's durations before
+  // the previous one ends (0: rest-to-rest at the via point). False (and nothing added) when
+  // full or an input is not finite.
+  bool add(const CartesianWaypoint& goal, double duration, const CartesianLimits& limits = {},
+           double blend = 0.0);
 
   // the state at time t [s]; before 0 the start, after duration() the last goal, at rest.
   CartesianSample sample(double t) const;
@@ -94,11 +100,14 @@ class CartesianTrajectory {
   const MinJerkSegment& segment(int i) const { return segments_[i]; }
   // start time [s] of segment i.
   double segment_start_time(int i) const { return start_times_[i]; }
+  // the blend segment i was added with (0 for the first).
+  double segment_blend(int i) const { return blends_[i]; }
 
  private:
   CartesianWaypoint start_;
   std::array<MinJerkSegment, kMaxSegments> segments_{};
   std::array<double, kMaxSegments> start_times_{};
+  std::array<double, kMaxSegments> blends_{};
   int count_ = 0;
   double total_duration_ = 0.0;
 };

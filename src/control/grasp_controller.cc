@@ -673,10 +673,10 @@ void GraspController::begin_transport(double time) {
       path.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
       if (via_front) {
         path.add({front_of_shoulder(lifted, above, lifted.z()), 0.5 * (goal_.approach_yaw + yaw)},
-                 0.0, task.transport);
+                 0.0, task.transport, task.transport_blend);
       }
-      path.add({above, yaw}, 0.0, task.transport);
-      path.add({palm_place, yaw}, 0.0, task.transport);
+      path.add({above, yaw}, 0.0, task.transport, task.transport_blend);
+      path.add({palm_place, yaw}, 0.0, task.transport, task.transport_blend);
       TrajectoryReach r;
       const CartesianTrajectory fitted =
           fit_joint_speeds(geometry_.arm, path, config_.control_period, tracker_.swivel_selector(),

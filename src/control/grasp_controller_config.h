@@ -35,6 +35,7 @@ struct TaskMotion {
   double approach_speed = 0.25;     // [m/s] peak speed on it
   CartesianLimits transport{0.5, 2.0, 2.0, 8.0, 0.2};  // everything else
   double lift_height = 0.10;                           // [m]
+  double transport_blend = 0.0;    // overlap of the carry's moves at its via points (scenario.h)
   double place_clearance = 0.005;  // [m] palm height above the grasp height when releasing
   double release_time = 0.4;       // [s] fingers opening before the hand withdraws
   double retract_distance = 0.08;  // [m] back along -approach after release

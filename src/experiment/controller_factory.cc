@@ -56,6 +56,7 @@ GraspControllerConfig make_controller_config(const Scenario& s, ControllerKind k
   c.task.approach_speed = t.approach_speed;
   c.task.transport = {t.speed, t.acceleration, 2.0, 8.0, 0.2};
   c.task.lift_height = t.lift_height;
+  c.task.transport_blend = t.transport_blend;
   c.task.release_time = t.release_time;
   c.task.retract_distance = t.retract_distance;
 

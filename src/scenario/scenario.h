@@ -141,8 +141,11 @@ struct TaskConfig {
   double speed = 0.5;               // [m/s] peak palm speed elsewhere
   double acceleration = 2.0;        // [m/s^2]
   double lift_height = 0.10;        // [m]
-  double release_time = 0.4;        // [s]
-  double retract_distance = 0.08;   // [m]
+  // the carry's via points (lifted, above the place) are passed without stopping: each move
+  // starts this fraction of the shorter of it and the previous move before that one ends
+  double transport_blend = 0.0;
+  double release_time = 0.4;       // [s]
+  double retract_distance = 0.08;  // [m]
   // [m] success: xy moved at most this from release to rest; it tells a cup set down (the opening
   // fingers nudge it 1-4 cm) from one dropped from height or knocked away
   double set_down_tolerance = 0.05;

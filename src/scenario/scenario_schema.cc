@@ -284,6 +284,8 @@ Keys make_keys() {
   add_number(k, "task.acceleration", RG_FIELD(task.acceleration), {0.01, 50},
              "peak palm acceleration [m/s^2]");
   add_number(k, "task.lift_height", RG_FIELD(task.lift_height), {0, 1}, "lift height [m]");
+  add_number(k, "task.transport_blend", RG_FIELD(task.transport_blend), {0, 1},
+             "overlap of the carry's moves at its via points (0: stop at each) [fraction]");
   add_number(k, "task.release_time", RG_FIELD(task.release_time), {0, 10},
              "hand opening time at the place location [s]");
   add_number(k, "task.retract_distance", RG_FIELD(task.retract_distance), {0, 1},

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "control/arm_reach.h"
+
 namespace rg {
 namespace {
 
@@ -116,6 +118,60 @@ TEST(CartesianTrajectory, CapacityAndBadInputAreRefused) {
   EXPECT_FALSE(traj.add(waypoint(std::nan(""), 0, 0, 0), 0.1));
   EXPECT_FALSE(traj.add(waypoint(0, 0, 0, 0), std::nan("")));
   EXPECT_EQ(traj.size(), 0);
+}
+
+TEST(CartesianTrajectory, ABlendCutsTheViaPointsCornerAndEndsAtRestOnTheGoal) {
+  // a lift of 0.1 m, then 0.4 m across: rest-to-rest it stops at the via point
+  const CartesianWaypoint start = waypoint(0, 0, 0, 0), lifted = waypoint(0, 0, 0.1, 0);
+  const CartesianWaypoint across = waypoint(0.4, 0, 0.1, 1.0);
+  CartesianTrajectory stop(start), blend(start);
+  ASSERT_TRUE(stop.add(lifted, 0.6));
+  ASSERT_TRUE(stop.add(across, 1.2));
+  ASSERT_TRUE(blend.add(lifted, 0.6));
+  ASSERT_TRUE(blend.add(across, 1.2, {}, 0.5));
+  // the second move starts half of the shorter move (0.3 s) early
+  EXPECT_NEAR(blend.segment_start_time(1), 0.3, 1e-12);
+  EXPECT_NEAR(blend.duration(), stop.duration() - 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(blend.segment_blend(1), 0.5);
+  // at the old via point's time the blended palm is moving, sideways and up at once
+  const CartesianSample mid = blend.sample(0.45);
+  EXPECT_GT(mid.v.x(), 0.01);
+  EXPECT_GT(mid.v.z(), 0.01);
+  EXPECT_LT(mid.p.z(), 0.1);
+  EXPECT_GT(mid.p.x(), 0.0);
+  // the sum of the two moves is their sum at every instant, and the velocity its derivative
+  for (double t = 0.0; t <= blend.duration(); t += 0.01) {
+    const CartesianSample s = blend.sample(t);
+    const double u1 = min_jerk(t / 0.6), u2 = min_jerk((t - 0.3) / 1.2);
+    EXPECT_NEAR(s.p.z(), 0.1 * u1, 1e-12);
+    EXPECT_NEAR(s.p.x(), 0.4 * u2, 1e-12);
+    EXPECT_NEAR(s.yaw, 1.0 * u2, 1e-12);
+    const double h = 1e-6;
+    const Eigen::Vector3d dp = (blend.sample(t + h).p - blend.sample(t - h).p) / (2 * h);
+    if (t > h && t < blend.duration() - h) EXPECT_LT((dp - s.v).norm(), 1e-6);
+  }
+  // it ends on the goal, at rest
+  const CartesianSample end = blend.sample(blend.duration());
+  EXPECT_LT((end.p - across.p).norm(), 1e-12);
+  EXPECT_LT(end.v.norm(), 1e-12);
+  EXPECT_NEAR(end.yaw, 1.0, 1e-12);
+  // blend 0 is the rest-to-rest chain
+  CartesianTrajectory zero(start);
+  ASSERT_TRUE(zero.add(lifted, 0.6));
+  ASSERT_TRUE(zero.add(across, 1.2, {}, 0.0));
+  for (double t = 0.0; t <= stop.duration(); t += 0.05) {
+    EXPECT_LT((zero.sample(t).p - stop.sample(t).p).norm(), 1e-15);
+  }
+}
+
+TEST(CartesianTrajectory, ABlendIsKeptWhenThePathIsSlowed) {
+  CartesianTrajectory path(waypoint(0, 0, 0, 0));
+  ASSERT_TRUE(path.add(waypoint(0, 0, 0.1, 0), 0.5));
+  ASSERT_TRUE(path.add(waypoint(0.3, 0, 0.1, 0), 1.0, {}, 0.4));
+  const CartesianTrajectory slow = scaled_in_time(path, 2.0);
+  EXPECT_NEAR(slow.duration(), 2.0 * path.duration(), 1e-12);
+  EXPECT_NEAR(slow.segment_start_time(1), 2.0 * path.segment_start_time(1), 1e-12);
+  EXPECT_LT((slow.sample(1.0).p - path.sample(0.5).p).norm(), 1e-12);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "control/arm_ik.h"
 #include "control/grasp_controller_config.h"
@@ -346,6 +347,63 @@ TEST(GraspController, TheTransportCarriesTheObjectAtTheGoalsCarryHeight) {
   EXPECT_EQ(c.status().plans_unreachable, 0);
   EXPECT_GT(lowest, g.carry_clear_z - 0.002);
   EXPECT_LT(highest, g.carry_clear_z + 0.002);
+}
+
+TEST(GraspController, ABlendedCarryMovesSidewaysOnlyNearTheCarryHeight) {
+  // with task.transport_blend the carry starts before the lift has ended and comes down before
+  // it has arrived; minimum-jerk moves that overlap by a quarter of the shorter one leave the
+  // lift at least s(3/4) = 0.896 done when the carry starts, so wherever the palm has moved
+  // sideways (more than 5 mm from the lift's start or the place) it is within 10.4 % of the
+  // climb below the carry height
+  const PlatformGeometry geometry;
+  GraspControllerConfig config = config_of(ControllerKind::kBaseline);
+  config.task.transport_blend = 0.25;
+  GraspController c(geometry, config);
+  RobotState s = at_home();
+  Goal g = nominal_goal();
+  g.carry_clear_z = 0.92;
+  Eigen::Vector3d lift_start = Eigen::Vector3d::Constant(std::nan(""));
+  double lowest_sideways = 10.0, longest_carry = 0.0;
+  bool placed = false;
+  std::vector<Eigen::Vector3d> carried;
+  for (int i = 0; i < 6000 && !c.status().finished(); ++i) {
+    s.time = i / 300.0;
+    const GraspPhase before = c.status().phase;
+    const JointCommand cmd = c.update(s, empty_frame(), g);
+    for (int j = 0; j < kArmJoints; ++j) s.arm_q[j] = cmd.arm[j].q_des;
+    const Eigen::Vector3d p = palm_pose(geometry.arm, to_arm_vector(s.arm_q)).p;
+    const GraspPhase now = c.status().phase;
+    if (before != GraspPhase::kLift && now == GraspPhase::kLift) lift_start = p;
+    if (now == GraspPhase::kLift || now == GraspPhase::kTransport || now == GraspPhase::kPlace) {
+      carried.push_back(p);
+    }
+    placed = placed || now == GraspPhase::kRelease;
+  }
+  ASSERT_TRUE(placed);
+  ASSERT_TRUE(lift_start.allFinite());
+  ASSERT_GT(carried.size(), 10u);
+  EXPECT_EQ(c.status().plans_unreachable, 0);
+  const Eigen::Vector3d place = carried.back();
+  const auto sideways = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+  };
+  for (const Eigen::Vector3d& p : carried) {
+    longest_carry = std::max(longest_carry, sideways(p, lift_start));
+    if (sideways(p, lift_start) > 0.005 && sideways(p, place) > 0.005) {
+      lowest_sideways = std::min(lowest_sideways, p.z());
+    }
+  }
+  ASSERT_GT(longest_carry, 0.1);  // it did carry
+  const double climb = g.carry_clear_z - lift_start.z();
+  ASSERT_GT(climb, 0.05);
+  EXPECT_GT(lowest_sideways, g.carry_clear_z - 0.104 * climb);
+  // and it never stops between its ends (a rest-to-rest carry is at rest at each via point)
+  double slowest = 10.0;
+  const int margin = 30;  // 0.1 s at each end, where it starts from and comes to rest
+  for (std::size_t k = margin + 1; k + margin < carried.size(); ++k) {
+    slowest = std::min(slowest, (carried[k] - carried[k - 1]).norm() * 300.0);
+  }
+  EXPECT_GT(slowest, 0.02);
 }
 
 }  // namespace
