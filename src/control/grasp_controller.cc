@@ -402,7 +402,11 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
       // advancing tips have often passed the object's widest line when the palm ray triggers),
       // else one of the default radius on the palm's axis
       SeenCircle circle{0.0, config_.grasp.default_radius};
-      if (seen_between_) circle = *seen_between_;
+      if (seen_between_) {
+        circle = *seen_between_;
+      } else {
+        ++status_.aim_assumed;
+      }
       const double x_aim = geometry_.palm.tof_x + d_palm + centre_beyond_palm_hit(circle);
       for (Finger f : {kLeft, kRight}) {
         move_from_[f] = q_[f];

@@ -48,6 +48,10 @@ struct GraspStatus {
   // finger IK targets outside the finger's reach or joint limits, replaced by the nearest
   // reachable tip position (finger_ik.h); counted, never clamped in silence
   int ik_unreachable = 0;
+  // aimed closes (the reflex controllers' trigger with the palm ray within d_far) for which the
+  // inward rays had seen no circle on the approach: the object was assumed on the palm's axis
+  // with GraspParams::default_radius (counted: a fallback, never silent)
+  int aim_assumed = 0;
   // arm: controller ticks whose palm pose no swivel reached (the last joint target was held),
   // and swivel steps above its rate limit (arm_swivel.h)
   int arm_ik_held = 0;

@@ -366,6 +366,7 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     a.arm_plans_unreachable = g.plans_unreachable;
     a.return_joint_space = !home_reachable;
     a.arm_ik_held = g.arm_ik_held;
+    a.aim_assumed = g.aim_assumed;
     if (g.grasp_time >= 0) a.pick_time = g.grasp_time - t0;
     if (g.grasp_time >= 0 && release_at >= 0) a.place_time = release_at - g.grasp_time;
 

@@ -53,13 +53,14 @@ struct ClutterAttempt {
   std::string trigger_hits;
   std::string fault;
   // the plan and the arm
-  double approach_yaw = 0.0;        // [rad] about world z
-  double approach_distance = 0.0;   // [m] the straight segment after any shortening
-  std::string transit = "none";     // how the arm reached the pre-grasp (TransitPath)
-  int retry = 0;                    // failed attempts on this object before (a retry turns the yaw)
-  int arm_plans_unreachable = 0;    // paths no shortening made reachable (they ran, counted)
-  int arm_ik_held = 0;              // controller ticks that held the last arm target
-  int return_held = 0;              // ticks the move back to the camera-clear pose held
+  double approach_yaw = 0.0;       // [rad] about world z
+  double approach_distance = 0.0;  // [m] the straight segment after any shortening
+  std::string transit = "none";    // how the arm reached the pre-grasp (TransitPath)
+  int retry = 0;                   // failed attempts on this object before (a retry turns the yaw)
+  int arm_plans_unreachable = 0;   // paths no shortening made reachable (they ran, counted)
+  int arm_ik_held = 0;             // controller ticks that held the last arm target
+  int aim_assumed = 0;  // aimed closes at an object the inward rays had not seen (GraspStatus)
+  int return_held = 0;  // ticks the move back to the camera-clear pose held
   int arm_pixels_in_boxes = 0;      // robot pixels inside the detection boxes of its picture
   bool return_joint_space = false;  // no Cartesian path home was reachable: moved in joint space
   // the target's end: bin | shelf | shelf_fallen | elsewhere (none for a false positive)

@@ -91,7 +91,8 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
                   {"home_joint_moves", s.home_joint_moves},
                   {"retries", s.retries},
                   {"objects_given_up", s.gave_up},
-                  {"arm_pixels_in_detection_boxes", s.arm_pixels_in_boxes}};
+                  {"arm_pixels_in_detection_boxes", s.arm_pixels_in_boxes},
+                  {"aims_at_an_unseen_object", s.aim_assumed}};
   nlohmann::ordered_json paper;
   paper["attempts"] = 117;
   paper["successes"] = 106;
@@ -117,7 +118,7 @@ const char* const kClutterCsvHeader =
     "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault,"
     "approach_yaw_deg,approach_distance_m,transit,retry,regrasp_kinds,trigger_hits,arm_plans_"
     "unreachable,"
-    "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up";
+    "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up,aim_assumed";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
   std::ostringstream r;
@@ -133,7 +134,7 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << fmt(a.approach_distance, 3) << ',' << a.transit << ',' << a.retry << ',' << a.regrasp_kinds
     << ',' << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
     << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.arm_pixels_in_boxes << ','
-    << a.object_end << ',' << (a.gave_up ? 1 : 0);
+    << a.object_end << ',' << (a.gave_up ? 1 : 0) << ',' << a.aim_assumed;
   return r.str();
 }
 
@@ -153,6 +154,7 @@ ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
     s.home_joint_moves += a.return_joint_space;
     s.retries += a.retry > 0;
     s.gave_up += a.gave_up;
+    s.aim_assumed += a.aim_assumed;
     if (a.target_error >= 0) {
       error += a.target_error;
       ++located;
@@ -344,9 +346,9 @@ void print_clutter_table(std::FILE* out, const ClutterSummary& s) {
   std::fprintf(out,
                "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d moves "
                "home in joint space, %d retries with a turned approach, %d objects given up, %d "
-               "arm pixels in detection boxes\n",
+               "arm pixels in detection boxes, %d aims at an object the inward rays had not seen\n",
                s.arm_plans_unreachable, s.arm_ik_held, s.home_joint_moves, s.retries, s.gave_up,
-               s.arm_pixels_in_boxes);
+               s.arm_pixels_in_boxes, s.aim_assumed);
   for (const std::string& e : s.scene_ends) std::fprintf(out, "  %s\n", e.c_str());
 }
 

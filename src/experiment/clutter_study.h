@@ -47,6 +47,7 @@ struct ClutterSummary {
   // objects given up, and robot pixels in detection boxes over every picture
   int arm_plans_unreachable = 0;
   int arm_ik_held = 0;
+  int aim_assumed = 0;
   int home_joint_moves = 0;  // moves home in joint space: no Cartesian path was reachable
   int retries = 0;
   int gave_up = 0;

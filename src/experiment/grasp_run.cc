@@ -93,6 +93,12 @@ void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
     std::fprintf(out, "finger IK targets out of reach (nearest reachable used instead): %d\n",
                  rec.ik_unreachable);
   }
+  if (rec.aim_assumed > 0) {
+    std::fprintf(out,
+                 "aimed closes with no object seen between the tips (assumed on the palm's axis, "
+                 "default radius): %d\n",
+                 rec.aim_assumed);
+  }
   if (rec.arm_ik_held > 0 || rec.arm_plans_unreachable > 0) {
     std::fprintf(out,
                  "arm: %d controller ticks held the last joint target (palm pose out of reach), "

@@ -180,6 +180,7 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
     rec.regrasp_reasons += to_string(result.status.regrasp_reasons[i]);
   }
   rec.ik_unreachable = result.status.ik_unreachable;
+  rec.aim_assumed = result.status.aim_assumed;
   rec.arm_ik_held = result.status.arm_ik_held;
   rec.arm_swivel_jumps = result.status.arm_swivel_jumps;
   rec.arm_plans_unreachable = result.status.plans_unreachable;

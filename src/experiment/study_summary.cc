@@ -80,6 +80,7 @@ ControllerSummary summarize_controller(const std::string& name,
     ++s.outcome_counts[static_cast<int>(r->outcome)];
     regrasp_sum += r->regrasps;
     s.command_violations += r->command_violations;
+    s.aim_assumed += r->aim_assumed;
     if (r->outcome != TrialOutcome::kSimFault) {
       forces.push_back(r->peak_force);
       grip_forces.push_back(r->peak_grip_force);
@@ -237,6 +238,7 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     e["peak_force_median_n"] = rounded(c.peak_force_median_n, 3);
     e["peak_grip_force_max_n"] = rounded(c.peak_grip_force_max_n, 3);
     e["command_violations"] = c.command_violations;
+    e["aim_assumed"] = c.aim_assumed;
     e["sim_faults"] = c.sim_faults;
     Json& warnings = e["sim_fault_warnings"];
     warnings = Json::object();
@@ -338,6 +340,12 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
                    "note: %s had %d simulation faults (%s): their physics is not trustworthy "
                    "(trials.csv fault column)\n",
                    c.name.c_str(), c.sim_faults, names.c_str());
+    }
+    if (c.aim_assumed > 0) {
+      std::fprintf(out,
+                   "note: %s aimed %d closes at an object its inward rays had not seen (assumed on "
+                   "the palm's axis; trials.csv aim_assumed)\n",
+                   c.name.c_str(), c.aim_assumed);
     }
     if (c.command_violations > 0) {
       std::fprintf(out,

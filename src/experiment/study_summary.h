@@ -50,6 +50,7 @@ struct ControllerSummary {
   // safety: over trials that are not sim faults; NaN when none
   double peak_grip_force_max_n = 0.0;
   int command_violations = 0;  // summed over all trials
+  int aim_assumed = 0;         // aimed closes that assumed the object (trials.csv aim_assumed)
   int sim_faults = 0;          // trials whose physics MuJoCo flagged (outcome sim_fault)
   // (warning name, trials) for the sim faults, by name: "mjWARN_BADQACC" from the fault text
   std::vector<std::pair<std::string, int>> sim_fault_warnings;

@@ -21,7 +21,7 @@ namespace {
 
 constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
                                          "dropped", "timeout", "sim_fault"};
-constexpr int kColumns = 36;
+constexpr int kColumns = 37;
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
@@ -153,7 +153,7 @@ const std::string& trial_csv_header() {
       "obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,"
       "obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,"
       "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,"
-      "arm_plans_unreachable";
+      "arm_plans_unreachable,aim_assumed";
   return header;
 }
 
@@ -196,7 +196,7 @@ std::string format_trial_row(const TrialRecord& r) {
   out += ',' + std::to_string(r.release_contacts) + ',';
   append_measured(out, r.set_down_mm, 2);
   out += ',' + std::to_string(r.arm_ik_held) + ',' + std::to_string(r.arm_swivel_jumps) + ',' +
-         std::to_string(r.arm_plans_unreachable);
+         std::to_string(r.arm_plans_unreachable) + ',' + std::to_string(r.aim_assumed);
   return out;
 }
 
@@ -255,6 +255,7 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
   r.arm_ik_held = parse_int(f[33], "arm_ik_held", where);
   r.arm_swivel_jumps = parse_int(f[34], "arm_swivel_jumps", where);
   r.arm_plans_unreachable = parse_int(f[35], "arm_plans_unreachable", where);
+  r.aim_assumed = parse_int(f[36], "aim_assumed", where);
   return r;
 }
 

@@ -55,6 +55,7 @@ struct TrialRecord {
   double grasp_dx_mm = kNotMeasured, grasp_dy_mm = kNotMeasured, grasp_dz_mm = kNotMeasured;
   double first_contact_time = -1.0;  // [s] first finger-object contact (-1: none)
   int ik_unreachable = 0;            // finger IK targets replaced by the nearest reachable one
+  int aim_assumed = 0;  // aimed closes with no circle seen: object assumed on the palm's axis
   // the arm: controller ticks that held the last joint target (no swivel reached the palm pose),
   // swivel steps above its rate limit, and planned paths not all reachable (arm_reach.h)
   int arm_ik_held = 0;

@@ -115,6 +115,32 @@ TEST(GraspController, PalmProximityTriggersTheGraspEarly) {
   EXPECT_EQ(c.status().trigger, TriggerCause::kNear);
 }
 
+TEST(GraspController, AnAimAtAnObjectTheInwardRaysNeverSawIsCounted) {
+  // the palm ray triggers; with nothing seen between the tips the aim assumes the object on the
+  // palm's axis with the default radius, and says so
+  for (bool seen : {false, true}) {
+    GraspController c(PlatformGeometry{}, config_of(ControllerKind::kFull));
+    RobotState s = at_home();
+    SensorFrame f = empty_frame();
+    c.update(s, f, nominal_goal());
+    s.time = 0.5;
+    f.proximity[kPalm] = 0.045;
+    if (seen) f.proximity[kInL] = f.proximity[kInR] = 0.02;
+    c.update(s, f, nominal_goal());
+    ASSERT_EQ(c.status().phase, GraspPhase::kClosing);
+    EXPECT_EQ(c.status().aim_assumed, seen ? 0 : 1) << seen;
+  }
+  // the baseline does not aim: nothing to assume
+  GraspController b(PlatformGeometry{}, config_of(ControllerKind::kBaseline));
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  b.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kPalm] = 0.045;
+  b.update(s, f, nominal_goal());
+  EXPECT_EQ(b.status().aim_assumed, 0);
+}
+
 TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
   GraspController c(PlatformGeometry{}, config_of(ControllerKind::kPartial));
   RobotState s = at_home();
