@@ -6,6 +6,6 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${RG_BUILD_DIR:-$root/build}"
 out="${1:-$root/out/grid_cup}"
-"$root/scripts/build.sh"
+RG_BUILD_TARGETS=reflexgrasp "$root/scripts/build.sh"
 cd "$root"
 "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --jobs "$(nproc)" --out "$out"
