@@ -103,42 +103,36 @@ TEST(GraspController, FieldsBendTheReflexFingersAwayFromAnObstacle) {
   EXPECT_LT(pushed.finger[kMcp].kp, free.finger[kMcp].kp);  // compliant while the field acts
 }
 
-TEST(GraspController, PalmProximityTriggersTheGraspEarly) {
-  GraspController c(PlatformGeometry{}, config_of(ControllerKind::kFull));
+// one tick of approach, then the palm ray at 45 mm (inside d_near) and the inward rays at d_in
+GraspStatus after_palm_trigger(ControllerKind kind, double d_in) {
+  GraspController c(PlatformGeometry{}, config_of(kind));
   RobotState s = at_home();
   SensorFrame f = empty_frame();
   c.update(s, f, nominal_goal());
   s.time = 0.5;
   f.proximity[kPalm] = 0.045;
+  f.proximity[kInL] = f.proximity[kInR] = d_in;
   c.update(s, f, nominal_goal());
-  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
-  EXPECT_EQ(c.status().trigger, TriggerCause::kNear);
+  return c.status();
+}
+
+TEST(GraspController, PalmProximityTriggersTheGraspEarly) {
+  const GraspStatus status = after_palm_trigger(ControllerKind::kFull, 0.2);
+  EXPECT_EQ(status.phase, GraspPhase::kClosing);
+  EXPECT_EQ(status.trigger, TriggerCause::kNear);
 }
 
 TEST(GraspController, AnAimAtAnObjectTheInwardRaysNeverSawIsCounted) {
   // the palm ray triggers; with nothing seen between the tips the aim assumes the object on the
   // palm's axis with the default radius, and says so
-  for (bool seen : {false, true}) {
-    GraspController c(PlatformGeometry{}, config_of(ControllerKind::kFull));
-    RobotState s = at_home();
-    SensorFrame f = empty_frame();
-    c.update(s, f, nominal_goal());
-    s.time = 0.5;
-    f.proximity[kPalm] = 0.045;
-    if (seen) f.proximity[kInL] = f.proximity[kInR] = 0.02;
-    c.update(s, f, nominal_goal());
-    ASSERT_EQ(c.status().phase, GraspPhase::kClosing);
-    EXPECT_EQ(c.status().aim_assumed, seen ? 0 : 1) << seen;
-  }
+  const GraspStatus unseen = after_palm_trigger(ControllerKind::kFull, 0.2);
+  ASSERT_EQ(unseen.phase, GraspPhase::kClosing);
+  EXPECT_EQ(unseen.aim_assumed, 1);
+  const GraspStatus seen = after_palm_trigger(ControllerKind::kFull, 0.02);
+  ASSERT_EQ(seen.phase, GraspPhase::kClosing);
+  EXPECT_EQ(seen.aim_assumed, 0);
   // the baseline does not aim: nothing to assume
-  GraspController b(PlatformGeometry{}, config_of(ControllerKind::kBaseline));
-  RobotState s = at_home();
-  SensorFrame f = empty_frame();
-  b.update(s, f, nominal_goal());
-  s.time = 0.5;
-  f.proximity[kPalm] = 0.045;
-  b.update(s, f, nominal_goal());
-  EXPECT_EQ(b.status().aim_assumed, 0);
+  EXPECT_EQ(after_palm_trigger(ControllerKind::kBaseline, 0.2).aim_assumed, 0);
 }
 
 TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
