@@ -31,7 +31,7 @@ struct GripperConfig {
   BoardIds ids;  // fixed in the board's firmware (fdcan.h, dxl_control.cpp)
   GripperRanges ranges;
   bool wrist_bus = false;       // hw.board_wrist_bus: else the wrist slot is sent limp
-  double state_hz = 500.0;      // hw.board_state_hz: the board's state timer (the emulator's)
+  double state_hz = 199.1;      // hw.board_state_hz: the board's state timer (the emulator's)
   double contact_force = 0.05;  // [N] fz above this reads as contact (sensors.contact_force_floor)
   JointTarget wrist_hold{0.0, 0.0, 3.0, 0.1, 0.0};  // bus 4 in use: the group's demo gains
 };

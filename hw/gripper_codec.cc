@@ -25,10 +25,14 @@ void put_p16(std::uint32_t p, std::uint8_t* out) {
 }
 std::uint32_t get_p16(const std::uint8_t* in) { return (std::uint32_t{in[0]} << 8) | in[1]; }
 
-CanFrame fd_frame(std::uint32_t id) {
+// The board sends without bit-rate switch: its FDCAN1 is initialised FD_NO_BRS (fdcan.c), which
+// overrides the BRS its transmit headers ask for; what we send switches to the 5 Mbit/s data
+// phase its DBTP is set to (hw/README.md "Buses and ids").
+enum class Sender { kController, kBoard };
+CanFrame fd_frame(std::uint32_t id, Sender sender) {
   CanFrame f;
   f.id = id;
-  f.flags = CanFrame::kFd | CanFrame::kBrs;
+  f.flags = sender == Sender::kBoard ? CanFrame::kFd : CanFrame::kFd | CanFrame::kBrs;
   f.len = kBoardFrameBytes;
   return f;
 }
@@ -98,14 +102,15 @@ void pair(std::uint8_t a, std::uint8_t b, const GripperRanges& r, double& m, boo
 }  // namespace
 
 CanFrame encode_board_mode(const BoardIds& ids, BoardMode mode) {
-  CanFrame f = fd_frame(ids.mode);
+  CanFrame f = fd_frame(ids.mode, Sender::kController);
   f.data[7] = static_cast<std::uint8_t>(mode);
   return f;
 }
 
 std::array<CanFrame, 2> encode_gripper_command(const BoardIds& ids, const GripperCommand& c,
                                                const JointTarget& wrist, const GripperRanges& r) {
-  std::array<CanFrame, 2> out{fd_frame(ids.left_command), fd_frame(ids.right_command)};
+  std::array<CanFrame, 2> out{fd_frame(ids.left_command, Sender::kController),
+                              fd_frame(ids.right_command, Sender::kController)};
   for (int f = 0; f < 2; ++f) {
     for (int k = 0; k < kBoardPerFinger; ++k) {
       put_command(c[f * kFingerJointsPerFinger + kOurJoint[k]], r, &out[f].data[k * kSlotBytes]);
@@ -117,7 +122,7 @@ std::array<CanFrame, 2> encode_gripper_command(const BoardIds& ids, const Grippe
 
 CanFrame encode_gripper_joints(const BoardIds& ids, const GripperJoints& s,
                                const GripperRanges& r) {
-  CanFrame f = fd_frame(ids.joint_state);
+  CanFrame f = fd_frame(ids.joint_state, Sender::kBoard);
   for (int k = 0; k < kBoardJoints - 1; ++k) {
     const int j = kStateFinger[k] * kFingerJointsPerFinger + kOurJoint[kStateSlot[k]];
     put_state(s.q[j], s.qd[j], s.tau[j], r, &f.data[k * kStateSlotBytes]);
@@ -128,7 +133,7 @@ CanFrame encode_gripper_joints(const BoardIds& ids, const GripperJoints& s,
 
 CanFrame encode_gripper_sensors(const BoardIds& ids, const GripperSensors& s,
                                 const GripperRanges& r) {
-  CanFrame f = fd_frame(ids.sensors);
+  CanFrame f = fd_frame(ids.sensors, Sender::kBoard);
   for (int t = 0; t < 2; ++t) {
     const FingertipContact& c = s.tip[t];
     // the board clamps these before packing (pack_reply48_sens)

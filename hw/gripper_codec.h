@@ -12,8 +12,9 @@
 //   sensors,       id 2, FD 48 bytes: per tip fx fy fz theta phi (12 bits), 5 raw ToF bytes per
 //                  finger, the palm ToF byte
 //
-// The board sends both state frames on its own timer, not in answer to a command. Gains and
-// torques travel multiplied by the board's scales (KP_SCALE, KD_SCALE, T_SCALE = 50).
+// The board sends both state frames on its own timer (TIM3, about 199 Hz), not in answer to a
+// command, as FD frames without bit-rate switch. Gains and torques travel multiplied by the
+// board's scales (KP_SCALE, KD_SCALE, T_SCALE = 50).
 
 #include <array>
 #include <cstdint>

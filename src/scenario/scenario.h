@@ -197,7 +197,7 @@ struct HwConfig {
   std::array<double, 7> drive_kd_max = {5, 5, 5, 5, 5, 5, 5};  // [N m s/rad] KD_MAX in flash
   std::string board_firmware = "eb563df";                      // the gripper board's layout
   bool board_wrist_bus = false;   // Dynamixel bus 4 (the board's wrist roll) in use
-  double board_state_hz = 500.0;  // [Hz] the board's state timer
+  double board_state_hz = 199.1;  // [Hz] the board's state timer (TIM3, hw/README.md)
 };
 
 struct Scenario {

@@ -145,6 +145,29 @@ TEST(FirmwareBytes, BoardModeFrame) {
   EXPECT_EQ(encode_board_mode(BoardIds{}, BoardMode::kPositionControl).data[7], 0xFD);
 }
 
+// eb563df's transmit headers ask for BRS, but its FDCAN1 is initialised FD_NO_BRS (fdcan.c
+// 97c616c, the .ioc), so the state frames leave without it; ours switch to the 5 Mbit/s data
+// phase the board's DBTP is set to. The decoders take a state frame either way.
+TEST(FirmwareBytes, BoardSendsFdWithoutBitRateSwitchAndWeSendWithIt) {
+  const GripperRanges r;
+  const BoardIds ids;
+  const CanFrame joints = encode_gripper_joints(ids, GripperJoints{}, r);
+  const CanFrame sensors = encode_gripper_sensors(ids, GripperSensors{}, r);
+  EXPECT_EQ(joints.flags, CanFrame::kFd);
+  EXPECT_EQ(sensors.flags, CanFrame::kFd);
+  EXPECT_EQ(encode_board_mode(ids, BoardMode::kCurrentControl).flags,
+            CanFrame::kFd | CanFrame::kBrs);
+  for (const CanFrame& f : encode_gripper_command(ids, GripperCommand{}, JointTarget{}, r)) {
+    EXPECT_EQ(f.flags, CanFrame::kFd | CanFrame::kBrs);
+  }
+  DecodeStats stats;
+  GripperJoints got;
+  CanFrame switched = joints;
+  switched.flags |= CanFrame::kBrs;
+  EXPECT_EQ(decode_gripper_joints(joints, ids, r, got, stats), DecodeResult::kOk);
+  EXPECT_EQ(decode_gripper_joints(switched, ids, r, got, stats), DecodeResult::kOk);
+}
+
 TEST(FirmwareBytes, BoardCommandFrames) {
   const GripperRanges r;
   GripperCommand c{};
