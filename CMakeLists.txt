@@ -65,7 +65,8 @@ target_link_libraries(rg_control PUBLIC Eigen3::Eigen)
 set(RG_WIRE_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hw/mit_motor_codec.cc
                 ${CMAKE_CURRENT_SOURCE_DIR}/hw/drive_firmware.cc
                 ${CMAKE_CURRENT_SOURCE_DIR}/hw/gripper_codec.cc
-                ${CMAKE_CURRENT_SOURCE_DIR}/hw/can_config.cc)
+                ${CMAKE_CURRENT_SOURCE_DIR}/hw/can_config.cc
+                ${CMAKE_CURRENT_SOURCE_DIR}/hw/wire_clamps.cc)
 add_library(rg_wire STATIC ${RG_WIRE_SRC})
 target_include_directories(rg_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rg_wire PUBLIC rg_control)

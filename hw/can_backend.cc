@@ -342,6 +342,7 @@ Status CanBackend::write(const JointCommand& command) {
   }
   clamped_ += static_cast<std::uint64_t>(limited.clamped);
   for (int i = 0; i < kCommandJoints; ++i) clamped_by_joint_[i] += limited.clamped_by_joint[i];
+  clamped_by_kind_ += limited.by_kind;
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config_.motors[i];
     if (transport_->send(encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges)) !=
@@ -458,6 +459,7 @@ std::string CanBackend::report() const {
     sep = ", ";
   }
   if (*sep == ',') out += ")";
+  if (clamped_by_kind_.total() > 0) out += "; by field: " + clamp_counts_text(clamped_by_kind_);
   std::uint64_t missing = 0;
   for (std::uint64_t n : missing_) missing += n;
   if (missing + wrong_motor_ > 0) {

@@ -52,6 +52,7 @@ class CanBackend final : public Backend {
   const DecodeStats& decode_stats() const { return decode_; }
   const Transport& transport() const { return *transport_; }
   std::uint64_t clamped_fields() const { return clamped_; }
+  const ClampCounts& clamped_by_kind() const { return clamped_by_kind_; }
   // Since activation: replies that never came (per device) and replies from the wrong motor.
   const std::array<std::uint64_t, kDevices>& missing_replies() const { return missing_; }
   std::uint64_t wrong_motor_replies() const { return wrong_motor_; }
@@ -102,6 +103,7 @@ class CanBackend final : public Backend {
   std::string fault_, stop_reason_;
   std::uint64_t clamped_ = 0;
   std::array<std::uint64_t, kCommandJoints> clamped_by_joint_{};
+  ClampCounts clamped_by_kind_;
   int unconfirmed_exits_ = 0;
 
   struct Expected {

@@ -53,8 +53,14 @@ LimitResult CommandLimiter::apply(JointCommand& command) const {
       return result;
     }
     const JointLimits& l = limits_[i];
-    const int n = clamp_field(t.q_des, l.q) + clamp_field(t.qd_des, l.qd) +
-                  clamp_field(t.tau_ff, l.tau) + clamp_field(t.kp, l.kp) + clamp_field(t.kd, l.kd);
+    const bool arm = i < kArmJoints;
+    const int pv = clamp_field(t.q_des, l.q) + clamp_field(t.qd_des, l.qd);
+    const int tau = clamp_field(t.tau_ff, l.tau);
+    const int gain = clamp_field(t.kp, l.kp) + clamp_field(t.kd, l.kd);
+    const int n = pv + tau + gain;
+    result.by_kind[ClampKind::kPositionVelocity] += pv;
+    result.by_kind[arm ? ClampKind::kArmTorque : ClampKind::kFingerTorque] += tau;
+    result.by_kind[arm ? ClampKind::kArmGain : ClampKind::kFingerGain] += gain;
     result.clamped += n;
     result.clamped_by_joint[i] = n;
   }

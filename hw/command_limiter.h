@@ -9,6 +9,7 @@
 #include "core/joint_command.h"
 #include "hw/can_config.h"
 #include "hw/quantize.h"
+#include "hw/wire_clamps.h"
 
 namespace rg::hw {
 
@@ -22,6 +23,7 @@ struct LimitResult {
   int non_finite = -1;  // first joint (0..6 arm, 7..14 fingers) with a NaN/inf field, else -1
   int clamped = 0;      // fields changed by clamping
   std::array<int, kCommandJoints> clamped_by_joint{};
+  ClampCounts by_kind;  // the same fields by kind (wire_clamps.h)
 };
 
 class CommandLimiter {

@@ -17,10 +17,12 @@ struct Range {
 // decode -> encode dropping a code, e.g. 12 -> 11 for t in [-18, 18]).
 inline constexpr double kCodeSlack = 1e-6;
 
+// Whether float_to_uint saturates `x` to a range end (the clamp wire_clamps.h counts).
+inline bool saturates(double x, Range r) { return !(x >= r.min) || x > r.max; }
+
 inline std::uint32_t float_to_uint(double x, Range r, int bits) {
   const double top = static_cast<double>((1u << bits) - 1);
-  if (!(x >= r.min)) x = r.min;
-  if (x > r.max) x = r.max;
+  if (saturates(x, r)) x = x > r.max ? r.max : r.min;
   const double u = (x - r.min) * top / (r.max - r.min) + kCodeSlack;
   return u >= top ? (1u << bits) - 1 : static_cast<std::uint32_t>(u);
 }

@@ -103,6 +103,14 @@ void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
     std::fprintf(out, "commands outside joint or torque limits: %d (first at %s)\n",
                  rec.command_violations, r.first_command_violation.c_str());
   }
+  hw::ClampCounts clamps;
+  for (int k = 0; k < hw::kClampKinds; ++k)
+    clamps.n[k] = static_cast<std::uint64_t>(rec.wire_clamps[k]);
+  if (clamps.total() > 0) {
+    std::fprintf(out, "command fields the wire clamped (sim.wire_codecs): %llu (%s)\n",
+                 static_cast<unsigned long long>(clamps.total()),
+                 hw::clamp_counts_text(clamps).c_str());
+  }
 }
 
 }  // namespace rg

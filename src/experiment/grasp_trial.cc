@@ -187,6 +187,9 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   rec.peak_force = backend.peak_tip_force();
   rec.peak_grip_force = backend.peak_grip_force();
   rec.command_violations = command_check.violations();
+  for (int k = 0; k < hw::kClampKinds; ++k) {
+    rec.wire_clamps[k] = static_cast<int>(backend.wire_clamps().n[k]);
+  }
   result.first_command_violation = command_check.first();
 
   const Pose3 end = backend.body_pose(object_body);

@@ -80,6 +80,12 @@ ControllerSummary summarize_controller(const std::string& name,
     ++s.outcome_counts[static_cast<int>(r->outcome)];
     regrasp_sum += r->regrasps;
     s.command_violations += r->command_violations;
+    bool clamped = false;
+    for (int k = 0; k < hw::kClampKinds; ++k) {
+      s.wire_clamps.n[k] += static_cast<std::uint64_t>(r->wire_clamps[k]);
+      clamped = clamped || r->wire_clamps[k] > 0;
+    }
+    s.wire_clamp_trials += clamped;
     if (r->outcome != TrialOutcome::kSimFault) {
       forces.push_back(r->peak_force);
       grip_forces.push_back(r->peak_grip_force);
@@ -237,6 +243,11 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     e["peak_force_median_n"] = rounded(c.peak_force_median_n, 3);
     e["peak_grip_force_max_n"] = rounded(c.peak_grip_force_max_n, 3);
     e["command_violations"] = c.command_violations;
+    Json& clamps = e["wire_clamps"];
+    for (int k = 0; k < hw::kClampKinds; ++k) {
+      clamps[hw::clamp_kind_name(static_cast<hw::ClampKind>(k))] = c.wire_clamps.n[k];
+    }
+    e["wire_clamp_trials"] = c.wire_clamp_trials;
     e["sim_faults"] = c.sim_faults;
     Json& warnings = e["sim_fault_warnings"];
     warnings = Json::object();
@@ -344,6 +355,13 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
                    "note: %s sent %d commands outside joint or torque limits (trials.csv "
                    "command_violations)\n",
                    c.name.c_str(), c.command_violations);
+    }
+    if (c.wire_clamps.total() > 0) {
+      std::fprintf(out,
+                   "note: %s: the wire clamped %llu command fields in %d trials (%s; trials.csv "
+                   "wire_clamps_*)\n",
+                   c.name.c_str(), static_cast<unsigned long long>(c.wire_clamps.total()),
+                   c.wire_clamp_trials, hw::clamp_counts_text(c.wire_clamps).c_str());
     }
   }
 }

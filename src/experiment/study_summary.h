@@ -50,7 +50,11 @@ struct ControllerSummary {
   // safety: over trials that are not sim faults; NaN when none
   double peak_grip_force_max_n = 0.0;
   int command_violations = 0;  // summed over all trials
-  int sim_faults = 0;          // trials whose physics MuJoCo flagged (outcome sim_fault)
+  // sim.wire_codecs: command fields saturated at the wire's range ends, summed over all trials
+  // by hw::ClampKind, and the trials with any
+  hw::ClampCounts wire_clamps;
+  int wire_clamp_trials = 0;
+  int sim_faults = 0;  // trials whose physics MuJoCo flagged (outcome sim_fault)
   // (warning name, trials) for the sim faults, by name: "mjWARN_BADQACC" from the fault text
   std::vector<std::pair<std::string, int>> sim_fault_warnings;
   int cells_expected = 0;    // grid cells

@@ -21,7 +21,8 @@ namespace {
 
 constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
                                          "dropped", "timeout", "sim_fault"};
-constexpr int kColumns = 36;
+constexpr int kBaseColumns = 36;  // then one wire_clamps_<kind> column per hw::ClampKind
+constexpr int kColumns = kBaseColumns + hw::kClampKinds;
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
@@ -147,13 +148,20 @@ TrialOutcome outcome_from_string(const std::string& name) {
 }
 
 const std::string& trial_csv_header() {
-  static const std::string header =
-      "controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,"
-      "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,"
-      "obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,"
-      "obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,"
-      "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,"
-      "arm_plans_unreachable";
+  static const std::string header = [] {
+    std::string h =
+        "controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,"
+        "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,"
+        "obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,"
+        "obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,"
+        "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,"
+        "arm_plans_unreachable";
+    for (int k = 0; k < hw::kClampKinds; ++k) {
+      h += ",wire_clamps_";
+      h += hw::clamp_kind_name(static_cast<hw::ClampKind>(k));
+    }
+    return h;
+  }();
   return header;
 }
 
@@ -197,6 +205,7 @@ std::string format_trial_row(const TrialRecord& r) {
   append_measured(out, r.set_down_mm, 2);
   out += ',' + std::to_string(r.arm_ik_held) + ',' + std::to_string(r.arm_swivel_jumps) + ',' +
          std::to_string(r.arm_plans_unreachable);
+  for (int n : r.wire_clamps) out += ',' + std::to_string(n);
   return out;
 }
 
@@ -255,6 +264,11 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
   r.arm_ik_held = parse_int(f[33], "arm_ik_held", where);
   r.arm_swivel_jumps = parse_int(f[34], "arm_swivel_jumps", where);
   r.arm_plans_unreachable = parse_int(f[35], "arm_plans_unreachable", where);
+  for (int k = 0; k < hw::kClampKinds; ++k) {
+    const std::string column =
+        std::string("wire_clamps_") + hw::clamp_kind_name(static_cast<hw::ClampKind>(k));
+    r.wire_clamps[k] = parse_int(f[kBaseColumns + k], column.c_str(), where);
+  }
   return r;
 }
 

@@ -11,7 +11,11 @@
 //   regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,
 //   obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,
 //   obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,
-//   ik_unreachable,regrasp_reasons,release_contacts,set_down_mm
+//   ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,
+//   arm_plans_unreachable,wire_clamps_arm_tau,wire_clamps_arm_gain,wire_clamps_finger_tau,
+//   wire_clamps_finger_gain,wire_clamps_pos_vel
+// wire_clamps_* count the command fields sim.wire_codecs saturated at the wire's range ends, per
+// field and controller tick (hw/wire_clamps.h); 0 with the codecs off.
 // success is 0|1; outcome is one of success|missed|knocked_over|dropped|timeout|sim_fault.
 // Sentinels: time_to_grasp_s and first_contact_time_s are -1 when it never happened,
 // release_contacts is -1 when the controller never released; the mm/deg columns from obj_start_x_mm

@@ -2,8 +2,11 @@
 // One finished trial of a study: a row of trials.csv. Offsets in millimetres (DESIGN.md §5),
 // times in simulated seconds.
 
+#include <array>
 #include <limits>
 #include <string>
+
+#include "hw/wire_clamps.h"
 
 namespace rg {
 
@@ -66,6 +69,9 @@ struct TrialRecord {
   // its end position (NaN without a release).
   int release_contacts = -1;
   double set_down_mm = kNotMeasured;
+  // sim.wire_codecs: command fields the wire's encoders saturated over the trial (one per field
+  // per controller tick), indexed by hw::ClampKind; all zero with the codecs off.
+  std::array<int, hw::kClampKinds> wire_clamps{};
 };
 
 }  // namespace rg

@@ -89,6 +89,7 @@ void SimBackend::reset(const std::array<double, kArmJoints>& arm_q,
   peak_tip_force_ = 0.0;
   peak_grip_force_ = 0.0;
   first_finger_contact_time_ = -1.0;
+  wire_clamps_ = {};
   motor_tau_.fill(0.0);
   // hold the initial pose until the first command arrives
   for (int i = 0; i < kArmJoints; ++i) command_.arm[i] = {arm_q[i], 0, 0, 0, 0};
@@ -188,7 +189,7 @@ Status SimBackend::write(const JointCommand& command) {
   }
   for (int i = 0; i < kFingerJoints; ++i) clamp_target(command_.finger[i], map_.finger_joint[i]);
   // after the clamp, as CanBackend::write() clamps before it encodes
-  if (wire_) command_ = wire_->command(command_);
+  if (wire_) command_ = wire_->command(command_, &wire_clamps_);
 
   // advance to the next controller tick
   const std::int64_t end = controller_.next_step();

@@ -64,6 +64,9 @@ class SimBackend final : public Backend {
   // [s] start of the first physics step since reset with a contact between a finger geom (a body
   // under l_base or r_base) and body "object"; -1 while there has been none (ground truth).
   double first_finger_contact_time() const { return first_finger_contact_time_; }
+  // Command fields the wire codecs saturated since reset, by kind (sim.wire_codecs; all zero
+  // without it): one per field per write().
+  const hw::ClampCounts& wire_clamps() const { return wire_clamps_; }
   // Contacts between a finger geom and body "object" in the current contact list (the last
   // physics step's): the hand holds the object, ground truth.
   int finger_object_contacts() const;
@@ -106,6 +109,7 @@ class SimBackend final : public Backend {
   SensorFrame ideal_{};
   std::array<double, kFingerJoints> motor_tau_{};
   std::optional<WireQuantizer> wire_;  // set by sim.wire_codecs
+  hw::ClampCounts wire_clamps_;
 };
 
 }  // namespace rg

@@ -10,7 +10,9 @@ WireQuantizer::WireQuantizer(const Scenario& scenario) : config_(hw::default_can
   hw::check_can_config(config_);  // the drives' layouts and ranges are the configured ones
 }
 
-JointCommand WireQuantizer::command(const JointCommand& c) const {
+JointCommand WireQuantizer::command(const JointCommand& c, hw::ClampCounts* clamps) const {
+  // nothing is clamped unseen: what the encoders below saturate is counted first
+  if (clamps != nullptr) *clamps += hw::count_wire_clamps(c, config_);
   JointCommand out = c;
   hw::DecodeStats stats;
   for (int i = 0; i < kArmJoints; ++i) {

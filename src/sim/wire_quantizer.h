@@ -9,6 +9,7 @@
 #include "core/robot_state.h"
 #include "core/sensor_frame.h"
 #include "hw/can_config.h"
+#include "hw/wire_clamps.h"
 #include "scenario/scenario.h"
 
 namespace rg {
@@ -17,8 +18,9 @@ class WireQuantizer {
  public:
   explicit WireQuantizer(const Scenario& scenario);
 
-  // What the drives and the board decode from the command CanBackend::write() would send.
-  JointCommand command(const JointCommand& c) const;
+  // What the drives and the board decode from the command CanBackend::write() would send. The
+  // fields the encoders saturate are added to `clamps` (one per field per call) when given.
+  JointCommand command(const JointCommand& c, hw::ClampCounts* clamps = nullptr) const;
   // What CanBackend::read() would decode from the replies to this state (the timestamp and the
   // sample's validity flags travel unchanged).
   void state(RobotState& state, SensorFrame& sensors) const;

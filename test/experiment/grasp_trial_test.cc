@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scenario/scenario_loader.h"
+#include "support/lab_drives.h"
 
 namespace rg {
 namespace {
@@ -45,6 +46,31 @@ TEST_F(GraspTrialTest, AnOffAxisHeavyCupIsPinchedAtItsWidestLine) {
       const TrialResult r = runner.run(ControllerKind::kPartial, {x, y}, 1);
       EXPECT_TRUE(r.record.success) << x << ", " << y << ": " << to_string(r.record.outcome);
       EXPECT_EQ(r.status.trigger, TriggerCause::kNear) << x << ", " << y;
+    }
+  }
+}
+
+// sim.wire_codecs with default drives (KD_MAX 5): j1..j4's kd of 12, 12, 6, 6 cannot travel, so
+// the wire saturates those four fields on every controller tick, and the record says so.
+TEST_F(GraspTrialTest, TheWireClampsOfATrialAreInItsRecord) {
+  Scenario s = rg::testing::with_lab_drives(s_);
+  s.sim.wire_codecs = true;
+  s.hw.drive_kd_max = {5, 5, 5, 5, 5, 5, 5};
+  s.task.time_limit = 1.0;
+  ASSERT_GT(s.arm.kd[3], 5.0);
+  ASSERT_LE(s.arm.kd[4], 5.0);
+  for (bool on : {true, false}) {
+    s.sim.wire_codecs = on;
+    const GraspTrialRunner runner{model_.get(), s};
+    int ticks = 0;
+    const TrialResult r =
+        runner.run(ControllerKind::kFull, {0.0, 0.0}, 1, [&](const TrialTick&) { ++ticks; });
+    const auto& n = r.record.wire_clamps;
+    EXPECT_GT(ticks, 250);
+    EXPECT_EQ(n[static_cast<int>(hw::ClampKind::kArmGain)], on ? 4 * ticks : 0);
+    for (hw::ClampKind k : {hw::ClampKind::kArmTorque, hw::ClampKind::kFingerTorque,
+                            hw::ClampKind::kFingerGain, hw::ClampKind::kPositionVelocity}) {
+      EXPECT_EQ(n[static_cast<int>(k)], 0) << hw::clamp_kind_name(k);
     }
   }
 }

@@ -228,5 +228,37 @@ TEST(StudySummary, SimFaultsAreCountedByWarningAndLeftOutOfTheForces) {
   EXPECT_EQ(j["controllers"]["baseline"]["sim_faults"], 0);
 }
 
+TEST(StudySummary, WireClampsAreSummedByKindPrintedAndWritten) {
+  const StudyInfo info = grid_info();
+  std::vector<TrialRecord> rows = {faulted(0, "", 1.0, 0), faulted(1, "", 1.0, 0),
+                                   faulted(2, "", 1.0, 0)};
+  rows[0].wire_clamps = {0, 0, 800, 0, 0};
+  rows[2].wire_clamps = {1, 0, 12, 0, 0};
+  const StudySummary s = summarize_study(rows, info);
+  const ControllerSummary* full = s.find("full");
+  ASSERT_NE(full, nullptr);
+  EXPECT_EQ(full->wire_clamps[hw::ClampKind::kFingerTorque], 812u);
+  EXPECT_EQ(full->wire_clamps[hw::ClampKind::kArmTorque], 1u);
+  EXPECT_EQ(full->wire_clamps.total(), 813u);
+  EXPECT_EQ(full->wire_clamp_trials, 2);
+  const nlohmann::ordered_json j = summary_to_json(s);
+  EXPECT_EQ(j["controllers"]["full"]["wire_clamps"]["finger_tau"], 812);
+  EXPECT_EQ(j["controllers"]["full"]["wire_clamps"]["pos_vel"], 0);
+  EXPECT_EQ(j["controllers"]["full"]["wire_clamp_trials"], 2);
+  EXPECT_EQ(j["controllers"]["baseline"]["wire_clamps"]["finger_tau"], 0);
+  char* buf = nullptr;
+  std::size_t len = 0;
+  std::FILE* f = open_memstream(&buf, &len);
+  print_summary_table(f, s);
+  std::fclose(f);
+  const std::string text(buf, len);
+  std::free(buf);
+  EXPECT_NE(text.find("note: full: the wire clamped 813 command fields in 2 trials (arm_tau 1, "
+                      "finger_tau 812"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("note: baseline: the wire clamped"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace rg

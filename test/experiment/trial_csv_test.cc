@@ -71,6 +71,7 @@ TrialRecord awkward(int cell) {
   r.arm_ik_held = 12;
   r.arm_swivel_jumps = 1;
   r.arm_plans_unreachable = 2;
+  r.wire_clamps = {1, 2, 812 + cell, 0, 5};
   return r;
 }
 
@@ -115,6 +116,7 @@ void expect_same(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.arm_ik_held, b.arm_ik_held);
   EXPECT_EQ(a.arm_swivel_jumps, b.arm_swivel_jumps);
   EXPECT_EQ(a.arm_plans_unreachable, b.arm_plans_unreachable);
+  EXPECT_EQ(a.wire_clamps, b.wire_clamps);
 }
 
 TEST(TrialCsv, OutcomeNamesRoundTrip) {
@@ -160,16 +162,17 @@ TEST(TrialCsv, RowUsesFixedFormats) {
   r.set_down_mm = 1.25;
   r.arm_ik_held = 7;
   r.arm_plans_unreachable = 1;
+  r.wire_clamps = {0, 3, 812, 0, 1};
   EXPECT_EQ(format_trial_row(r),
             "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3,"
             "512.50,50.00,448.12,-251.00,755.00,1.50,0.00,2.20,120.00,3.46,-1.00,0.9500,2,,4,1.25,"
-            "7,0,1");
+            "7,0,1,0,3,812,0,1");
   // the sentinels: never lifted, never released, never touched
   TrialRecord none;
   none.controller = "partial";
   EXPECT_EQ(format_trial_row(none),
             "partial,0,0,0,0.00,0.00,0,missed,-1.0000,0.0000,0,,0.000,,,0.000,0,"
-            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0");
+            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0");
 }
 
 TEST(TrialCsv, RoundTripsAwkwardStrings) {

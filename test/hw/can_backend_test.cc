@@ -134,5 +134,27 @@ TEST(CanBackend, HoldAndCloseOverUdpMatchesTheSimulationWithinQuantization) {
   EXPECT_NE(b.report().find("stop: deactivated"), std::string::npos) << b.report();
 }
 
+TEST(CanBackend, EveryClampedFieldIsCountedByKindAndReported) {
+  Scenario s;
+  EmulatedRobot robot(testing::test_config(s), s);
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  HoldAndClose controller(s, 10.0);
+  RobotState state;
+  SensorFrame sensors;
+  for (int tick = 0; tick < 3; ++tick) {
+    ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+    JointCommand c = controller.update(state, sensors, Goal{});
+    // the closing reflex's feed-forward on both MCPs, past the board's +-1.44 N m field
+    c.finger[kLeft * kFingerJointsPerFinger + kMcp].tau_ff = 2.8;
+    c.finger[kRight * kFingerJointsPerFinger + kMcp].tau_ff = -2.8;
+    ASSERT_EQ(b.write(c), Status::kOk) << b.fault();
+  }
+  b.deactivate();
+  EXPECT_EQ(b.clamped_by_kind()[ClampKind::kFingerTorque], 2u * 3u);
+  EXPECT_NE(b.report().find("finger_tau 6"), std::string::npos) << b.report();
+}
+
 }  // namespace
 }  // namespace rg::hw

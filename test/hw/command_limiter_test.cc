@@ -55,6 +55,13 @@ TEST_F(CommandLimiterTest, LimitViolationsAreClampedPerField) {
   EXPECT_EQ(r.clamped, 5 + 3 + 3);
   EXPECT_EQ(r.clamped_by_joint[0], 5);
   EXPECT_EQ(r.clamped_by_joint[kArmJoints], 3);
+  // the same 11 fields by kind: j1 q, qd, j4 q and the abduction's q; j1 kp, kd and j4 kp, kd
+  EXPECT_EQ(r.by_kind[ClampKind::kPositionVelocity], 4u);
+  EXPECT_EQ(r.by_kind[ClampKind::kArmGain], 4u);
+  EXPECT_EQ(r.by_kind[ClampKind::kArmTorque], 1u);
+  EXPECT_EQ(r.by_kind[ClampKind::kFingerGain], 1u);
+  EXPECT_EQ(r.by_kind[ClampKind::kFingerTorque], 1u);
+  EXPECT_EQ(r.by_kind.total(), 11u);
 }
 
 TEST_F(CommandLimiterTest, TransmissionScalesWhatTheWireCarries) {

@@ -120,6 +120,38 @@ TEST_F(WireCodecs, OffChangesNothing) {
     EXPECT_EQ(a.arm_q[i], off.data()->qpos[off.map().arm_qpos[i]]);
 }
 
+TEST_F(WireCodecs, EveryClampIsCountedPerTickAndNoneWithTheCodecsOff) {
+  const auto q0 = home_q();
+  JointCommand want;
+  for (int i = 0; i < kArmJoints; ++i) want.arm[i] = {q0[i], 0.0, 20.0, 0.5, 0.0};
+  for (int i = 0; i < kFingerJoints; ++i) want.finger[i] = {0.2, 0.0, 2.5, 0.05, 0.0};
+  // the closing reflex's feed-forward on both MCPs, past the board's +-1.44 N m field
+  want.finger[kLeft * kFingerJointsPerFinger + kMcp].tau_ff = 2.8;
+  want.finger[kRight * kFingerJointsPerFinger + kMcp].tau_ff = 2.8;
+  for (bool on : {true, false}) {
+    SimBackend b(m_.get(), with(on), 1);
+    b.reset(q0, {});
+    b.activate();
+    RobotState st;
+    SensorFrame sf;
+    for (int tick = 0; tick < 5; ++tick) {
+      ASSERT_EQ(b.read(st, sf), Status::kOk);
+      ASSERT_EQ(b.write(want), Status::kOk) << b.fault();
+    }
+    const hw::ClampCounts& n = b.wire_clamps();
+    if (on) {
+      EXPECT_EQ(n[hw::ClampKind::kFingerTorque], 2u * 5u);  // two fields, five ticks
+      EXPECT_EQ(n.total(), 2u * 5u) << hw::clamp_counts_text(n);
+      EXPECT_DOUBLE_EQ(b.latched_command().finger[kMcp].tau_ff, 1.44);  // what the board got
+    } else {
+      EXPECT_EQ(n.total(), 0u) << hw::clamp_counts_text(n);
+      EXPECT_EQ(b.latched_command().finger[kMcp].tau_ff, 2.8);
+    }
+    b.reset(q0, {});  // a new trial counts from zero
+    EXPECT_EQ(b.wire_clamps().total(), 0u);
+  }
+}
+
 TEST(WireQuantizer, SaturatesWhatTheWireCannotCarry) {
   const Scenario s = rg::testing::with_lab_drives(Scenario{});
   const WireQuantizer wire(s);
