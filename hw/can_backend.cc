@@ -21,14 +21,20 @@ std::string ms(double seconds) {
 
 CanBackend::CanBackend(std::unique_ptr<Transport> transport, const CanConfig& config,
                        const PlatformGeometry& geometry)
-    : transport_(std::move(transport)),
+    : CanBackend(std::move(transport), nullptr, config, geometry) {}
+
+CanBackend::CanBackend(std::unique_ptr<Transport> arm_bus, std::unique_ptr<Transport> board_bus,
+                       const CanConfig& config, const PlatformGeometry& geometry)
+    : arm_bus_(std::move(arm_bus)),
+      board_bus_(std::move(board_bus)),
       config_(config),
       geometry_(geometry),
       limiter_(geometry, config),
       watchdog_(config.watchdog_timeout),
       stats_(1.0 / config.loop_hz),
       period_(1.0 / config.loop_hz) {
-  RG_CHECK(transport_ != nullptr, "CanBackend needs a transport");
+  RG_CHECK(arm_bus_ != nullptr, "CanBackend needs a transport");
+  buses_ = {arm_bus_.get(), board_bus_ ? board_bus_.get() : arm_bus_.get()};
   last_reply_.fill(-1.0);
   epoch_ = monotonic_now();
 }
@@ -37,27 +43,36 @@ CanBackend::~CanBackend() { deactivate(); }
 
 double CanBackend::now() const { return monotonic_now() - epoch_; }
 
-bool CanBackend::drain() {
+const Transport* CanBackend::drain() {
   RxFrame rx;
-  for (;;) {
-    switch (transport_->receive(rx)) {
-      case RxResult::kFrame:
-        handle(rx);
-        break;
-      case RxResult::kEmpty:
-        match_replies();
-        return true;
-      case RxResult::kError:
-        match_replies();
-        return false;
-    }
-  }
+  const Transport* failed = nullptr;
+  buses_.for_each([&](Transport& bus) {
+    RxResult r;
+    while ((r = bus.receive(rx)) == RxResult::kFrame) handle(rx, bus);
+    if (r == RxResult::kError && failed == nullptr) failed = &bus;
+  });
+  match_replies();
+  return failed;
 }
 
-void CanBackend::handle(const RxFrame& rx) {
+void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   const CanFrame& f = rx.frame;
   const GripperConfig& gc = config_.gripper;
-  if (f.id == config_.master_id) {
+  const bool drive_frame = f.id == config_.master_id;
+  const bool board_frame = f.id == gc.ids.joint_state || f.id == gc.ids.sensors;
+  // with two buses a device speaks on its own only: anything else is a wiring fault or another
+  // controller, counted and never used
+  if (!buses_.shared() &&
+      ((drive_frame && &from != buses_.arm) || (board_frame && &from != buses_.board))) {
+    ++wrong_bus_;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "%s frame (id %u, %s) on the %s bus %s",
+                  drive_frame ? "drive reply" : "gripper board", static_cast<unsigned>(f.id),
+                  f.fd() ? "FD" : "CAN 2.0", drive_frame ? "board" : "arm", from.name().c_str());
+    last_wrong_bus_ = buf;
+    return;
+  }
+  if (drive_frame) {
     const int id = motor_reply_id(f);
     int motor = -1;
     for (int i = 0; i < kArmJoints; ++i) {
@@ -176,21 +191,22 @@ void CanBackend::match_replies() {
 bool CanBackend::await_reply(int device, double since) {
   const double deadline = since + config_.answer_timeout;
   for (;;) {
-    if (!drain()) {
-      throw ConfigError(transport_->error() + "; check the bus (hw/README.md)");
+    if (const Transport* failed = drain()) {
+      throw ConfigError(failed->error() + "; check the bus (hw/README.md)");
     }
     const bool answered =
         last_reply_[device] >= since && (device < kArmJoints || sensors_stamp_ >= since);
     if (answered) return true;
     const double left = deadline - monotonic_now();
     if (left <= 0) return false;
-    transport_->wait(left);
+    buses_.of(device).wait(left);
   }
 }
 
 void CanBackend::send_config(const CanFrame& f, int device) {
-  if (transport_->send(f) != Status::kOk) {
-    throw ConfigError(transport_->error() + " (sending to " + device_name(config_, device) +
+  Transport& bus = buses_.of(device);
+  if (bus.send(f) != Status::kOk) {
+    throw ConfigError(bus.error() + " (sending to " + device_name(config_, device) +
                       "); check the bus (hw/README.md)");
   }
 }
@@ -199,28 +215,38 @@ void CanBackend::configure() {
   if (phase_ != Phase::kIdle) return;
   check_can_config(config_);  // a drive without its configuration is never enabled
   const BoardIds& ids = config_.gripper.ids;
-  transport_->set_filter({config_.master_id, ids.joint_state, ids.sensors});
+  // both buses let the other's ids through, so a frame on the wrong bus is seen and counted
+  buses_.for_each([&](Transport& bus) {
+    bus.set_filter({config_.master_id, ids.joint_state, ids.sensors});
+  });
   have_p_.fill(false);
   const std::string fix =
       "; check its power, wiring and CAN id (hw/README.md), or that `reflexgrasp emulate` "
       "serves this bus";
   for (int i = 0; i <= kArmJoints; ++i) {
     const double since = monotonic_now();
-    // the board streams its state on its timer: listening is its ping
-    if (i < kArmJoints)
+    if (i < kArmJoints) {
       send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit), i);
+    } else {
+      // the board streams its state on its timer, so listening is its ping; a limp command
+      // moves nothing (the safe stop's last word) and over UDP tells the emulator where to send
+      for (const CanFrame& f : encode_gripper_command(config_.gripper.ids, GripperCommand{},
+                                                      JointTarget{}, config_.gripper.ranges)) {
+        send_config(f, i);
+      }
+    }
     if (!await_reply(i, since)) {
-      throw ConfigError(transport_->name() + ": " + device_name(config_, i) +
+      throw ConfigError(buses_.of(i).name() + ": " + device_name(config_, i) +
                         " did not answer within " + ms(config_.answer_timeout) + fix);
     }
   }
   phase_ = Phase::kConfigured;
 }
 
-void CanBackend::fail_activation(const std::string& why) {
+void CanBackend::fail_activation(int device, const std::string& why) {
   send_exit();
   phase_ = Phase::kConfigured;
-  throw ConfigError(transport_->name() + ": " + why);
+  throw ConfigError(buses_.of(device).name() + ": " + why);
 }
 
 void CanBackend::activate() {
@@ -236,8 +262,8 @@ void CanBackend::activate() {
     const double since = monotonic_now();
     send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kEnter), i);
     if (!await_reply(i, since)) {
-      fail_activation(device_name(config_, i) + " did not confirm motor mode within " +
-                      ms(config_.answer_timeout) + "; every drive was sent exit-motor-mode");
+      fail_activation(i, device_name(config_, i) + " did not confirm motor mode within " +
+                             ms(config_.answer_timeout) + "; every drive was sent exit-motor-mode");
     }
     const double q = arm_[i].q, margin = config_.activation_margin;
     if (q < geometry_.arm.q_min[i] - margin || q > geometry_.arm.q_max[i] + margin) {
@@ -247,7 +273,7 @@ void CanBackend::activate() {
                     "zero offset (hw/README.md) before powering the arm",
                     device_name(config_, i).c_str(), q, geometry_.arm.q_min[i],
                     geometry_.arm.q_max[i]);
-      fail_activation(buf);
+      fail_activation(i, buf);
     }
   }
   // the board's joint PD runs in its current-control mode; eb563df confirms no mode, so a fresh
@@ -255,8 +281,8 @@ void CanBackend::activate() {
   const double since = monotonic_now();
   send_config(encode_board_mode(config_.gripper.ids, BoardMode::kCurrentControl), kArmJoints);
   if (!await_reply(kArmJoints, since)) {
-    fail_activation(device_name(config_, kArmJoints) + " sent no state within " +
-                    ms(config_.answer_timeout) + " of the mode frame");
+    fail_activation(kArmJoints, device_name(config_, kArmJoints) + " sent no state within " +
+                                    ms(config_.answer_timeout) + " of the mode frame");
   }
   pending_fault_.clear();
   epoch_ = monotonic_now();
@@ -265,8 +291,9 @@ void CanBackend::activate() {
   wrong_motor_ = 0;
   last_wrong_motor_.clear();
   missing_.fill(0);
-  corrupt_at_activation_ = transport_->stats().rejected;
+  corrupt_at_activation_ = buses_.rejected();
   malformed_at_activation_ = decode_.rejected();
+  wrong_bus_at_activation_ = wrong_bus_;
   stats_.reset();
   first_read_ = true;
   unconfirmed_exits_ = 0;
@@ -295,8 +322,8 @@ Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
     if (next_deadline_ < t) next_deadline_ = t + period_;
   }
   stats_.tick(t);
-  if (!drain()) {
-    safe_stop(transport_->error(), true);
+  if (const Transport* failed = drain()) {
+    safe_stop(failed->error(), true);
     return Status::kError;
   }
   if (StopSignal::requested()) {
@@ -345,9 +372,9 @@ Status CanBackend::write(const JointCommand& command) {
   clamped_by_kind_ += limited.by_kind;
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config_.motors[i];
-    if (transport_->send(encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges)) !=
+    if (buses_.arm->send(encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges)) !=
         Status::kOk) {
-      safe_stop(transport_->error() + " (sending to " + device_name(config_, i) + ")", true);
+      safe_stop(buses_.arm->error() + " (sending to " + device_name(config_, i) + ")", true);
       return Status::kError;
     }
   }
@@ -359,8 +386,8 @@ Status CanBackend::write(const JointCommand& command) {
   const JointTarget wrist = config_.gripper.wrist_bus ? config_.gripper.wrist_hold : JointTarget{};
   for (const CanFrame& f :
        encode_gripper_command(config_.gripper.ids, g, wrist, config_.gripper.ranges)) {
-    if (transport_->send(f) != Status::kOk) {
-      safe_stop(transport_->error() + " (sending to " + device_name(config_, kArmJoints) + ")",
+    if (buses_.board->send(f) != Status::kOk) {
+      safe_stop(buses_.board->error() + " (sending to " + device_name(config_, kArmJoints) + ")",
                 true);
       return Status::kError;
     }
@@ -372,7 +399,7 @@ void CanBackend::send_damping() {
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config_.motors[i];
     const JointTarget damp{arm_[i].q, 0.0, 0.0, config_.arm_damping_kd, 0.0};
-    transport_->send(encode_motor_command(m.id, joint_to_motor(damp, m), m.ranges));
+    buses_.arm->send(encode_motor_command(m.id, joint_to_motor(damp, m), m.ranges));
   }
   GripperCommand g;
   for (int i = 0; i < kFingerJoints; ++i)
@@ -383,13 +410,13 @@ void CanBackend::send_damping() {
 void CanBackend::send_gripper(const GripperCommand& g, const JointTarget& wrist) {
   for (const CanFrame& f :
        encode_gripper_command(config_.gripper.ids, g, wrist, config_.gripper.ranges)) {
-    transport_->send(f);
+    buses_.board->send(f);
   }
 }
 
 void CanBackend::send_exit() {
   for (int i = 0; i < kArmJoints; ++i) {
-    transport_->send(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit));
+    buses_.arm->send(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit));
   }
   // eb563df has no disable frame (later versions add FA): an all-zero command leaves it limp
   send_gripper(GripperCommand{}, JointTarget{});
@@ -434,24 +461,40 @@ std::string CanBackend::fault_context(int silent) const {
   for (int k = 0; k < n_expected_; ++k) unanswered += expected_[k].motor == silent;
   add(unanswered, "of its replies missing");
   add(wrong_motor_, "replies from the wrong motor (last: " + last_wrong_motor_ + ")");
-  add(transport_->stats().rejected - corrupt_at_activation_, "corrupt frames");
+  add(buses_.rejected() - corrupt_at_activation_, "corrupt frames");
   add(decode_.rejected() - malformed_at_activation_, "malformed frames");
+  add(wrong_bus_ - wrong_bus_at_activation_,
+      "frames on the wrong bus (last: " + last_wrong_bus_ + ")");
   return out;
 }
 
 std::string CanBackend::report() const {
-  const TransportStats& t = transport_->stats();
   auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
   char buf[512];
+  std::string out = stats_.summary();
+  buses_.for_each([&](const Transport& bus) {
+    const TransportStats& t = bus.stats();
+    const char* role = buses_.shared() ? "" : &bus == buses_.arm ? "arm " : "board ";
+    std::snprintf(buf, sizeof(buf),
+                  "\n%sbus %s: sent %llu, received %llu, corrupt %llu, bus errors %llu, send "
+                  "errors %llu",
+                  role, bus.name().c_str(), u(t.sent), u(t.received), u(t.rejected),
+                  u(t.bus_errors), u(t.send_errors));
+    out += buf;
+  });
   std::snprintf(buf, sizeof(buf),
-                "%s\nbus %s: sent %llu, received %llu, corrupt %llu, bus errors %llu, send errors "
-                "%llu\nframes: %llu accepted, %llu rejected (wrong id %llu, wrong length %llu, out "
-                "of range %llu)\nclamped command fields: %llu",
-                stats_.summary().c_str(), transport_->name().c_str(), u(t.sent), u(t.received),
-                u(t.rejected), u(t.bus_errors), u(t.send_errors), u(decode_.accepted),
-                u(decode_.rejected()), u(decode_.wrong_id), u(decode_.wrong_length),
-                u(decode_.out_of_range), u(clamped_));
-  std::string out = buf;
+                "\nframes: %llu accepted, %llu rejected (wrong id %llu, wrong length %llu, out "
+                "of range %llu)",
+                u(decode_.accepted), u(decode_.rejected()), u(decode_.wrong_id),
+                u(decode_.wrong_length), u(decode_.out_of_range));
+  out += buf;
+  if (wrong_bus_ > 0) {
+    out += "; ";
+    out += std::to_string(wrong_bus_);
+    out += " on the wrong bus, dropped (last: " + last_wrong_bus_ + ")";
+  }
+  out += "\nclamped command fields: ";
+  out += std::to_string(clamped_);
   const char* sep = " (";
   for (int i = 0; i < kCommandJoints; ++i) {
     if (clamped_by_joint_[i] == 0) continue;

@@ -1,10 +1,13 @@
 #pragma once
 // The real robot behind rg::Backend: seven MIT drives (arm) and the gripper board on CAN, through
-// any Transport (SocketCAN or UDP to the emulator).
+// any Transport (SocketCAN or UDP to the emulator): the drives on the arm's bus, the board on a
+// bus of its own or, on a bench, on the arm's (hw/README.md "Buses and ids"). A frame of one
+// bus's devices arriving on the other is counted and never used.
 //
-//   configure()  refuses a drive whose configuration is missing (check_can_config), opens the bus
-//                and checks that every device answers (an exit-motor-mode frame is a harmless
-//                ping: the drive stays off and replies; the board streams its state anyway).
+//   configure()  refuses a drive whose configuration is missing (check_can_config), sets the
+//                filters and checks that every device answers on its bus (an exit-motor-mode
+//                frame is a harmless ping: the drive stays off and replies; the board streams
+//                its state, and a limp command moves nothing).
 //   activate()   enters motor mode on j1..j7 in order, each verified by its reply and by a
 //                position inside the joint's limits, then selects the board's current control.
 //   read()       waits for the next period (absolute deadlines), drains the replies, runs the
@@ -21,6 +24,7 @@
 
 #include "control/platform_geometry.h"
 #include "core/backend.h"
+#include "hw/bus_pair.h"
 #include "hw/can_config.h"
 #include "hw/command_limiter.h"
 #include "hw/decode_stats.h"
@@ -32,8 +36,12 @@ namespace rg::hw {
 
 class CanBackend final : public Backend {
  public:
+  // One transport carries the drives and the board.
   CanBackend(std::unique_ptr<Transport> transport, const CanConfig& config,
              const PlatformGeometry& geometry = {});
+  // The drives on `arm_bus`, the board on `board_bus` (null: on the arm's).
+  CanBackend(std::unique_ptr<Transport> arm_bus, std::unique_ptr<Transport> board_bus,
+             const CanConfig& config, const PlatformGeometry& geometry = {});
   ~CanBackend() override;  // deactivates
   CanBackend(const CanBackend&) = delete;
   CanBackend& operator=(const CanBackend&) = delete;
@@ -50,7 +58,12 @@ class CanBackend final : public Backend {
   const std::string& stop_reason() const { return stop_reason_; }
   const LoopStats& loop_stats() const { return stats_; }
   const DecodeStats& decode_stats() const { return decode_; }
-  const Transport& transport() const { return *transport_; }
+  const Transport& transport() const { return *buses_.arm; }  // the arm's bus
+  const Transport& board_transport() const { return *buses_.board; }
+  const BusPair& buses() const { return buses_; }
+  // Frames of the other bus's devices (a board frame on the arm's bus, a drive reply on the
+  // board's), counted and dropped; always 0 with one bus.
+  std::uint64_t wrong_bus_frames() const { return wrong_bus_; }
   std::uint64_t clamped_fields() const { return clamped_; }
   const ClampCounts& clamped_by_kind() const { return clamped_by_kind_; }
   // Since activation: replies that never came (per device) and replies from the wrong motor.
@@ -62,8 +75,9 @@ class CanBackend final : public Backend {
  private:
   enum class Phase { kIdle, kConfigured, kActive, kStopped };
 
-  bool drain();  // false on a transport failure
-  void handle(const RxFrame& rx);
+  // Drains both buses; the bus that failed, or null.
+  const Transport* drain();
+  void handle(const RxFrame& rx, const Transport& from);
   // In the loop the drives' replies are matched to the requests in the order they were sent
   // (drivers answer at once, and replies on master id 0 win arbitration, so order is kept): a
   // reply that fits no request is from the wrong motor and is counted, never used.
@@ -78,9 +92,10 @@ class CanBackend final : public Backend {
   void send_exit();
   void safe_stop(const std::string& reason, bool fault);
   Status stopped() const { return fault_.empty() ? Status::kStop : Status::kError; }
-  [[noreturn]] void fail_activation(const std::string& why);
+  [[noreturn]] void fail_activation(int device, const std::string& why);
 
-  std::unique_ptr<Transport> transport_;
+  std::unique_ptr<Transport> arm_bus_, board_bus_;  // board_bus_ null: the arm's carries both
+  BusPair buses_;
   CanConfig config_;
   PlatformGeometry geometry_;
   CommandLimiter limiter_;
@@ -127,6 +142,8 @@ class CanBackend final : public Backend {
   std::string last_wrong_motor_;                   // "reply from motor 5 where 3 expected"
   std::array<std::uint64_t, kDevices> missing_{};  // replies that never came, per device
   std::uint64_t corrupt_at_activation_ = 0, malformed_at_activation_ = 0;
+  std::uint64_t wrong_bus_ = 0, wrong_bus_at_activation_ = 0;
+  std::string last_wrong_bus_;  // "gripper board frame (id 1, FD) on the arm bus can0"
 };
 
 }  // namespace rg::hw

@@ -74,8 +74,10 @@ int run_on_can(const Scenario& scenario, const CanRunOptions& options, std::FILE
     throw ConfigError("--watchdog-ms: must be > 0 (default 10)");
   }
   config.watchdog_timeout = options.watchdog_ms * 1e-3;
-  CanBackend backend(open_transport(options.transport, options.iface, BusSide::kController),
-                     config);
+  OpenBuses buses =
+      open_buses({options.transport, options.iface, options.board_transport, options.board_iface},
+                 BusSide::kController);
+  CanBackend backend(std::move(buses.arm), std::move(buses.board), config);
   // before the loop: locking and priority must not happen between two cycles
   const RealtimeResult rt = apply_realtime(mode);
   std::fprintf(log, "%s\n", rt.summary.c_str());

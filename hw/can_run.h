@@ -13,8 +13,10 @@
 namespace rg::hw {
 
 struct CanRunOptions {
-  std::string transport;            // udp:HOST:PORT | can:IFACE
-  std::string iface;                // SocketCAN interface (can0)
+  std::string transport;        // udp:HOST:PORT | can:IFACE: the drives' bus
+  std::string iface;            // SocketCAN interface (can0)
+  std::string board_transport;  // the gripper board's own bus; empty: on the drives'
+  std::string board_iface;
   std::string realtime = "ignore";  // enforce | ignore
   double watchdog_ms = 10.0;        // reply timeout; more for a UDP tunnel over a network
 };

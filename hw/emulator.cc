@@ -15,8 +15,12 @@ namespace rg::hw {
 
 Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport,
                    const EmulatorFaults& faults)
+    : Emulator(scenario, config, transport, transport, faults) {}
+
+Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& arm_bus,
+                   Transport& board_bus, const EmulatorFaults& faults)
     : config_((check_can_config(config), config)),
-      transport_(transport),
+      buses_{&arm_bus, &board_bus},
       model_(build_model(scenario)),
       faults_(faults),
       fault_rng_(faults.seed) {
@@ -55,7 +59,9 @@ Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport&
   for (const MotorConfig& m : config_.motors) ids.push_back(m.id);
   const BoardIds& board = config_.gripper.ids;
   ids.insert(ids.end(), {board.mode, board.left_command, board.right_command});
-  transport_.set_filter(ids);
+  // each bus lets the other's ids through, so a frame on the wrong bus is seen and counted
+  arm_bus.set_filter(ids);
+  board_bus.set_filter(ids);
   next_state_ = monotonic_now();
 }
 
@@ -68,17 +74,27 @@ bool Emulator::any_enabled() const {
   return false;
 }
 
-void Emulator::handle(const CanFrame& f) {
+void Emulator::handle(const CanFrame& f, const Transport& from) {
   // the board's ids 1..4 are the drives' too (fdcan.h vs CAN_ID): the board speaks only CAN FD,
   // the drives only classic CAN, so the frame format tells them apart (hw/README.md "Buses")
   const BoardIds& b = config_.gripper.ids;
+  const bool split = !buses_.shared();
   if (f.fd()) {
     if (f.id == b.mode || f.id == b.left_command || f.id == b.right_command) {
+      if (split && &from != buses_.board) {
+        ++wrong_bus_;  // the board is not on this bus
+        return;
+      }
       return handle_board(f);
     }
   } else {
     for (int i = 0; i < kArmJoints; ++i) {
-      if (f.id == config_.motors[i].id) return handle_drive(i, f);
+      if (f.id != config_.motors[i].id) continue;
+      if (split && &from != buses_.arm) {
+        ++wrong_bus_;  // no drive is on this bus
+        return;
+      }
+      return handle_drive(i, f);
     }
   }
   decode_.record(DecodeResult::kWrongId);  // not addressed to the robot (or a reply echo)
@@ -202,7 +218,8 @@ void Emulator::send_reply(const CanFrame& frame, int device, bool misnamed) {
   } else if (std::isnan(fault_began_[device])) {
     last_clean_reply_[device] = wall;
   }
-  if ((corrupt ? transport_.send_corrupted(frame) : transport_.send(frame)) == Status::kOk) {
+  Transport& bus = buses_.of(device);
+  if ((corrupt ? bus.send_corrupted(frame) : bus.send(frame)) == Status::kOk) {
     ++replies_;
     corrupted_ += corrupt;
   } else {
@@ -235,7 +252,9 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
   const double end = wall0 + duration;
   RxFrame rx;
   auto drain = [&] {
-    while (transport_.receive(rx) == RxResult::kFrame) handle(rx.frame);
+    while (buses_.arm->receive(rx) == RxResult::kFrame) handle(rx.frame, *buses_.arm);
+    if (buses_.shared()) return;
+    while (buses_.board->receive(rx) == RxResult::kFrame) handle(rx.frame, *buses_.board);
   };
   // the board's state timer runs whether or not physics does
   const double state_period = 1.0 / config_.gripper.state_hz;
@@ -253,7 +272,7 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
       // paused: keep the time base fresh so that power-on does not replay the pause
       wall0 = now;
       sim0 = sim_->now();
-      transport_.wait(std::min(0.005, next_state_ - now));
+      buses_.wait(std::min(0.005, next_state_ - now));
       continue;
     }
     const double target = sim0 + (now - wall0);
@@ -269,7 +288,7 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
       }
     }
     const double next = std::min(wall0 + (sim_->now() + dt - sim0), next_state_);
-    transport_.wait(next - monotonic_now());
+    buses_.wait(next - monotonic_now());
   }
   drain();
   return fault_.empty() ? Status::kOk : Status::kError;
@@ -291,6 +310,11 @@ std::string Emulator::summary() const {
                 static_cast<unsigned long long>(decode_.rejected()), enabled,
                 board_.enabled ? "on" : "off", fault_.empty() ? "" : "; ", fault_.c_str());
   std::string out = buf;
+  if (wrong_bus_ > 0) {
+    out += "; ";
+    out += std::to_string(wrong_bus_);
+    out += " frames for a device of the other bus, ignored";
+  }
   if (dropped_ + corrupted_ + misnamed_ > 0) {
     std::snprintf(buf, sizeof(buf),
                   "; injected: %llu replies dropped, %llu corrupted, %llu with a wrong motor id",

@@ -9,6 +9,10 @@
 // off, as the real arm rests on its stops before power-on. A drive that is off applies no torque;
 // entering motor mode starts it limp (a zero command) until its first command, as the firmware
 // does. A simulation fault (a MuJoCo warning) ends serving, so the controller's watchdog trips.
+//
+// The drives answer on the arm's bus, the board on its own (or on the arm's, when one transport
+// carries both, told apart by the frame format); with two buses a frame for a device of the
+// other bus is counted (wrong_bus_frames()) and ignored.
 
 #include <array>
 #include <atomic>
@@ -21,6 +25,7 @@
 
 #include "core/robot_state.h"
 #include "core/sensor_frame.h"
+#include "hw/bus_pair.h"
 #include "hw/can_config.h"
 #include "hw/transport.h"
 #include "hw/watchdog.h"
@@ -74,9 +79,13 @@ class Emulator {
 
  public:
   // Builds the scenario's scene with the arm at its home pose and the object placed. The config
-  // must be the controller's (ids, ranges, transmissions). `transport` must outlive the emulator.
+  // must be the controller's (ids, ranges, transmissions). The transports must outlive the
+  // emulator; `transport` carries the drives and the board.
   Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport,
            const EmulatorFaults& faults = {});
+  // The drives on `arm_bus`, the board on `board_bus` (the same object: one bus).
+  Emulator(const Scenario& scenario, const CanConfig& config, Transport& arm_bus,
+           Transport& board_bus, const EmulatorFaults& faults = {});
 
   // Serves in real time until `should_stop()` or `duration` [s] of wall time, then answers the
   // frames still pending. kError on a simulation fault (fault()). May be called again.
@@ -92,6 +101,8 @@ class Emulator {
   const SimBackend& sim() const { return *sim_; }
   const RobotState& state() const { return state_; }
   const DecodeStats& decode_stats() const { return decode_; }
+  // Frames for a device of the other bus (two buses only), ignored.
+  std::uint64_t wrong_bus_frames() const { return wrong_bus_; }
   const std::string& fault() const { return fault_; }
   // [s] monotonic_now() of the first reply from `device` a fault acted on (dropped, corrupted,
   // misnamed, silenced), and of its last reply sent clean before that; NaN if none.
@@ -100,7 +111,7 @@ class Emulator {
   std::string summary() const;
 
  private:
-  void handle(const CanFrame& f);
+  void handle(const CanFrame& f, const Transport& from);
   void handle_drive(int i, const CanFrame& f);
   void handle_board(const CanFrame& f);
   bool step();
@@ -111,7 +122,7 @@ class Emulator {
   void send_reply(const CanFrame& frame, int device, bool misnamed = false);
 
   CanConfig config_;
-  Transport& transport_;
+  BusPair buses_;
   ModelPtr model_;
   std::unique_ptr<SimBackend> sim_;
   RobotState state_;
@@ -123,7 +134,7 @@ class Emulator {
   std::array<std::atomic<bool>, kDevices> muted_{};
   DecodeStats decode_;
   double next_state_ = 0.0;  // [s] monotonic: the board's next timer tick
-  std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0;
+  std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0, wrong_bus_ = 0;
   EmulatorFaults faults_;
   std::mt19937_64 fault_rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};

@@ -27,7 +27,7 @@ std::uint32_t get_p16(const std::uint8_t* in) { return (std::uint32_t{in[0]} << 
 
 // The board sends without bit-rate switch: its FDCAN1 is initialised FD_NO_BRS (fdcan.c), which
 // overrides the BRS its transmit headers ask for; what we send switches to the 5 Mbit/s data
-// phase its DBTP is set to (hw/README.md "Buses and ids").
+// phase its DBTP is set to (hw/README.md "What was read of the board's firmware").
 enum class Sender { kController, kBoard };
 CanFrame fd_frame(std::uint32_t id, Sender sender) {
   CanFrame f;

@@ -1,10 +1,13 @@
 #pragma once
-// `reflexgrasp hw-check`: before a run, ping every device once and compare what it sends with
-// what the configuration says it runs (each drive's reply length names its firmware layout; the
-// board's two state frames must arrive as eb563df sends them). Nothing is enabled.
+// `reflexgrasp hw-check`: before a run, ping every device once on its own bus and compare what it
+// sends with what the configuration says it runs (each drive's reply length names its firmware
+// layout; the board's two state frames must arrive as eb563df sends them). With two buses, a
+// device heard on the other bus is a disagreement (the buses are swapped or joined). Nothing is
+// enabled.
 
 #include <string>
 
+#include "hw/bus_pair.h"
 #include "hw/can_config.h"
 #include "hw/transport.h"
 
@@ -16,6 +19,8 @@ struct HwCheckResult {
 };
 
 // check_can_config() first (throws ConfigError when a drive is not configured).
+HwCheckResult hw_check(const BusPair& buses, const CanConfig& config);
+// One bus carries the drives and the board.
 HwCheckResult hw_check(Transport& transport, const CanConfig& config);
 
 }  // namespace rg::hw

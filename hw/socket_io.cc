@@ -30,13 +30,16 @@ void sleep_until(double t) {
   }
 }
 
-bool wait_readable(int fd, double timeout) {
-  pollfd p{fd, POLLIN, 0};
+bool wait_readable(int fd, double timeout) { return wait_readable(fd, -1, timeout); }
+
+bool wait_readable(int fd_a, int fd_b, double timeout) {
+  // poll() skips a negative descriptor
+  pollfd p[2] = {{fd_a, POLLIN, 0}, {fd_b, POLLIN, 0}};
   if (timeout < 0) timeout = 0;
   timespec ts{};
   ts.tv_sec = static_cast<time_t>(timeout);
   ts.tv_nsec = static_cast<long>((timeout - static_cast<double>(ts.tv_sec)) * 1e9);
-  return ppoll(&p, 1, &ts, nullptr) > 0;
+  return ppoll(p, 2, &ts, nullptr) > 0;
 }
 
 bool enable_rx_timestamps(int fd) {

@@ -17,6 +17,8 @@ void sleep_until(double t);
 
 // poll() for readability; true when readable (or on an error the next receive will report).
 bool wait_readable(int fd, double timeout);
+// The same for two descriptors: true when either is readable.
+bool wait_readable(int fd_a, int fd_b, double timeout);
 
 // Turns on kernel receive timestamps; false when the socket does not support them.
 bool enable_rx_timestamps(int fd);

@@ -24,6 +24,7 @@ class SocketCanTransport final : public Transport {
   Status send(const CanFrame& frame) override;
   RxResult receive(RxFrame& out) override;
   bool wait(double timeout) override;
+  int poll_fd() const override { return fd_; }
 
  private:
   int fd_ = -1;

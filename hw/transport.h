@@ -41,6 +41,8 @@ class Transport {
   virtual RxResult receive(RxFrame& out) = 0;
   // Blocks until a frame may be pending or `timeout` [s] passes; true when readable.
   virtual bool wait(double timeout) = 0;
+  // The descriptor wait() polls, or -1: lets one thread wait on two buses (bus_pair.h).
+  virtual int poll_fd() const { return -1; }
   // Fault injection (the emulator): sends `frame` so that the receiver's integrity check fails, as
   // a frame hit by noise on the wire. kError where the transport cannot do that (on SocketCAN
   // the controller hardware computes the CRC).

@@ -32,6 +32,7 @@ class UdpTransport final : public Transport {
   Status send_corrupted(const CanFrame& frame) override;
   RxResult receive(RxFrame& out) override;
   bool wait(double timeout) override;
+  int poll_fd() const override { return fd_; }
 
   int local_port() const;
 

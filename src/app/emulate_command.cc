@@ -20,7 +20,7 @@ namespace {
 
 struct EmulateArgs {
   ScenarioArgs scenario;
-  std::string transport, iface;
+  std::string transport, iface, board_transport, board_iface;
   double duration = 0.0;
   hw::EmulatorFaults faults;
   std::string wrong_id;  // "J:ID"
@@ -69,17 +69,19 @@ int run_emulate(const EmulateArgs& args) {
   const hw::CanConfig config = hw::default_can_config(s);
   EmulateArgs checked = args;
   check_faults(checked);
-  auto transport = hw::open_transport(args.transport, args.iface, hw::BusSide::kRobot);
-  hw::Emulator emulator(s, config, *transport, checked.faults);
+  hw::OpenBuses buses = hw::open_buses(
+      {args.transport, args.iface, args.board_transport, args.board_iface}, hw::BusSide::kRobot);
+  hw::Transport& board_bus = buses.board ? *buses.board : *buses.arm;
+  hw::Emulator emulator(s, config, *buses.arm, board_bus, checked.faults);
   std::printf(
-      "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) and the gripper board (commands "
-      "on %u, %u, state on %u, %u) on %s; Ctrl-C to stop\n",
+      "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) on %s and the gripper board "
+      "(commands on %u, %u, state on %u, %u) on %s; Ctrl-C to stop\n",
       static_cast<unsigned>(config.motors.front().id),
       static_cast<unsigned>(config.motors.back().id), static_cast<unsigned>(config.master_id),
-      static_cast<unsigned>(config.gripper.ids.left_command),
+      buses.arm->name().c_str(), static_cast<unsigned>(config.gripper.ids.left_command),
       static_cast<unsigned>(config.gripper.ids.right_command),
       static_cast<unsigned>(config.gripper.ids.joint_state),
-      static_cast<unsigned>(config.gripper.ids.sensors), transport->name().c_str());
+      static_cast<unsigned>(config.gripper.ids.sensors), board_bus.name().c_str());
   std::fflush(stdout);
   hw::StopSignal::install();
   const double duration = args.duration > 0 ? args.duration : hw::kServeForever;
@@ -100,6 +102,11 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
                   "udp:HOST:PORT to listen on, HOST a numeric IPv4 address (udp+resolve:NAME:PORT "
                   "looks a name up), or can:IFACE");
   cmd->add_option("--iface", args->iface, "SocketCAN interface, e.g. vcan0");
+  cmd->add_option("--board-transport", args->board_transport,
+                  "the gripper board's own bus, udp:HOST:PORT or can:IFACE (default: the "
+                  "drives' bus)");
+  cmd->add_option("--board-iface", args->board_iface,
+                  "the gripper board's own SocketCAN interface, e.g. vcan1");
   cmd->add_option("--duration", args->duration,
                   "stop after this many seconds (default: until Ctrl-C)");
   cmd->add_option("--drop-replies", args->faults.drop_replies,

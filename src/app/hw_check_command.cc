@@ -17,7 +17,7 @@ namespace {
 struct HwCheckArgs {
   ScenarioArgs scenario;
   std::string backend = "can";
-  std::string transport, iface;
+  std::string transport, iface, board_transport, board_iface;
 };
 
 int run_hw_check(const HwCheckArgs& args) {
@@ -27,8 +27,11 @@ int run_hw_check(const HwCheckArgs& args) {
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
   const hw::CanConfig config = hw::default_can_config(s);
   hw::check_can_config(config);
-  auto transport = hw::open_transport(args.transport, args.iface, hw::BusSide::kController);
-  const hw::HwCheckResult r = hw::hw_check(*transport, config);
+  hw::OpenBuses buses =
+      hw::open_buses({args.transport, args.iface, args.board_transport, args.board_iface},
+                     hw::BusSide::kController);
+  hw::Transport& board_bus = buses.board ? *buses.board : *buses.arm;
+  const hw::HwCheckResult r = hw::hw_check(hw::BusPair{buses.arm.get(), &board_bus}, config);
   std::printf("%s", r.report.c_str());
   std::fflush(stdout);
   if (!r.mismatch.empty()) throw ConfigError("hw-check: " + r.mismatch);
@@ -48,6 +51,11 @@ void add_hw_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--backend", args->backend, "can (the only one with devices to check)");
   cmd->add_option("--transport", args->transport, "udp:HOST:PORT (the emulator) or can:IFACE");
   cmd->add_option("--iface", args->iface, "SocketCAN interface, e.g. can0");
+  cmd->add_option("--board-transport", args->board_transport,
+                  "the gripper board's own bus, udp:HOST:PORT or can:IFACE (default: the "
+                  "drives' bus)");
+  cmd->add_option("--board-iface", args->board_iface,
+                  "the gripper board's own SocketCAN interface, e.g. can1");
   cmd->callback([args, &exit_code] { exit_code = run_hw_check(*args); });
 }
 

@@ -125,6 +125,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
                       "udp+resolve:NAME:PORT looks a name up)");
   auto* iface =
       cmd->add_option("--iface", args->can.iface, "--backend=can: SocketCAN interface, e.g. can0");
+  auto* board_transport = cmd->add_option(
+      "--board-transport", args->can.board_transport,
+      "--backend=can: the gripper board's own bus, udp:HOST:PORT or can:IFACE (default: the "
+      "drives' bus)");
+  auto* board_iface =
+      cmd->add_option("--board-iface", args->can.board_iface,
+                      "--backend=can: the gripper board's own SocketCAN interface, e.g. can1");
   auto* realtime =
       cmd->add_option("--realtime", args->can.realtime, "--backend=can: mlockall + SCHED_FIFO")
           ->check(CLI::IsMember({"enforce", "ignore"}));
@@ -140,9 +147,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "deterministic, so a difference is a bug). --set and --scenario are refused with --from\n"
       "(the study's scenario is what is replayed). Exit 1 also for a simulation fault, as\n"
       "without --from.");
-  cmd->callback([args, &exit_code, transport, iface, realtime, watchdog] {
+  cmd->callback([args, &exit_code, transport, iface, board_transport, board_iface, realtime,
+                 watchdog] {
     // an option of the CAN backend with the sim backend would be ignored without a word
-    for (const CLI::Option* o : {transport, iface, realtime, watchdog}) {
+    for (const CLI::Option* o :
+         {transport, iface, board_transport, board_iface, realtime, watchdog}) {
       if (o->count() > 0 && args->backend != "can") {
         throw ConfigError(o->get_name() + ": only with --backend=can; fix: add --backend=can or " +
                           "drop " + o->get_name());

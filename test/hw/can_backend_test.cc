@@ -158,3 +158,92 @@ TEST(CanBackend, EveryClampedFieldIsCountedByKindAndReported) {
 
 }  // namespace
 }  // namespace rg::hw
+
+namespace rg::hw {
+namespace {
+
+using testing::Buses;
+using testing::EmulatedRobot;
+using testing::HoldAndClose;
+
+TEST(CanBackend, WithTwoBusesAFrameOnTheOtherBusIsCountedAndNeverUsed) {
+  Scenario s;
+  const CanConfig config = testing::test_config(s);
+  EmulatedRobot robot(config, s, {}, Buses::kTwo);
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  HoldAndClose controller(s, 10.0);
+  RobotState before, after;
+  SensorFrame sensors;
+  ASSERT_EQ(b.read(before, sensors), Status::kOk) << b.fault();
+  ASSERT_EQ(b.write(controller.update(before, sensors, Goal{})), Status::kOk) << b.fault();
+  robot.stop();  // the emulator answers what is pending; its sockets are the test's now
+  // the board's joint state on the drives' bus and a reply of drive j1 on the board's, with
+  // values neither device has: every finger at -2 rad, j1 at -10 rad
+  GripperJoints fake;
+  fake.q.fill(-2.0);
+  ASSERT_EQ(robot.robot_arm_bus().send(
+                encode_gripper_joints(config.gripper.ids, fake, config.gripper.ranges)),
+            Status::kOk);
+  const MotorReply reply = joint_to_reply({-10.0, 0.0, 0.0}, config.motors[0]);
+  ASSERT_EQ(robot.robot_board_bus().send(
+                encode_motor_reply(config.master_id, reply, config.motors[0].ranges)),
+            Status::kOk);
+  ASSERT_EQ(b.read(after, sensors), Status::kOk) << b.fault();
+  EXPECT_EQ(b.wrong_bus_frames(), 2u) << b.report();
+  EXPECT_NEAR(after.arm_q[0], before.arm_q[0], 0.05);
+  for (int i = 0; i < kFingerJoints; ++i) EXPECT_GT(after.finger_q[i], -1.0) << i;
+  EXPECT_EQ(b.decode_stats().rejected(), 0u);
+  const std::string report = b.report();
+  EXPECT_NE(report.find("2 on the wrong bus, dropped (last: drive reply frame (id 0, CAN 2.0) on "
+                        "the board bus udp:127.0.0.1:" +
+                        std::to_string(robot.robot_board_bus().local_port())),
+            std::string::npos)
+      << report;
+  robot.start();
+  b.deactivate();
+  EXPECT_TRUE(b.fault().empty()) << b.fault();
+}
+
+TEST(CanBackend, WithTwoBusesTheEmulatorObeysEachDeviceOnItsOwnBusOnly) {
+  Scenario s;
+  const CanConfig config = testing::test_config(s);
+  UdpTransport arm("127.0.0.1", 0, UdpTransport::Role::kBind);
+  UdpTransport board("127.0.0.1", 0, UdpTransport::Role::kBind);
+  Emulator e(s, config, arm, board);
+  UdpTransport to_arm("127.0.0.1", arm.local_port(), UdpTransport::Role::kConnect);
+  UdpTransport to_board("127.0.0.1", board.local_port(), UdpTransport::Role::kConnect);
+  const BoardIds& ids = config.gripper.ids;
+  // drive j1's enter-motor-mode on the board's bus, the board's mode frame on the drives'
+  to_board.send(encode_motor_special(1, MotorFrameKind::kEnter));
+  to_arm.send(encode_board_mode(ids, BoardMode::kCurrentControl));
+  ASSERT_EQ(e.serve([] { return false; }, 0.05), Status::kOk) << e.fault();
+  EXPECT_EQ(e.wrong_bus_frames(), 2u) << e.summary();
+  EXPECT_FALSE(e.drive(0).enabled);
+  EXPECT_FALSE(e.board().enabled);
+  // each on its own bus: obeyed, and answered there
+  to_arm.send(encode_motor_special(1, MotorFrameKind::kEnter));
+  to_board.send(encode_board_mode(ids, BoardMode::kCurrentControl));
+  ASSERT_EQ(e.serve([] { return false; }, 0.05), Status::kOk) << e.fault();
+  EXPECT_EQ(e.wrong_bus_frames(), 2u) << e.summary();
+  EXPECT_TRUE(e.drive(0).enabled);
+  EXPECT_TRUE(e.board().enabled);
+  RxFrame rx;
+  int arm_replies = 0, arm_board_frames = 0, board_states = 0, board_drive_frames = 0;
+  while (to_arm.receive(rx) == RxResult::kFrame) {
+    arm_replies += rx.frame.id == config.master_id;
+    arm_board_frames += rx.frame.id == ids.joint_state || rx.frame.id == ids.sensors;
+  }
+  while (to_board.receive(rx) == RxResult::kFrame) {
+    board_states += rx.frame.id == ids.joint_state;
+    board_drive_frames += rx.frame.id == config.master_id;
+  }
+  EXPECT_EQ(arm_replies, 1);  // j1 answers the frame it obeyed, not the one it ignored
+  EXPECT_EQ(arm_board_frames, 0);
+  EXPECT_GT(board_states, 0);  // the board's timer, once it knows where to send
+  EXPECT_EQ(board_drive_frames, 0);
+}
+
+}  // namespace
+}  // namespace rg::hw

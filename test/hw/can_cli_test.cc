@@ -32,19 +32,23 @@ std::string lab_drives(const std::string& firmware =
          " --set hw.drive_gr=[6,6,6,6,6,6,6] --set hw.drive_kd_max=[12,12,6,6,5,5,5]";
 }
 
+int free_port() {
+  rg::hw::UdpTransport probe("127.0.0.1", 0, rg::hw::UdpTransport::Role::kBind);
+  return probe.local_port();
+}
+
 // Starts `reflexgrasp emulate` on a free UDP port for at most 20 s and waits until it answers;
-// returns the bus ("udp:127.0.0.1:PORT") and leaves its pid in `pid_file`.
-std::string start_emulator(const std::string& out_file, const std::string& pid_file) {
-  int port = 0;
-  {
-    rg::hw::UdpTransport probe("127.0.0.1", 0, rg::hw::UdpTransport::Role::kBind);
-    port = probe.local_port();
-  }
+// returns the bus ("udp:127.0.0.1:PORT") and leaves its pid in `pid_file`. With `board_bus`, the
+// gripper board is served there instead.
+std::string start_emulator(const std::string& out_file, const std::string& pid_file,
+                           const std::string& board_bus = "") {
+  const int port = free_port();
   const std::string bus = "udp:127.0.0.1:" + std::to_string(port);
   // the emulator serves for a bounded time, so a failed run cannot leave it behind
   const std::string emulate = std::string(RG_CLI_PATH) + " emulate --scenario " + kScenario +
-                              lab_drives() + " --transport " + bus + " --duration 20 >" + out_file +
-                              " 2>&1 & echo $! >" + pid_file;
+                              lab_drives() + " --transport " + bus +
+                              (board_bus.empty() ? "" : " --board-transport " + board_bus) +
+                              " --duration 20 >" + out_file + " 2>&1 & echo $! >" + pid_file;
   if (std::system(emulate.c_str()) != 0) return "";
   // wait until it answers a ping (an exit-motor-mode frame to j1: harmless)
   rg::hw::UdpTransport ping("127.0.0.1", port, rg::hw::UdpTransport::Role::kConnect);
@@ -140,6 +144,57 @@ TEST(CanCli, HwCheckAgreesWithTheEmulatorAndRefusesAWrongFirmwareVersion) {
             std::string::npos)
       << wrong.err;
   EXPECT_NE(wrong.err.find("fix: "), std::string::npos) << wrong.err;
+}
+
+TEST(CanCli, HwCheckPingsEachDeviceOnItsOwnBus) {
+  const std::string emu_out = rg::testing::test_temp_path(".emu"),
+                    emu_pid = rg::testing::test_temp_path(".pid");
+  const std::string board_bus = "udp:127.0.0.1:" + std::to_string(free_port());
+  const std::string arm_bus = start_emulator(emu_out, emu_pid, board_bus);
+  ASSERT_FALSE(arm_bus.empty()) << rg::testing::slurp(emu_out);
+  const std::string check = "hw-check --scenario " + kScenario + lab_drives() + " --backend=can";
+  const Result ok = run_cli(check + " --transport " + arm_bus + " --board-transport " + board_bus);
+  // the buses swapped: no drive on the board's; the board's bus left out: no board on the arm's
+  const Result swapped =
+      run_cli(check + " --transport " + board_bus + " --board-transport " + arm_bus);
+  const Result one_bus = run_cli(check + " --transport " + arm_bus);
+  stop_emulator(emu_pid);
+  EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("buses: the drives on " + arm_bus + ", the gripper board on " + board_bus),
+            std::string::npos)
+      << ok.out;
+  EXPECT_NE(ok.out.find("every device agrees"), std::string::npos) << ok.out;
+  EXPECT_EQ(swapped.code, 2) << swapped.out << swapped.err;
+  EXPECT_EQ(swapped.err.find('\n'), swapped.err.size() - 1) << swapped.err;  // one line
+  EXPECT_NE(swapped.err.find("motor j1 (CAN id 1) did not answer"), std::string::npos)
+      << swapped.err;
+  EXPECT_EQ(one_bus.code, 2) << one_bus.out << one_bus.err;
+  EXPECT_NE(one_bus.err.find("gripper board: expected its FD 48-byte state frames"),
+            std::string::npos)
+      << one_bus.err;
+  // what the emulator saw of the checks that talked to the wrong bus: its summary, printed once
+  // Ctrl-C has reached it
+  std::string summary;
+  for (int i = 0; i < 100 && summary.find("emulator: ") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    summary = rg::testing::slurp(emu_out);
+  }
+  EXPECT_NE(summary.find("frames for a device of the other bus, ignored"), std::string::npos)
+      << summary;
+}
+
+TEST(CanCli, BadBoardBusOptionsAreOneLineAndExitCode2) {
+  for (const char* bad : {"--board-transport tcp:1.2.3.4:5", "--board-transport udp:127.0.0.1:0",
+                          "--board-transport udp:127.0.0.1:5001 --board-iface can1"}) {
+    const Result r = run_cli("hw-check --scenario " + kScenario + lab_drives() +
+                             " --backend=can --transport udp:127.0.0.1:5000 " + bad);
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // exactly one line
+    EXPECT_NE(r.err.find("--board-"), std::string::npos) << bad << ": " << r.err;
+  }
+  const Result sim = run_cli("run --scenario " + kScenario + " --board-iface can1");
+  EXPECT_EQ(sim.code, 2);
+  EXPECT_NE(sim.err.find("--board-iface: only with --backend=can"), std::string::npos) << sim.err;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Issue 5's end-to-end test: the reflex controller (`full`) grasps over UDP on 127.0.0.1, through
 // the CAN backend, against the emulator served by a thread, hardware-in-the-loop style; the
-// emulator's simulation is the judge (lifted, then set down standing at the place location).
+// emulator's simulation is the judge (lifted, then set down standing at the place location). Once
+// with one bus for the drives and the board, once with each on its own, as on the robot.
 
 #include <gtest/gtest.h>
 
@@ -27,13 +28,14 @@ double tilt(const Pose3& p) {
   return std::acos(std::clamp(1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]), -1.0, 1.0));
 }
 
-TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
+void expect_grasp(bool two_buses) {
   const Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml",
                                    {"controller.kind=full", "object.offset=[0, 0]"});
   CanConfig config = testing::test_config(s);
   // the default drive set-up widens each drive's kd field to carry the scenario's arm damping
   UdpTransport robot_bus("127.0.0.1", 0, UdpTransport::Role::kBind);
-  Emulator emulator(s, config, robot_bus);
+  UdpTransport robot_board_bus("127.0.0.1", 0, UdpTransport::Role::kBind);
+  Emulator emulator(s, config, robot_bus, two_buses ? robot_board_bus : robot_bus);
   const Pose3 start = emulator.sim().body_pose("object");
   ASSERT_NEAR(start.pos[0], s.task.target_xy[0], 1e-6);
   ASSERT_NEAR(start.pos[1], s.task.target_xy[1], 1e-6);
@@ -60,9 +62,11 @@ TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
   ReflexRunResult r;
   std::string report, transcript;  // for the failure messages
   {
-    CanBackend backend(std::make_unique<UdpTransport>("127.0.0.1", robot_bus.local_port(),
-                                                      UdpTransport::Role::kConnect),
-                       config);
+    auto connect = [](const UdpTransport& to) {
+      return std::make_unique<UdpTransport>("127.0.0.1", to.local_port(),
+                                            UdpTransport::Role::kConnect);
+    };
+    CanBackend backend(connect(robot_bus), two_buses ? connect(robot_board_bus) : nullptr, config);
     std::FILE* log = std::tmpfile();
     r = run_reflex_loop(backend, s, log);
     std::rewind(log);
@@ -70,6 +74,17 @@ TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
     std::fclose(log);
     report = backend.report();
     EXPECT_TRUE(backend.fault().empty()) << backend.fault() << "\n" << report;
+    EXPECT_EQ(backend.wrong_bus_frames(), 0u) << report;
+    if (two_buses) {
+      // the board's bus carried traffic both ways (and, below, nothing for a drive)
+      EXPECT_GT(backend.board_transport().stats().sent, 0u);
+      EXPECT_GT(backend.board_transport().stats().received, 0u);
+      EXPECT_NE(&backend.board_transport(), &backend.transport());
+      EXPECT_NE(
+          report.find("board bus udp:127.0.0.1:" + std::to_string(robot_board_bus.local_port())),
+          std::string::npos)
+          << report;
+    }
   }
   stop = true;
   serving.join();
@@ -91,7 +106,17 @@ TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) {
   EXPECT_NEAR(end.pos[2], start.pos[2], 0.01) << "not resting on the table";
   EXPECT_LT(tilt(end), s.task.upright_tolerance_deg * kDeg) << "not standing";
   EXPECT_EQ(emulator.decode_stats().rejected(), 0u) << emulator.summary();
+  EXPECT_EQ(emulator.wrong_bus_frames(), 0u) << emulator.summary();
+  // with two buses the emulator's board port carried the board and nothing else
+  if (two_buses) {
+    EXPECT_GT(robot_board_bus.stats().received, 0u);
+    EXPECT_GT(robot_board_bus.stats().sent, 0u);
+  }
 }
+
+TEST(CanGrasp, FullControllerGraspsOverUdpAgainstTheEmulator) { expect_grasp(false); }
+
+TEST(CanGrasp, FullControllerGraspsWithTheArmAndTheBoardOnTwoBuses) { expect_grasp(true); }
 
 }  // namespace
 }  // namespace rg::hw

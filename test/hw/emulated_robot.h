@@ -1,6 +1,8 @@
 #pragma once
 // A CanBackend talking over UDP on 127.0.0.1 to an in-process Emulator served by a thread: the
 // hardware-in-the-loop set-up of `reflexgrasp emulate` + `run --backend=can`, in one process.
+// One UDP port carries the drives and the board, or (Buses::kTwo) each has its own, as on the
+// robot.
 
 #include <atomic>
 #include <memory>
@@ -60,18 +62,24 @@ inline CanConfig test_config(const Scenario& s) {
   return c;
 }
 
+enum class Buses { kOne, kTwo };
+
 class EmulatedRobot {
  public:
   explicit EmulatedRobot(const CanConfig& config, const Scenario& s = Scenario{},
-                         const EmulatorFaults& faults = {})
+                         const EmulatorFaults& faults = {}, Buses buses = Buses::kOne)
       : scenario_(s),
         config_(config),
-        robot_bus_(std::make_unique<UdpTransport>("127.0.0.1", 0, UdpTransport::Role::kBind)),
-        emulator_(s, config, *robot_bus_, faults) {
+        robot_bus_(bind_any()),
+        robot_board_bus_(buses == Buses::kTwo ? bind_any() : nullptr),
+        emulator_(s, config, *robot_bus_, robot_board_bus_ ? *robot_board_bus_ : *robot_bus_,
+                  faults) {
+    auto connect = [](const UdpTransport& to) {
+      return std::make_unique<UdpTransport>("127.0.0.1", to.local_port(),
+                                            UdpTransport::Role::kConnect);
+    };
     backend_ = std::make_unique<CanBackend>(
-        std::make_unique<UdpTransport>("127.0.0.1", robot_bus_->local_port(),
-                                       UdpTransport::Role::kConnect),
-        config);
+        connect(*robot_bus_), robot_board_bus_ ? connect(*robot_board_bus_) : nullptr, config);
     start();
   }
   ~EmulatedRobot() {
@@ -91,6 +99,10 @@ class EmulatedRobot {
   }
   // Closes the robot's socket (a dead peer); only while stopped.
   void unplug() { robot_bus_.reset(); }
+  // The robot's side of the drives' and the board's bus (the same with Buses::kOne); for
+  // sending as the robot only while stopped.
+  UdpTransport& robot_arm_bus() { return *robot_bus_; }
+  UdpTransport& robot_board_bus() { return robot_board_bus_ ? *robot_board_bus_ : *robot_bus_; }
 
   CanBackend& backend() { return *backend_; }
   Emulator& emulator() { return emulator_; }
@@ -100,7 +112,11 @@ class EmulatedRobot {
  private:
   Scenario scenario_;
   CanConfig config_;
-  std::unique_ptr<UdpTransport> robot_bus_;
+  static std::unique_ptr<UdpTransport> bind_any() {
+    return std::make_unique<UdpTransport>("127.0.0.1", 0, UdpTransport::Role::kBind);
+  }
+
+  std::unique_ptr<UdpTransport> robot_bus_, robot_board_bus_;
   Emulator emulator_;
   std::unique_ptr<CanBackend> backend_;
   std::thread thread_;

@@ -186,6 +186,32 @@ TEST(TransportFactory, BadSpecsNameTheOptionAndTheFix) {
   EXPECT_EQ(message("udp+resolve:localhost:5000", ""), "");  // resolved (/etc/hosts), connected
 }
 
+TEST(TransportFactory, TheBoardGetsItsOwnBusOnlyWhenOneIsNamed) {
+  const std::string arm = "udp:127.0.0.1:5000";
+  EXPECT_EQ(open_buses({arm, "", "", ""}, BusSide::kController).board, nullptr);
+  // the arm's bus spelled again is that bus, not a second socket on it
+  EXPECT_EQ(open_buses({arm, "", arm, ""}, BusSide::kController).board, nullptr);
+  const OpenBuses two = open_buses({arm, "", "udp:127.0.0.1:5001", ""}, BusSide::kController);
+  ASSERT_NE(two.board, nullptr);
+  EXPECT_EQ(two.arm->name(), arm);
+  EXPECT_EQ(two.board->name(), "udp:127.0.0.1:5001");
+  auto message = [&](const BusOptions& o) {
+    try {
+      open_buses(o, BusSide::kController);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({arm, "", "tcp:1.2.3.4:5", ""}).find("--board-transport 'tcp:1.2.3.4:5'"),
+            std::string::npos);
+  EXPECT_NE(message({arm, "", "udp:127.0.0.1:5001", "can1"})
+                .find("--board-transport and --board-iface both given"),
+            std::string::npos);
+  // a SocketCAN board bus must be an FD interface: named in the error (no such interface here)
+  EXPECT_NE(message({arm, "", "", "rgcan8"}).find("rgcan8"), std::string::npos);
+}
+
 TEST(SocketCanTransport, MissingCanIsOneClearError) {
   // this machine's kernel has no AF_CAN; where it has, the interface name is still made up
   try {
