@@ -1,5 +1,5 @@
 # reflexgrasp tune: full controller, bobyqa, 10 evaluations on the 25 mm grid of scenarios/grid_cup.yaml
-# area 18750.00 mm2 (start 17500.00 mm2); every other key as given
+# area 30625.00 mm2 (start 28750.00 mm2); every other key as given
 seed: 1
 model:
   scene: models/scenes/table.xml
@@ -46,6 +46,7 @@ arm:
   kd: [12, 12, 6, 6, 1, 1, 0.59999999999999998]
   gravity_compensation: true
   home_palm: [0.25, 0, 0.84999999999999998]
+  home_yaw: 0
 finger:
   kp_abd: 8
   kp_flex: 2.5
@@ -59,9 +60,9 @@ reflex:
   d_in_des: 0.059999999999999998
   k_out: 20
   k_fwd: 30
-  k_in: 37.950000000000003
+  k_in: 5.8440000000000003
   d_near: 0.050000000000000003
-  d_far: 0.089999999999999997
+  d_far: 0.107
   d_occlude: 0.040000000000000001
   theta_close_deg: 80
   gamma_a_deg: 20
@@ -72,7 +73,7 @@ reflex:
   field_kp_scale: 0.050000000000000003
   tip_damping: 1
 grasp:
-  squeeze_force: 4
+  squeeze_force: 7
   hold_stiffness: 200
   min_close_time: 0.25
   baseline_close_time: 0.80000000000000004
@@ -96,6 +97,7 @@ task:
   speed: 0.5
   acceleration: 2
   lift_height: 0.10000000000000001
+  transport_blend: 0
   release_time: 0.40000000000000002
   retract_distance: 0.080000000000000002
   set_down_tolerance: 0.050000000000000003
@@ -130,3 +132,14 @@ clutter:
   top_down_classes: bowl
   top_down_depth: 0.02
   settle_time: 0.5
+  min_gap: 0.0030000000000000001
+  retry_radius: 0.029999999999999999
+hw:
+  drive_firmware: ""
+  drive_i_max: [0, 0, 0, 0, 0, 0, 0]
+  drive_kt: [0, 0, 0, 0, 0, 0, 0]
+  drive_gr: [0, 0, 0, 0, 0, 0, 0]
+  drive_kd_max: [5, 5, 5, 5, 5, 5, 5]
+  board_firmware: eb563df
+  board_wrist_bus: false
+  board_state_hz: 199.1

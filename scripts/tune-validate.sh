@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Validates a `reflexgrasp tune` result on what it was not tuned on: the 12.5 mm grid and object
-# variations (size, mass, friction, kind), the tuned values against the scenario's own (Table I),
-# for the tuned controller. Writes OUT/validate.md (a markdown table) and prints it.
+# Validates a `reflexgrasp tune` result on what it was not tuned on: the 12.5 mm grid, object
+# variations (size, mass, friction, kind) and the clutter scene, the tuned values against the
+# scenario's own (Table I), for the tuned controller. Writes OUT/validate.md (a markdown table)
+# and prints it.
 #
 #   scripts/tune-validate.sh TUNE_DIR [OUT] [JOBS] [ROWS]
 #     defaults: OUT = TUNE_DIR/validate, JOBS = 2, ROWS = all
 #     ROWS: comma-separated row names (tuning,fine,scale_0.9,scale_1.15,mass_0.3,mu_0.6,mu_0.4,
-#           can,apple) to run only some
+#           can,apple,clutter) to run only some
+#     RG_VALIDATE_CLUTTER_ATTEMPTS: attempts of the clutter row (default 117, Table II's)
 #
 # Each side is `reflexgrasp grid --scenario TUNE_DIR/tuned.yaml [--set k=v ...] --controllers C`;
 # the Table I side also resets every tuned key to its start value (TUNE_DIR/tune.json). Every grid
@@ -27,6 +29,7 @@ done
 controller=$(jq -r .controller "$tune/tune.json")
 step=$(jq -r '.tuning_step_mm / 1000' "$tune/tune.json")
 mapfile -t reset < <(jq -r '.params[] | "\(.key)=\(.start)"' "$tune/tune.json")
+mapfile -t best < <(jq -r '.params[] | "\(.key)=\(.best)"' "$tune/tune.json")
 
 # name | what | the --set overrides of the row (both sides)
 rows=(
@@ -69,5 +72,24 @@ for entry in "${rows[@]}"; do
     'if $b > 0 then (($a / $b - 1) * 1000 | round / 10 | tostring) + " %" else "—" end')
   echo "| $what | $base | $tuned | $rel |" >>"$table.tmp"
 done
+
+# the clutter scene (Table II): the tuned keys set on the clutter scenario, success rate
+clutter_side() {  # side sets... -> prints the success rate [%]
+  local side="$1"
+  shift
+  local args=()
+  for s in "$@"; do args+=(--set "$s"); done
+  "$build/reflexgrasp" clutter --scenario "$root/scenarios/clutter_shelf.yaml" "${args[@]}" \
+    --attempts "${RG_VALIDATE_CLUTTER_ATTEMPTS:-117}" --jobs "$jobs" --quiet \
+    --out "$out/clutter_$side" >"$out/clutter_$side.log"
+  jq -r '.success_rate * 1000 | round / 10' "$out/clutter_$side/summary.json"
+}
+if [ -z "$only" ] || [[ ",$only," == *",clutter,"* ]]; then
+  echo "tune-validate: clutter (the clutter scene)" >&2
+  tuned=$(clutter_side tuned "${best[@]}")
+  base=$(clutter_side table1 "${reset[@]}")
+  rel=$(jq -nr --argjson a "$tuned" --argjson b "$base" '($a - $b) * 10 | round / 10 | tostring')
+  echo "| clutter scene, success rate [%] | $base | $tuned | $rel points |" >>"$table.tmp"
+fi
 mv "$table.tmp" "$table"
 cat "$table"
