@@ -173,16 +173,22 @@ TEST(StudySummary, JsonIsByteIdenticalForAnyRowOrder) {
   fs::remove_all(b);
 }
 
-TEST(StudySummary, TablePrintsOursBesideThePaper) {
-  const StudyInfo info = grid_info();
-  const StudySummary s = summarize_study(nested_rows(info, 72, 93, 112), info);
+// what print_summary_table writes
+std::string printed_table(const StudySummary& s) {
   char* buf = nullptr;
   std::size_t len = 0;
   std::FILE* f = open_memstream(&buf, &len);
   print_summary_table(f, s);
   std::fclose(f);
-  const std::string text(buf, len);
+  std::string text(buf, len);
   std::free(buf);
+  return text;
+}
+
+TEST(StudySummary, TablePrintsOursBesideThePaper) {
+  const StudyInfo info = grid_info();
+  const StudySummary s = summarize_study(nested_rows(info, 72, 93, 112), info);
+  const std::string text = printed_table(s);
   EXPECT_NE(text.find("14531.25"), std::string::npos) << text;
   EXPECT_NE(text.find("14530"), std::string::npos) << text;
   EXPECT_NE(text.find("+55.6%"), std::string::npos) << text;
@@ -246,13 +252,7 @@ TEST(StudySummary, WireClampsAreSummedByKindPrintedAndWritten) {
   EXPECT_EQ(j["controllers"]["full"]["wire_clamps"]["pos_vel"], 0);
   EXPECT_EQ(j["controllers"]["full"]["wire_clamp_trials"], 2);
   EXPECT_EQ(j["controllers"]["baseline"]["wire_clamps"]["finger_tau"], 0);
-  char* buf = nullptr;
-  std::size_t len = 0;
-  std::FILE* f = open_memstream(&buf, &len);
-  print_summary_table(f, s);
-  std::fclose(f);
-  const std::string text(buf, len);
-  std::free(buf);
+  const std::string text = printed_table(s);
   EXPECT_NE(text.find("note: full: the wire clamped 813 command fields in 2 trials (arm_tau 1, "
                       "finger_tau 812"),
             std::string::npos)
