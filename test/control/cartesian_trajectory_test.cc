@@ -148,7 +148,9 @@ TEST(CartesianTrajectory, ABlendCutsTheViaPointsCornerAndEndsAtRestOnTheGoal) {
     EXPECT_NEAR(s.yaw, 1.0 * u2, 1e-12);
     const double h = 1e-6;
     const Eigen::Vector3d dp = (blend.sample(t + h).p - blend.sample(t - h).p) / (2 * h);
-    if (t > h && t < blend.duration() - h) EXPECT_LT((dp - s.v).norm(), 1e-6);
+    if (t > h && t < blend.duration() - h) {
+      EXPECT_LT((dp - s.v).norm(), 1e-6);
+    }
   }
   // it ends on the goal, at rest
   const CartesianSample end = blend.sample(blend.duration());
