@@ -29,7 +29,7 @@
            specular="0.2 0.2 0.2" castshadow="true"/>
     <light name="fill" pos="-0.5 0.8 2.0" dir="0.4 -0.3 -1" directional="true" diffuse="0.3 0.3 0.3"
            specular="0 0 0" castshadow="false"/>
-    <geom name="floor" type="plane" size="3 3 0.05" material="floor_mat"/>
+    <geom name="floor" type="plane" size="3 3 0.05" material="floor_mat" contype="4" conaffinity="1"/>
 
     <!-- shelf: cabinet below the board, board, back wall, side walls -->
     <geom name="shelf_cabinet" type="box" size="0.225 0.45 0.335" pos="0.525 0 0.335" material="shelf_mat"/>

@@ -21,13 +21,13 @@
            specular="0.2 0.2 0.2" castshadow="true"/>
     <light name="fill" pos="-0.5 0.8 2.0" dir="0.4 -0.3 -1" directional="true" diffuse="0.3 0.3 0.3"
            specular="0 0 0" castshadow="false"/>
-    <geom name="floor" type="plane" size="3 3 0.05" material="floor_mat"/>
+    <geom name="floor" type="plane" size="3 3 0.05" material="floor_mat" contype="4" conaffinity="1"/>
 
     <geom name="table_top" type="box" size="0.40 0.50 0.025" pos="0.55 0 0.675" material="wood" friction="0.4 0.005 0.0001" priority="2"/>
-    <geom name="table_leg1" type="box" size="0.025 0.025 0.325" pos="0.19 0.46 0.325" material="wood"/>
-    <geom name="table_leg2" type="box" size="0.025 0.025 0.325" pos="0.19 -0.46 0.325" material="wood"/>
-    <geom name="table_leg3" type="box" size="0.025 0.025 0.325" pos="0.91 0.46 0.325" material="wood"/>
-    <geom name="table_leg4" type="box" size="0.025 0.025 0.325" pos="0.91 -0.46 0.325" material="wood"/>
+    <geom name="table_leg1" type="box" size="0.025 0.025 0.325" pos="0.19 0.46 0.325" material="wood" contype="4" conaffinity="1"/>
+    <geom name="table_leg2" type="box" size="0.025 0.025 0.325" pos="0.19 -0.46 0.325" material="wood" contype="4" conaffinity="1"/>
+    <geom name="table_leg3" type="box" size="0.025 0.025 0.325" pos="0.91 0.46 0.325" material="wood" contype="4" conaffinity="1"/>
+    <geom name="table_leg4" type="box" size="0.025 0.025 0.325" pos="0.91 -0.46 0.325" material="wood" contype="4" conaffinity="1"/>
 
     <site name="grasp_nominal" pos="0.55 0 0.755" size="0.005" rgba="0 0.6 1 0.5" group="4"/>
 
