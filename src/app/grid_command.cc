@@ -33,6 +33,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     std::string shard;
     bool allow_large = false;
     int videos = 0;
+    bool adaptive = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -47,6 +48,9 @@ void add_grid_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_flag("--allow-large", args->allow_large,
                 "run a study of more than 100000 trials (refused without it)");
+  cmd->add_flag("--adaptive", args->adaptive,
+                "grow each success set from the nominal cell, running only cells next to a "
+                "success, until a ring of failures closes it (not with --shard)");
   cmd->add_option("--shard", args->shard,
                   "K/N: run only every N-th trial from the K-th (join shards with `merge`)");
   cmd->add_option("--videos", args->videos,
@@ -66,10 +70,20 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     o.out_dir = args->out;
     o.progress = !args->quiet;
     o.allow_large = args->allow_large;
+    o.adaptive = args->adaptive;
     if (!args->shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(args->shard);
     const GridStudyReport report = run_grid_study(s, o);
     print_summary_table(stdout, report.summary);
     print_speed_report(stdout, report, o.jobs);
+    for (const auto& a : report.adaptive) {
+      std::printf("adaptive: %s evaluated %zu of %zu cells in %d waves\n", a.controller.c_str(),
+                  a.evaluated, a.cells, a.waves);
+    }
+    if (!report.adaptive.empty()) {
+      std::printf(
+          "adaptive: a success not 8-connected to the nominal cell's set is never run "
+          "(scripts/adaptive-check.sh compares with the exhaustive sweep)\n");
+    }
     std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
                 o.out_dir.c_str());
     exit_code = 0;

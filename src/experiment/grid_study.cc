@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "experiment/adaptive_sweep.h"
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
@@ -155,6 +157,11 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
     }
   }
   check_study_size(s.grid, ordered.size(), o.allow_large);
+  if (o.adaptive && o.shard_count > 1) {
+    throw ConfigError(
+        "--adaptive with --shard: an adaptive sweep's next cells depend on the "
+        "outcomes of the last, so it cannot be split; fix: drop one of the two");
+  }
   const GridCells cells(s.grid);
   StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
 
@@ -162,7 +169,14 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   StudyDirectory study(o.out_dir, scenario_to_yaml(s), info);
   const std::string csv = (std::filesystem::path(o.out_dir) / "trials.csv").string();
   std::set<std::pair<std::string, int>> finished;
-  for (const TrialRecord& r : study.rows()) finished.insert({r.controller, r.cell});
+  // (controller, cell) -> success of the rows already there: a resumed adaptive sweep grows from
+  // them
+  std::map<std::pair<std::string, std::size_t>, bool> resumed_success;
+  for (const TrialRecord& r : study.rows()) {
+    finished.insert({r.controller, r.cell});
+    resumed_success[{r.controller, static_cast<std::size_t>(r.cell)}] = r.success;
+  }
+  std::map<std::size_t, bool> succeeded;  // trial index -> success, of the trials run now
 
   // The study's trials in their fixed order are (controller k, cell c) at index k * cells + c;
   // this shard's are the indices shard_index + m * shard_count, made from m when a worker takes
@@ -185,67 +199,104 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   const ModelPtr model = build_model(s, &info.model_files);
   const GraspTrialRunner runner(model.get(), s);
   std::unique_ptr<TrialCsvWriter> writer;  // opened with the claim, at the first row
-  ProgressBar progress(n_mine, o.progress_label, resumed_mine, stderr,
-                       o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
-
-  // workers take trials in order; finished rows wait in `pending` (an empty entry for a trial
-  // found in trials.csv) until every earlier one is written, so trials.csv has the same order
-  // for any number of jobs
-  std::atomic<std::size_t> next{0};
+  // workers take a batch's trials in order; finished rows wait in `pending` (an empty entry for
+  // a trial found in trials.csv) until every earlier one is written, so trials.csv has the same
+  // order for any number of jobs. The exhaustive sweep is one batch (this shard's trials), the
+  // adaptive sweep one batch per wave.
   std::mutex mutex;
-  std::map<std::size_t, std::optional<TrialRecord>> pending;
-  std::size_t next_to_write = 0;
   double simulated = 0.0;
   int trials_run = 0;
-  std::exception_ptr failure;
   const auto t0 = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (std::size_t m = next++; m < n_mine; m = next++) {
-      const std::size_t index = shard_index + m * shard_count;
-      const std::size_t k = index / n_cells;
-      const GridCellSpec cell = cells.at(index % n_cells);
-      std::optional<TrialRecord> row;
-      double trial_simulated = 0.0;
-      if (!finished.count({ordered[k], cell.cell})) {
-        try {
-          TrialResult result =
-              runner.run(kinds[k], {cell.dx, cell.dy}, trial_seed(s.seed, kinds[k], cell.cell));
-          result.record.cell = cell.cell;
-          result.record.ix = cell.ix;
-          result.record.iy = cell.iy;
-          trial_simulated = result.simulated;
-          row = std::move(result.record);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          next = n_mine;
-          return;
-        }
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      simulated += trial_simulated;
-      trials_run += row.has_value();
-      const bool ran = row.has_value();
-      pending.emplace(m, std::move(row));
-      while (!pending.empty() && pending.begin()->first == next_to_write) {
-        if (pending.begin()->second) {
-          if (!writer) {
-            study.claim();
-            writer = std::make_unique<TrialCsvWriter>(o.out_dir);
+  auto run_batch = [&](std::size_t n_batch, const std::function<std::size_t(std::size_t)>& index_of,
+                       ProgressBar& progress) {
+    std::atomic<std::size_t> next{0};
+    std::map<std::size_t, std::optional<TrialRecord>> pending;
+    std::size_t next_to_write = 0;
+    std::exception_ptr failure;
+    auto worker = [&] {
+      for (std::size_t m = next++; m < n_batch; m = next++) {
+        const std::size_t index = index_of(m);
+        const std::size_t k = index / n_cells;
+        const GridCellSpec cell = cells.at(index % n_cells);
+        std::optional<TrialRecord> row;
+        double trial_simulated = 0.0;
+        if (!finished.count({ordered[k], cell.cell})) {
+          try {
+            TrialResult result =
+                runner.run(kinds[k], {cell.dx, cell.dy}, trial_seed(s.seed, kinds[k], cell.cell));
+            result.record.cell = cell.cell;
+            result.record.ix = cell.ix;
+            result.record.iy = cell.iy;
+            trial_simulated = result.simulated;
+            row = std::move(result.record);
+          } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!failure) failure = std::current_exception();
+            next = n_batch;
+            return;
           }
-          writer->append(*pending.begin()->second);
         }
-        pending.erase(pending.begin());
-        ++next_to_write;
+        std::lock_guard<std::mutex> lock(mutex);
+        simulated += trial_simulated;
+        trials_run += row.has_value();
+        const bool ran = row.has_value();
+        if (ran) succeeded[index] = row->success;
+        pending.emplace(m, std::move(row));
+        while (!pending.empty() && pending.begin()->first == next_to_write) {
+          if (pending.begin()->second) {
+            if (!writer) {
+              study.claim();
+              writer = std::make_unique<TrialCsvWriter>(o.out_dir);
+            }
+            writer->append(*pending.begin()->second);
+          }
+          pending.erase(pending.begin());
+          ++next_to_write;
+        }
+        if (ran) progress.advance(1, ordered[k]);
       }
-      if (ran) progress.advance(1, ordered[k]);
-    }
+    };
+    std::vector<std::thread> threads;
+    for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
+    for (auto& th : threads) th.join();
+    progress.finish();
+    if (failure) std::rethrow_exception(failure);
   };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
-  for (auto& th : threads) th.join();
-  progress.finish();
-  if (failure) std::rethrow_exception(failure);
+  if (!o.adaptive) {
+    ProgressBar progress(n_mine, o.progress_label, resumed_mine, stderr,
+                         o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
+    run_batch(
+        n_mine, [&](std::size_t m) { return shard_index + m * shard_count; }, progress);
+  } else {
+    // one flood per controller; a wave runs every controller's next cells as one batch
+    std::vector<AdaptiveFlood> floods;
+    for (std::size_t k = 0; k < kinds.size(); ++k) floods.emplace_back(cells);
+    for (int wave = 1;; ++wave) {
+      std::vector<std::size_t> batch;
+      for (std::size_t k = 0; k < floods.size(); ++k) {
+        for (std::size_t c : floods[k].next_wave()) batch.push_back(k * n_cells + c);
+      }
+      if (batch.empty()) break;
+      std::size_t known = 0;
+      for (std::size_t index : batch) {
+        known += finished.count({ordered[index / n_cells], static_cast<int>(index % n_cells)});
+      }
+      ProgressBar progress(batch.size(), o.progress_label + " wave " + std::to_string(wave), known,
+                           stderr,
+                           o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
+      run_batch(
+          batch.size(), [&](std::size_t m) { return batch[m]; }, progress);
+      for (std::size_t index : batch) {
+        const std::size_t k = index / n_cells, c = index % n_cells;
+        const auto it = succeeded.find(index);
+        floods[k].record(c,
+                         it != succeeded.end() ? it->second : resumed_success.at({ordered[k], c}));
+      }
+    }
+    for (std::size_t k = 0; k < floods.size(); ++k) {
+      report.adaptive.push_back({ordered[k], floods[k].evaluated(), n_cells, floods[k].waves()});
+    }
+  }
   study.claim();  // no trial left to run: the outputs still belong to this study
 
   report.trials_run = trials_run;

@@ -28,6 +28,9 @@ struct GridStudyOptions {
   int shard_count = 1;
   bool allow_large = false;  // --allow-large: run a study above the trial limit (grid_study.cc)
   std::string progress_label = "grid";  // the progress line's label (a sweep names its point)
+  // --adaptive: grow each success set from the nominal cell (adaptive_sweep.h) instead of
+  // running every cell; not with --shard (its waves depend on the outcomes of the last)
+  bool adaptive = false;
 };
 
 struct GridCellSpec {
@@ -42,6 +45,14 @@ struct GridStudyReport {
   int trials_resumed = 0;  // found finished in trials.csv
   double wall_s = 0.0;
   double simulated_s = 0.0;  // of the trials run now
+  // --adaptive: per controller, the cells it evaluated (run now or found in trials.csv) of the
+  // grid's, and in how many waves
+  struct AdaptiveCount {
+    std::string controller;
+    std::size_t evaluated = 0, cells = 0;
+    int waves = 0;
+  };
+  std::vector<AdaptiveCount> adaptive;
 };
 
 // The grid's cells by index (world y outer, x inner), computed on demand: a study of millions
