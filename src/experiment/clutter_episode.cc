@@ -7,7 +7,9 @@
 #include "control/arm_ik.h"
 #include "control/arm_reach.h"
 #include "control/finger_ik.h"
+#include "control/home_pose.h"
 #include "control/joint_move.h"
+#include "core/control_loop.h"
 #include "core/error.h"
 #include "experiment/clutter_planner.h"
 #include "experiment/clutter_scene.h"
@@ -216,17 +218,8 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
 
   ArmMover mover(config, geometry);
   const Eigen::Vector3d home_palm(s.arm.home_palm.data());
-  const ArmIkResult home = solve_arm_ik_horizontal(geometry.arm, home_palm, s.arm.home_yaw);
-  if (!home.success) throw ConfigError("arm.home_palm: no IK solution; choose a reachable palm");
-  std::array<double, kArmJoints> home_q{};
-  for (int i = 0; i < kArmJoints; ++i) home_q[i] = home.q[i];
-  std::array<double, kFingerJoints> finger_q{};
-  for (Finger f : {kLeft, kRight}) {
-    for (int j = 0; j < kFingerJointsPerFinger; ++j) {
-      finger_q[f * kFingerJointsPerFinger + j] = mover.open()[f][j];
-    }
-  }
-  backend.reset(home_q, finger_q);
+  const ArmVector home_q = home_arm_q(geometry.arm, s.arm.home_palm, s.arm.home_yaw);
+  backend.reset(to_joint_array(home_q), open_hand_q(geometry.finger, config.nominal_tip));
   backend.configure();
   backend.activate();
   const int robot_root = model->body_rootid[mj_name2id(model, mjOBJ_BODY, "link1")];
@@ -324,9 +317,11 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
     const double t0 = state.time;
     double release_at = -1.0;
     bool hits_recorded = false;
-    Status status = Status::kOk;
-    while (status == Status::kOk && state.time - t0 < s.task.time_limit) {
-      const JointCommand cmd = controller.update(state, sensors, plan.goal);
+    LoopHooks hooks_per_tick;
+    hooks_per_tick.stop = [&](const RobotState& now, const SensorFrame&) {
+      return controller.status().finished() || now.time - t0 >= s.task.time_limit;
+    };
+    hooks_per_tick.observe = [&](const RobotState& now, const SensorFrame&, const JointCommand&) {
       const GraspStatus& g = controller.status();
       if (!hits_recorded && g.trigger != TriggerCause::kNone) {
         // the first trigger: what its rays see, from the simulation's ground truth
@@ -340,17 +335,17 @@ ClutterEpisode run_clutter_episode(const mjModel* model, const Scenario& s, Cont
             " r_fwd:" + ray_hit(model, data, "tof_r_fwd", robot_root, d.truth_body, scene, range);
         a.trigger = to_string(g.trigger);
       }
-      if (release_at < 0 && g.phase == GraspPhase::kRelease) release_at = state.time;
-      status = backend.write(cmd);
-      if (status != Status::kOk) break;
-      status = backend.read(state, sensors);
-      if (g.finished()) break;
-    }
+      if (release_at < 0 && g.phase == GraspPhase::kRelease) release_at = now.time;
+    };
+    NoPacing simulated_time;
+    ControlLoop loop(backend, controller, simulated_time);
+    Status status =
+        loop.run(plan.goal, state, sensors, hooks_per_tick, LoopStart::kStateFresh).status;
     const GraspStatus& g = controller.status();
     // back to the camera-clear pose: the next picture is taken with the arm out of view
     bool home_reachable = true;
     if (status == Status::kOk &&
-        !mover.move(backend, home_palm, s.arm.home_yaw, home.q, c.settle_time, state, sensors,
+        !mover.move(backend, home_palm, s.arm.home_yaw, home_q, c.settle_time, state, sensors,
                     a.return_held, home_reachable)) {
       status = Status::kError;
     }

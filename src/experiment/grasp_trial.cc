@@ -4,11 +4,12 @@
 #include <cmath>
 #include <random>
 
-#include "control/arm_ik.h"
-#include "control/finger_ik.h"
+#include "control/home_pose.h"
+#include "core/control_loop.h"
 #include "core/error.h"
 #include "experiment/command_check.h"
 #include "experiment/controller_factory.h"
+#include "experiment/trial_classification.h"
 
 namespace rg {
 namespace {
@@ -67,14 +68,160 @@ GraspTrialRunner::GraspTrialRunner(const mjModel* model, const Scenario& s)
   goal_.place = {s.task.place_xy[0], s.task.place_xy[1], centre_z};
   goal_.approach_yaw = s.task.approach_yaw;
   goal_.id = 1;
-  const ArmIkResult home = solve_arm_ik_horizontal(
-      PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.arm.home_yaw);
-  if (!home.success) {
-    throw ConfigError(std::string("arm.home_palm: no IK solution (") + to_string(home.status) +
-                      "); choose a palm position inside the workspace");
-  }
-  for (int i = 0; i < kArmJoints; ++i) home_q_[i] = home.q[i];
+  home_q_ = to_joint_array(home_arm_q(PlatformGeometry{}.arm, s.arm.home_palm, s.arm.home_yaw));
 }
+
+namespace {
+
+// The object displaced by `offset` from the nominal location, plus the seeded placement
+// variation (scenario `variation.*`): its own stream of the trial seed, so it neither shifts the
+// sensor noise nor changes a trial without variation.
+void place_trial_object(SimBackend& backend, const Scenario& s, const Goal& goal,
+                        const std::array<double, 2>& offset, std::uint64_t seed) {
+  double jitter_x = 0.0, jitter_y = 0.0, jitter_yaw = 0.0;
+  if (s.variation.placement > 0 || s.variation.yaw_deg > 0) {
+    std::mt19937_64 rng(splitmix64(seed ^ 0x7661726961746eull));
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    jitter_x = s.variation.placement * unit(rng);
+    jitter_y = s.variation.placement * unit(rng);
+    jitter_yaw = s.variation.yaw_deg * kDeg * unit(rng);
+  }
+  backend.place_object("object", goal.target[0] + offset[0] + jitter_x,
+                       goal.target[1] + offset[1] + jitter_y, s.object.yaw + jitter_yaw,
+                       s.scene.surface_z);
+}
+
+// What the trial watches tick by tick: the in-hand offset at the lift, the release, whether the
+// object was carried or fell, and the settle time once the controller has finished.
+class TrialWatch {
+ public:
+  TrialWatch(const SimBackend& backend, const GraspController& controller, int object_body,
+             double time_limit, TrialRecord& rec)
+      : backend_(backend),
+        controller_(controller),
+        object_body_(object_body),
+        time_limit_(time_limit),
+        rec_(rec),
+        start_(backend.body_pose(object_body)) {}
+
+  // Before the command acts: the physics still holds the state the controller decided on.
+  void before_write() {
+    const GraspPhase phase = controller_.status().phase;
+    if (!lift_seen_ && phase == GraspPhase::kLift) {
+      lift_seen_ = true;
+      const std::array<double, 3> in_hand = in_palm_frame(backend_, object_body_);
+      rec_.grasp_dx_mm = in_hand[0] * 1e3;
+      rec_.grasp_dy_mm = in_hand[1] * 1e3;
+      rec_.grasp_dz_mm = in_hand[2] * 1e3;
+    }
+    if (!release_seen_ && phase == GraspPhase::kRelease) {
+      release_seen_ = true;
+      // "still in the hand" is the contact test (any finger geom touching the object), not the
+      // in-hand offset at lift: contacts are exact in the simulation and need no tolerance
+      rec_.release_contacts = backend_.finger_object_contacts();
+      at_release_ = backend_.body_pose(object_body_);
+    }
+  }
+
+  // After every read: true ends the trial.
+  bool done(const RobotState& state) {
+    const Pose3 object = backend_.body_pose(object_body_);
+    if (object.pos[2] > start_.pos[2] + kLiftedHeight) lifted_ = true;
+    if (!lifted_ && tilt_of(object) > kFallenTilt) {
+      fell_before_lift_ = true;
+      return true;  // nothing can bring it back: save the rest of the trial's time
+    }
+    if (controller_.status().finished()) {
+      if (finished_at_ < 0) finished_at_ = state.time;
+      if (state.time - finished_at_ >= kSettleTime) return true;
+    }
+    return state.time >= time_limit_;
+  }
+
+  const Pose3& start() const { return start_; }
+  const Pose3& at_release() const { return at_release_; }
+  bool release_seen() const { return release_seen_; }
+  bool lifted() const { return lifted_; }
+  bool fell_before_lift() const { return fell_before_lift_; }
+
+ private:
+  const SimBackend& backend_;
+  const GraspController& controller_;
+  int object_body_;
+  double time_limit_;
+  TrialRecord& rec_;
+  Pose3 start_, at_release_;
+  bool lift_seen_ = false, release_seen_ = false;
+  bool lifted_ = false, fell_before_lift_ = false;
+  double finished_at_ = -1.0;
+};
+
+template <typename Enum, std::size_t N>
+std::string joined(const std::array<Enum, N>& items, int count) {
+  std::string out;
+  for (int i = 0; i < std::min<int>(count, N); ++i) {
+    if (i) out += "+";
+    out += to_string(items[i]);
+  }
+  return out;
+}
+
+void record_controller(const GraspStatus& st, TrialRecord& rec) {
+  rec.time_to_grasp = st.grasp_time;
+  rec.trigger = to_string(st.trigger);
+  rec.regrasps = st.regrasps;
+  rec.regrasp_kinds = joined(st.regrasp_kinds, st.regrasps);
+  rec.regrasp_reasons = joined(st.regrasp_reasons, st.regrasps);
+  rec.ik_unreachable = st.ik_unreachable;
+  rec.aim_assumed = st.aim_assumed;
+  rec.arm_ik_held = st.arm_ik_held;
+  rec.arm_swivel_jumps = st.arm_swivel_jumps;
+  rec.arm_plans_unreachable = st.plans_unreachable;
+}
+
+void record_backend(const SimBackend& backend, const CommandCheck& check, TrialRecord& rec) {
+  rec.first_contact_time = backend.first_finger_contact_time();
+  rec.peak_force = backend.peak_tip_force();
+  rec.peak_grip_force = backend.peak_grip_force();
+  rec.command_violations = check.violations();
+  for (int k = 0; k < hw::kClampKinds; ++k) {
+    rec.wire_clamps[k] = static_cast<int>(backend.wire_clamps().n[k]);
+  }
+}
+
+// Where the object ended up, and from that and what was watched, the outcome. Where the place
+// position ends up relative to task.place_xy depends on how well the controller knows the object
+// in its hand, so place_error_mm is recorded, not gated.
+void record_end(const Scenario& s, const Goal& goal, const SimBackend& backend, int object_body,
+                const TrialWatch& watch, const GraspStatus& st, TrialRecord& rec) {
+  const Pose3 end = backend.body_pose(object_body);
+  rec.obj_end_x_mm = end.pos[0] * 1e3;
+  rec.obj_end_y_mm = end.pos[1] * 1e3;
+  rec.obj_end_z_mm = end.pos[2] * 1e3;
+  rec.obj_end_tilt_deg = tilt_of(end) / kDeg;
+  rec.obj_end_yaw_deg = yaw_of(end) / kDeg;
+  rec.place_error_mm = std::hypot(end.pos[0] - goal.place[0], end.pos[1] - goal.place[1]) * 1e3;
+  if (watch.release_seen()) {
+    const Pose3& at = watch.at_release();
+    rec.set_down_mm = std::hypot(end.pos[0] - at.pos[0], end.pos[1] - at.pos[1]) * 1e3;
+  }
+  TrialEvidence e;
+  e.sim_fault = !backend.fault().empty();
+  e.fell_before_lift = watch.fell_before_lift();
+  e.lifted = watch.lifted();
+  e.done = st.phase == GraspPhase::kDone;
+  e.finished = st.finished();
+  e.grasped = st.grasp_time >= 0;
+  e.in_hand_at_release = rec.release_contacts > 0;
+  e.resting = std::abs(end.pos[2] - watch.start().pos[2]) < 0.01;
+  e.upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
+  e.set_down = watch.release_seen() && rec.set_down_mm <= s.task.set_down_tolerance * 1e3;
+  rec.outcome = classify_trial(e);
+  if (e.sim_fault) rec.fault = backend.fault();
+  rec.success = rec.outcome == TrialOutcome::kSuccess;
+}
+
+}  // namespace
 
 TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 2>& offset,
                                   std::uint64_t seed, const TrialObserver& observer,
@@ -84,153 +231,49 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   const GraspControllerConfig config = make_controller_config(s, kind);
   GraspController controller(geometry, config);
 
+  // the start: the object placed, the arm at home with the hand already open in the
+  // controller's nominal pose
   SimBackend backend(model_, s, seed);
-  // seeded placement variation (scenario `variation.*`): its own stream of the trial seed, so it
-  // neither shifts the sensor noise nor changes a trial without variation
-  double jitter_x = 0.0, jitter_y = 0.0, jitter_yaw = 0.0;
-  if (s.variation.placement > 0 || s.variation.yaw_deg > 0) {
-    std::mt19937_64 rng(splitmix64(seed ^ 0x7661726961746eull));
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    jitter_x = s.variation.placement * unit(rng);
-    jitter_y = s.variation.placement * unit(rng);
-    jitter_yaw = s.variation.yaw_deg * kDeg * unit(rng);
-  }
-  backend.place_object("object", goal_.target[0] + offset[0] + jitter_x,
-                       goal_.target[1] + offset[1] + jitter_y, s.object.yaw + jitter_yaw,
-                       s.scene.surface_z);
-  // start in the home pose with the hand already open in the controller's nominal pose
-  std::array<double, kFingerJoints> finger_q{};
-  for (Finger f : {kLeft, kRight}) {
-    const TipTarget& t = config.nominal_tip;
-    const FingerVector q =
-        solve_finger_ik_within_limits(geometry.finger, f, t.x, finger_side(f) * t.y, t.heading).q;
-    for (int j = 0; j < kFingerJointsPerFinger; ++j)
-      finger_q[f * kFingerJointsPerFinger + j] = q[j];
-  }
-  backend.reset(home_q_, finger_q);
+  place_trial_object(backend, s, goal_, offset, seed);
+  backend.reset(home_q_, open_hand_q(geometry.finger, config.nominal_tip));
   backend.configure();
   backend.activate();
   if (on_backend) on_backend(backend);
   const int object_body = mj_name2id(model_, mjOBJ_BODY, "object");
-  const Pose3 start = backend.body_pose(object_body);
 
   TrialResult result;
   TrialRecord& rec = result.record;
+  TrialWatch watch(backend, controller, object_body, s.task.time_limit, rec);
   rec.controller = to_string(kind);
   rec.dx_mm = offset[0] * 1e3;
   rec.dy_mm = offset[1] * 1e3;
-  rec.obj_start_x_mm = start.pos[0] * 1e3;
-  rec.obj_start_y_mm = start.pos[1] * 1e3;
-  bool lifted = false, fell_before_lift = false;
-  bool lift_seen = false, release_seen = false;
-  Pose3 at_release;
-  double finished_at = -1.0;
+  rec.obj_start_x_mm = watch.start().pos[0] * 1e3;
+  rec.obj_start_y_mm = watch.start().pos[1] * 1e3;
+
+  // the loop
+  CommandCheck command_check(command_limits(model_, backend.map()));
+  LoopHooks hooks;
+  hooks.stop = [&](const RobotState& state, const SensorFrame&) { return watch.done(state); };
+  hooks.observe = [&](const RobotState& state, const SensorFrame& sensors,
+                      const JointCommand& cmd) {
+    command_check.check(cmd, state.time);
+    watch.before_write();
+    if (observer) observer({state, sensors, controller.status(), backend});
+  };
+  NoPacing simulated_time;
+  ControlLoop loop(backend, controller, simulated_time);
   RobotState state;
   SensorFrame sensors;
-  CommandCheck command_check(command_limits(model_, backend.map()));
-  Status status = backend.read(state, sensors);
-  while (status == Status::kOk && state.time < s.task.time_limit) {
-    const JointCommand cmd = controller.update(state, sensors, goal_);
-    command_check.check(cmd, state.time);
-    // the physics still holds the state the controller just decided on: look before it acts
-    const GraspPhase phase = controller.status().phase;
-    if (!lift_seen && phase == GraspPhase::kLift) {
-      lift_seen = true;
-      const std::array<double, 3> in_hand = in_palm_frame(backend, object_body);
-      rec.grasp_dx_mm = in_hand[0] * 1e3;
-      rec.grasp_dy_mm = in_hand[1] * 1e3;
-      rec.grasp_dz_mm = in_hand[2] * 1e3;
-    }
-    if (!release_seen && phase == GraspPhase::kRelease) {
-      release_seen = true;
-      // "still in the hand" is the contact test (any finger geom touching the object), not the
-      // in-hand offset at lift: contacts are exact in the simulation and need no tolerance
-      rec.release_contacts = backend.finger_object_contacts();
-      at_release = backend.body_pose(object_body);
-    }
-    if (observer) observer({state, sensors, controller.status(), backend});
-    status = backend.write(cmd);
-    if (status != Status::kOk) break;
-    status = backend.read(state, sensors);
-    const Pose3 object = backend.body_pose(object_body);
-    if (object.pos[2] > start.pos[2] + kLiftedHeight) lifted = true;
-    if (!lifted && tilt_of(object) > kFallenTilt) {
-      fell_before_lift = true;
-      break;  // nothing can bring it back: save the rest of the trial's time
-    }
-    if (controller.status().finished()) {
-      if (finished_at < 0) finished_at = state.time;
-      if (state.time - finished_at >= kSettleTime) break;
-    }
-  }
+  loop.run(goal_, state, sensors, hooks);
+
+  // the record
   result.status = controller.status();
   result.simulated = state.time;
   rec.trial_time = state.time;
-  rec.time_to_grasp = result.status.grasp_time;
-  rec.trigger = to_string(result.status.trigger);
-  rec.regrasps = result.status.regrasps;
-  for (int i = 0; i < std::min<int>(result.status.regrasps, result.status.regrasp_kinds.size());
-       ++i) {
-    if (i) rec.regrasp_kinds += "+";
-    rec.regrasp_kinds += to_string(result.status.regrasp_kinds[i]);
-  }
-  for (int i = 0; i < std::min<int>(result.status.regrasps, result.status.regrasp_reasons.size());
-       ++i) {
-    if (i) rec.regrasp_reasons += "+";
-    rec.regrasp_reasons += to_string(result.status.regrasp_reasons[i]);
-  }
-  rec.ik_unreachable = result.status.ik_unreachable;
-  rec.aim_assumed = result.status.aim_assumed;
-  rec.arm_ik_held = result.status.arm_ik_held;
-  rec.arm_swivel_jumps = result.status.arm_swivel_jumps;
-  rec.arm_plans_unreachable = result.status.plans_unreachable;
-  rec.first_contact_time = backend.first_finger_contact_time();
-  rec.peak_force = backend.peak_tip_force();
-  rec.peak_grip_force = backend.peak_grip_force();
-  rec.command_violations = command_check.violations();
-  for (int k = 0; k < hw::kClampKinds; ++k) {
-    rec.wire_clamps[k] = static_cast<int>(backend.wire_clamps().n[k]);
-  }
+  record_controller(result.status, rec);
+  record_backend(backend, command_check, rec);
   result.first_command_violation = command_check.first();
-
-  const Pose3 end = backend.body_pose(object_body);
-  rec.obj_end_x_mm = end.pos[0] * 1e3;
-  rec.obj_end_y_mm = end.pos[1] * 1e3;
-  rec.obj_end_z_mm = end.pos[2] * 1e3;
-  rec.obj_end_tilt_deg = tilt_of(end) / kDeg;
-  rec.obj_end_yaw_deg = yaw_of(end) / kDeg;
-  rec.place_error_mm = std::hypot(end.pos[0] - goal_.place[0], end.pos[1] - goal_.place[1]) * 1e3;
-  if (release_seen) {
-    rec.set_down_mm =
-        std::hypot(end.pos[0] - at_release.pos[0], end.pos[1] - at_release.pos[1]) * 1e3;
-  }
-  // The paper's success: grasped, then transported to the place position. Here: carried (lifted),
-  // still in the hand when the release began, and set down there: resting, standing, and no
-  // further than set_down_tolerance from where the release began (not dropped from height, not
-  // knocked away by the retracting hand). Where the place position ends up relative to
-  // task.place_xy depends on how well the controller knows the object in its hand, so
-  // place_error_mm is recorded, not gated.
-  const bool resting = std::abs(end.pos[2] - start.pos[2]) < 0.01;
-  const bool upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
-  const bool in_hand_at_release = rec.release_contacts > 0;
-  const bool set_down = release_seen && rec.set_down_mm <= s.task.set_down_tolerance * 1e3;
-  if (!backend.fault().empty()) {
-    rec.outcome = TrialOutcome::kSimFault;
-    rec.fault = backend.fault();
-  } else if (fell_before_lift) {
-    rec.outcome = TrialOutcome::kKnockedOver;
-  } else if (result.status.phase == GraspPhase::kDone && lifted && in_hand_at_release && resting &&
-             upright && set_down) {
-    rec.outcome = TrialOutcome::kSuccess;
-  } else if (lifted || result.status.grasp_time >= 0) {
-    // carried, or held and lifting when it slipped out; lost before the release, or not set down
-    rec.outcome = TrialOutcome::kDropped;
-  } else if (!result.status.finished()) {
-    rec.outcome = TrialOutcome::kTimeout;
-  } else {
-    rec.outcome = upright ? TrialOutcome::kMissed : TrialOutcome::kKnockedOver;
-  }
-  rec.success = rec.outcome == TrialOutcome::kSuccess;
+  record_end(s, goal_, backend, object_body, watch, result.status, rec);
   return result;
 }
 
