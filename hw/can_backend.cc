@@ -17,6 +17,12 @@ std::string ms(double seconds) {
   return buf;
 }
 
+std::array<std::uint32_t, kArmJoints> motor_ids(const CanConfig& c) {
+  std::array<std::uint32_t, kArmJoints> ids{};
+  for (int i = 0; i < kArmJoints; ++i) ids[i] = c.motors[i].id;
+  return ids;
+}
+
 }  // namespace
 
 CanBackend::CanBackend(std::unique_ptr<Transport> transport, const CanConfig& config,
@@ -32,7 +38,8 @@ CanBackend::CanBackend(std::unique_ptr<Transport> arm_bus, std::unique_ptr<Trans
       limiter_(geometry, config),
       watchdog_(config.watchdog_timeout),
       stats_(1.0 / config.loop_hz),
-      period_(1.0 / config.loop_hz) {
+      period_(1.0 / config.loop_hz),
+      replies_(motor_ids(config)) {
   RG_CHECK(arm_bus_ != nullptr, "CanBackend needs a transport");
   buses_ = {arm_bus_.get(), board_bus_ ? board_bus_.get() : arm_bus_.get()};
   last_reply_.fill(-1.0);
@@ -99,8 +106,7 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
     have_p_[motor] = true;
     if (phase_ == Phase::kActive) {
       // matched against the requests once the drain is done (match_replies)
-      if (n_received_ == kMaxReceived) match_replies();
-      received_[n_received_++] = {motor, reply, rx.stamp};
+      replies_.receive(motor, reply, rx.stamp, use_reply());
       return;
     }
     arm_[motor] = reply_to_joint(reply, m);
@@ -122,71 +128,7 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   }
 }
 
-void CanBackend::expect_replies() {
-  const double now = monotonic_now();
-  // a request older than the watchdog's timeout will not be answered any more: its reply was lost
-  int keep = 0;
-  for (int k = 0; k < n_expected_; ++k) {
-    if (now - expected_[k].sent > watchdog_.timeout()) {
-      ++missing_[expected_[k].motor];
-    } else {
-      expected_[keep++] = expected_[k];
-    }
-  }
-  n_expected_ = keep;
-  for (int i = 0; i < kArmJoints; ++i) {
-    if (n_expected_ == kMaxExpected) {  // cannot happen with the expiry above; stay bounded
-      ++missing_[expected_[0].motor];
-      std::copy(expected_.begin() + 1, expected_.begin() + n_expected_, expected_.begin());
-      --n_expected_;
-    }
-    expected_[n_expected_++] = {i, now};
-  }
-}
-
-void CanBackend::match_replies() {
-  const int n = n_received_, m = std::min(n_expected_, kMatchWindow);
-  n_received_ = 0;
-  if (n == 0) return;
-  // longest common subsequence of the replies (in arrival order) and the requests (in send
-  // order): what fits is used, a reply that does not fit is from the wrong motor, a request
-  // skipped over lost its reply
-  std::array<std::array<std::uint8_t, kMatchWindow + 1>, kMaxReceived + 1> lcs{};
-  for (int i = n - 1; i >= 0; --i) {
-    for (int j = m - 1; j >= 0; --j) {
-      lcs[i][j] = received_[i].motor == expected_[j].motor ? lcs[i + 1][j + 1] + 1
-                                                           : std::max(lcs[i + 1][j], lcs[i][j + 1]);
-    }
-  }
-  std::array<bool, kMatchWindow> matched{};
-  int i = 0, j = 0, consumed = 0;
-  while (i < n) {
-    const Received& r = received_[i];
-    if (j < m && r.motor == expected_[j].motor && lcs[i][j] == lcs[i + 1][j + 1] + 1) {
-      arm_[r.motor] = reply_to_joint(r.reply, config_.motors[r.motor]);
-      last_reply_[r.motor] = r.stamp;
-      watchdog_.feed(r.motor, r.stamp);
-      matched[j] = true;
-      consumed = ++j;
-      ++i;
-    } else if (j >= m || lcs[i][j] == lcs[i + 1][j]) {
-      ++wrong_motor_;
-      last_wrong_motor_ =
-          "reply from motor " + std::to_string(config_.motors[r.motor].id) +
-          (j < m ? " where " + std::to_string(config_.motors[expected_[j].motor].id) + " expected"
-                 : " with no request outstanding");
-      ++i;
-    } else {
-      ++j;  // skipped: counted as missing once a later reply is matched past it
-    }
-  }
-  // requests up to the last match are done with: answered or lost
-  for (int k = 0; k < consumed; ++k) {
-    if (!matched[k]) ++missing_[expected_[k].motor];
-  }
-  std::copy(expected_.begin() + consumed, expected_.begin() + n_expected_, expected_.begin());
-  n_expected_ -= consumed;
-}
+void CanBackend::match_replies() { replies_.match(use_reply()); }
 
 bool CanBackend::await_reply(int device, double since) {
   const double deadline = since + config_.answer_timeout;
@@ -287,15 +229,11 @@ void CanBackend::activate() {
   pending_fault_.clear();
   epoch_ = monotonic_now();
   watchdog_.arm(epoch_);
-  n_expected_ = n_received_ = 0;
-  wrong_motor_ = 0;
-  last_wrong_motor_.clear();
-  missing_.fill(0);
+  replies_.reset();
   corrupt_at_activation_ = buses_.rejected();
   malformed_at_activation_ = decode_.rejected();
   wrong_bus_at_activation_ = wrong_bus_;
   stats_.reset();
-  first_read_ = true;
   unconfirmed_exits_ = 0;
   phase_ = Phase::kActive;
 }
@@ -310,17 +248,8 @@ void CanBackend::deactivate() {
 
 Status CanBackend::read(RobotState& state, SensorFrame& sensors) {
   if (phase_ != Phase::kActive) return stopped();
-  double t = monotonic_now();
-  if (first_read_) {
-    first_read_ = false;
-    next_deadline_ = t + period_;
-  } else {
-    sleep_until(next_deadline_);
-    t = monotonic_now();
-    next_deadline_ += period_;
-    // after a stall, start a fresh schedule instead of a burst of catch-up cycles
-    if (next_deadline_ < t) next_deadline_ = t + period_;
-  }
+  // the loop paces the ticks (core/loop_pacing.h); the backend measures them
+  const double t = monotonic_now();
   stats_.tick(t);
   if (const Transport* failed = drain()) {
     safe_stop(failed->error(), true);
@@ -378,7 +307,7 @@ Status CanBackend::write(const JointCommand& command) {
       return Status::kError;
     }
   }
-  expect_replies();
+  replies_.expect_all(monotonic_now(), watchdog_.timeout());
   GripperCommand g;
   for (int i = 0; i < kFingerJoints; ++i) g[i] = c.finger[i];
   // the wrist roll on the board's bus 4 is not ours to move: held at zero if that bus is in
@@ -457,10 +386,10 @@ std::string CanBackend::fault_context(int silent) const {
     out += (out.empty() ? "; " : ", ") + std::to_string(n) + " " + what;
   };
   // lost for sure, plus the requests still waiting (a dead drive's never expire before this)
-  std::uint64_t unanswered = missing_[silent];
-  for (int k = 0; k < n_expected_; ++k) unanswered += expected_[k].motor == silent;
+  const std::uint64_t unanswered = replies_.missing()[silent] + replies_.outstanding(silent);
   add(unanswered, "of its replies missing");
-  add(wrong_motor_, "replies from the wrong motor (last: " + last_wrong_motor_ + ")");
+  add(replies_.wrong_motor(),
+      "replies from the wrong motor (last: " + replies_.last_wrong_motor() + ")");
   add(buses_.rejected() - corrupt_at_activation_, "corrupt frames");
   add(decode_.rejected() - malformed_at_activation_, "malformed frames");
   add(wrong_bus_ - wrong_bus_at_activation_,
@@ -503,9 +432,11 @@ std::string CanBackend::report() const {
   }
   if (*sep == ',') out += ")";
   if (clamped_by_kind_.total() > 0) out += "; by field: " + clamp_counts_text(clamped_by_kind_);
+  const auto& missing_ = replies_.missing();
+  const std::uint64_t wrong_motor = replies_.wrong_motor();
   std::uint64_t missing = 0;
   for (std::uint64_t n : missing_) missing += n;
-  if (missing + wrong_motor_ > 0) {
+  if (missing + wrong_motor > 0) {
     out += "\nreplies: " + std::to_string(missing) + " missing";
     const char* s2 = " (";
     for (int i = 0; i < kDevices; ++i) {
@@ -514,8 +445,8 @@ std::string CanBackend::report() const {
       s2 = ", ";
     }
     if (*s2 == ',') out += ")";
-    out += ", " + std::to_string(wrong_motor_) + " from the wrong motor";
-    if (wrong_motor_ > 0) out += " (last: " + last_wrong_motor_ + ")";
+    out += ", " + std::to_string(wrong_motor) + " from the wrong motor";
+    if (wrong_motor > 0) out += " (last: " + replies_.last_wrong_motor() + ")";
   }
   out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
   if (unconfirmed_exits_ > 0) {

@@ -10,8 +10,8 @@
 //                its state, and a limp command moves nothing).
 //   activate()   enters motor mode on j1..j7 in order, each verified by its reply and by a
 //                position inside the joint's limits, then selects the board's current control.
-//   read()       waits for the next period (absolute deadlines), drains the replies, runs the
-//                watchdog and builds RobotState / SensorFrame.
+//   read()       drains the replies, runs the watchdog and builds RobotState / SensorFrame; the
+//                caller paces the calls (core/control_loop.h: DeadlinePacing at config.loop_hz).
 //   write()      rejects non-finite commands, clamps to the limits, sends one frame per device.
 //   deactivate() damping (kp = 0, kd > 0) for config.damping_time, then exit motor mode.
 //
@@ -29,6 +29,7 @@
 #include "hw/command_limiter.h"
 #include "hw/decode_stats.h"
 #include "hw/loop_stats.h"
+#include "hw/reply_matcher.h"
 #include "hw/transport.h"
 #include "hw/watchdog.h"
 
@@ -67,8 +68,8 @@ class CanBackend final : public Backend {
   std::uint64_t clamped_fields() const { return clamped_; }
   const ClampCounts& clamped_by_kind() const { return clamped_by_kind_; }
   // Since activation: replies that never came (per device) and replies from the wrong motor.
-  const std::array<std::uint64_t, kDevices>& missing_replies() const { return missing_; }
-  std::uint64_t wrong_motor_replies() const { return wrong_motor_; }
+  const std::array<std::uint64_t, kDevices>& missing_replies() const { return replies_.missing(); }
+  std::uint64_t wrong_motor_replies() const { return replies_.wrong_motor(); }
   // The end-of-run report: loop period and jitter, bus and frame counts, why the robot stopped.
   std::string report() const;
 
@@ -78,11 +79,16 @@ class CanBackend final : public Backend {
   // Drains both buses; the bus that failed, or null.
   const Transport* drain();
   void handle(const RxFrame& rx, const Transport& from);
-  // In the loop the drives' replies are matched to the requests in the order they were sent
-  // (drivers answer at once, and replies on master id 0 win arbitration, so order is kept): a
-  // reply that fits no request is from the wrong motor and is counted, never used.
+  // In the loop the drives' replies are matched to the requests (hw/reply_matcher.h).
   void match_replies();
-  void expect_replies();
+  // what a matched reply does: the drive's state, its last reply time, the watchdog
+  auto use_reply() {
+    return [this](int motor, const MotorReply& reply, double stamp) {
+      arm_[motor] = reply_to_joint(reply, config_.motors[motor]);
+      last_reply_[motor] = stamp;
+      watchdog_.feed(motor, stamp);
+    };
+  }
   std::string fault_context(int silent) const;
   // Drains until `device` has replied after `since` (the board: a joint-state and a sensor frame).
   bool await_reply(int device, double since);
@@ -103,8 +109,7 @@ class CanBackend final : public Backend {
   LoopStats stats_;
   DecodeStats decode_;
   Phase phase_ = Phase::kIdle;
-  double epoch_ = 0.0, period_ = 0.0, next_deadline_ = 0.0;
-  bool first_read_ = true;
+  double epoch_ = 0.0, period_ = 0.0;
   bool signal_installed_ = false;
   std::array<JointReading, kArmJoints> arm_{};
   std::array<double, kDevices> last_reply_{};  // [s] monotonic
@@ -121,26 +126,7 @@ class CanBackend final : public Backend {
   ClampCounts clamped_by_kind_;
   int unconfirmed_exits_ = 0;
 
-  struct Expected {
-    int motor = 0;
-    double sent = 0.0;  // [s] monotonic
-  };
-  struct Received {
-    int motor = 0;
-    MotorReply reply;
-    double stamp = 0.0;
-  };
-  // a silent drive leaves a request per cycle until the watchdog trips: room for a 250 ms timeout
-  // at 1 kHz, beyond that the oldest are dropped as lost; matching looks at the oldest kMatchWindow
-  static constexpr int kMaxExpected = 2048;
-  static constexpr int kMatchWindow = 64;
-  static constexpr int kMaxReceived = 64;
-  std::array<Expected, kMaxExpected> expected_{};
-  std::array<Received, kMaxReceived> received_{};
-  int n_expected_ = 0, n_received_ = 0;
-  std::uint64_t wrong_motor_ = 0;
-  std::string last_wrong_motor_;                   // "reply from motor 5 where 3 expected"
-  std::array<std::uint64_t, kDevices> missing_{};  // replies that never came, per device
+  ReplyMatcher replies_;
   std::uint64_t corrupt_at_activation_ = 0, malformed_at_activation_ = 0;
   std::uint64_t wrong_bus_ = 0, wrong_bus_at_activation_ = 0;
   std::string last_wrong_bus_;  // "gripper board frame (id 1, FD) on the arm bus can0"

@@ -3,55 +3,51 @@
 #include <cmath>
 
 #include "control/grasp_controller.h"
+#include "core/control_loop.h"
 #include "core/error.h"
-#include "experiment/controller_factory.h"
-#include "experiment/grasp_trial.h"
 #include "hw/can_backend.h"
 #include "hw/realtime.h"
+#include "hw/socket_io.h"
 #include "hw/transport_factory.h"
-#include "sim/scene_builder.h"
 
 namespace rg::hw {
 
-Goal reflex_goal(const Scenario& scenario) {
-  // the trial runner computes the sim's goal; reusing it keeps hardware and sim commanding the
-  // same point (the model is only measured, never simulated here)
-  const ModelPtr model = build_model(scenario);
-  return GraspTrialRunner(model.get(), scenario).goal();
-}
-
-ReflexRunResult run_reflex_loop(Backend& backend, const Scenario& s, std::FILE* log) {
-  const Goal goal = reflex_goal(s);
-  const ControllerKind kind = controller_kind(s.controller.kind);
-  GraspController controller(PlatformGeometry{}, make_controller_config(s, kind));
+ReflexRunResult run_reflex_loop(Backend& backend, const ReflexRunPlan& plan, LoopPacing& pacing,
+                                std::FILE* log, const std::string& records_csv) {
+  const Goal& goal = plan.goal;
+  GraspController controller(PlatformGeometry{}, plan.config);
   std::fprintf(log,
                "controller %s: target (%.3f, %.3f, %.3f), place (%.3f, %.3f), yaw %.2f rad, "
                "time limit %.1f s\n",
-               to_string(kind), goal.target[0], goal.target[1], goal.target[2], goal.place[0],
-               goal.place[1], goal.approach_yaw, s.task.time_limit);
+               plan.controller.c_str(), goal.target[0], goal.target[1], goal.target[2],
+               goal.place[0], goal.place[1], goal.approach_yaw, plan.time_limit);
   backend.configure();
   backend.activate();
 
   ReflexRunResult r;
   GraspPhase phase = controller.status().phase;
   std::fprintf(log, "t=%7.3f s  %s\n", 0.0, to_string(phase));
-  while (true) {
-    r.stopped_by = backend.read(r.state, r.sensors);
-    if (r.stopped_by != Status::kOk) break;
-    if (r.state.time >= s.task.time_limit) {
-      r.timed_out = true;
-      break;
-    }
-    const JointCommand cmd = controller.update(r.state, r.sensors, goal);
+  LoopHooks hooks;
+  hooks.stop = [&](const RobotState& state, const SensorFrame&) {
+    if (controller.status().finished()) return true;
+    r.timed_out = state.time >= plan.time_limit;
+    return r.timed_out;
+  };
+  hooks.observe = [&](const RobotState& state, const SensorFrame&, const JointCommand&) {
     if (controller.status().phase != phase) {
       phase = controller.status().phase;
-      std::fprintf(log, "t=%7.3f s  %s\n", r.state.time, to_string(phase));
+      std::fprintf(log, "t=%7.3f s  %s\n", state.time, to_string(phase));
     }
-    r.stopped_by = backend.write(cmd);
-    if (r.stopped_by != Status::kOk || controller.status().finished()) break;
-  }
+  };
+  ControlLoop loop(backend, controller, pacing, records_csv.empty() ? 0 : kFaultRecords);
+  r.stopped_by = loop.run(goal, r.state, r.sensors, hooks).status;
   backend.deactivate();
   r.status = controller.status();
+  if (r.stopped_by == Status::kError && !records_csv.empty()) {
+    loop.records().write_csv(records_csv);
+    r.records_path = records_csv;
+    r.records_kept = loop.records().size();
+  }
 
   const GraspStatus& st = r.status;
   auto norm = [](const FingertipContact& c) {
@@ -67,7 +63,8 @@ ReflexRunResult run_reflex_loop(Backend& backend, const Scenario& s, std::FILE* 
   return r;
 }
 
-int run_on_can(const Scenario& scenario, const CanRunOptions& options, std::FILE* log) {
+int run_on_can(const Scenario& scenario, const ReflexRunPlan& plan, const CanRunOptions& options,
+               std::FILE* log) {
   const RealtimeMode mode = parse_realtime_mode(options.realtime);
   CanConfig config = default_can_config(scenario);
   if (!(options.watchdog_ms > 0.0)) {
@@ -81,9 +78,15 @@ int run_on_can(const Scenario& scenario, const CanRunOptions& options, std::FILE
   // before the loop: locking and priority must not happen between two cycles
   const RealtimeResult rt = apply_realtime(mode);
   std::fprintf(log, "%s\n", rt.summary.c_str());
-  run_reflex_loop(backend, scenario, log);
-  std::fprintf(log, "%s\n", backend.report().c_str());
-  return backend.fault().empty() ? 0 : 1;
+  DeadlinePacing pacing(1.0 / config.loop_hz, {monotonic_now, sleep_until});
+  const ReflexRunResult r = run_reflex_loop(backend, plan, pacing, log, options.records);
+  std::fprintf(log, "%s\npacing: %llu deadline(s) missed of %llu\n", backend.report().c_str(),
+               static_cast<unsigned long long>(pacing.overruns()),
+               static_cast<unsigned long long>(pacing.ticks()));
+  if (backend.fault().empty()) return 0;
+  std::fprintf(log, "error: %s; the last %d ticks are in %s\n", backend.fault().c_str(),
+               r.records_kept, r.records_path.empty() ? "(not written)" : r.records_path.c_str());
+  return 1;
 }
 
 }  // namespace rg::hw

@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "control/arm_ik.h"
-#include "control/finger_ik.h"
+#include "control/home_pose.h"
 #include "core/error.h"
 #include "experiment/controller_factory.h"
 #include "hw/socket_io.h"
@@ -34,24 +33,9 @@ Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport&
   sim_->place_object("object", s.task.target_xy[0] + s.object.offset[0],
                      s.task.target_xy[1] + s.object.offset[1], s.object.yaw, s.scene.surface_z);
   const PlatformGeometry geometry;
-  const ArmIkResult home = solve_arm_ik_horizontal(
-      geometry.arm, Eigen::Vector3d(s.arm.home_palm.data()), s.task.approach_yaw);
-  if (!home.success) {
-    throw ConfigError(std::string("arm.home_palm: no IK solution (") + to_string(home.status) +
-                      "); choose a palm position inside the workspace");
-  }
-  std::array<double, kArmJoints> arm_q{};
-  for (int i = 0; i < kArmJoints; ++i) arm_q[i] = home.q[i];
   const TipTarget tip = make_controller_config(s, controller_kind(s.controller.kind)).nominal_tip;
-  std::array<double, kFingerJoints> finger_q{};
-  for (Finger f : {kLeft, kRight}) {
-    const FingerVector q = solve_finger_ik_within_limits(geometry.finger, f, tip.x,
-                                                         finger_side(f) * tip.y, tip.heading)
-                               .q;
-    for (int j = 0; j < kFingerJointsPerFinger; ++j)
-      finger_q[f * kFingerJointsPerFinger + j] = q[j];
-  }
-  sim_->reset(arm_q, finger_q);
+  sim_->reset(to_joint_array(home_arm_q(geometry.arm, s.arm.home_palm, s.task.approach_yaw)),
+              open_hand_q(geometry.finger, tip));
   sim_->configure();
   sim_->activate();
   sim_->read(state_, sensors_);

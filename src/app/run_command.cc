@@ -56,7 +56,8 @@ int run_single(const RunArgs& args) {
     throw ConfigError("run: give --scenario FILE, or --from DIR --cell IX,IY --controller NAME");
   }
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
-  if (args.backend == "can") return hw::run_on_can(s, args.can, stdout);
+  // one plan for both backends: the simulated trial commands the same controller and goal
+  if (args.backend == "can") return hw::run_on_can(s, reflex_run_plan(s), args.can, stdout);
   const TrialResult r =
       simulate(s, {controller_kind(s.controller.kind), s.object.offset, s.seed}, args.video);
   return r.record.outcome == TrialOutcome::kSimFault ? 1 : 0;
@@ -137,6 +138,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
           ->check(CLI::IsMember({"enforce", "ignore"}));
   auto* watchdog =
       cmd->add_option("--watchdog-ms", args->can.watchdog_ms, "--backend=can: reply timeout [ms]");
+  auto* records = cmd->add_option(
+      "--records", args->can.records,
+      "--backend=can: CSV of the loop's last ticks, written when a fault stops the robot");
   cmd->footer(
       "Either --scenario FILE [--set k=v]...: the trial of controller.kind with the object at\n"
       "task.target_xy + object.offset, seeded with the scenario's seed.\n"
@@ -148,10 +152,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "(the study's scenario is what is replayed). Exit 1 also for a simulation fault, as\n"
       "without --from.");
   cmd->callback([args, &exit_code, transport, iface, board_transport, board_iface, realtime,
-                 watchdog] {
+                 watchdog, records] {
     // an option of the CAN backend with the sim backend would be ignored without a word
     for (const CLI::Option* o :
-         {transport, iface, board_transport, board_iface, realtime, watchdog}) {
+         {transport, iface, board_transport, board_iface, realtime, watchdog, records}) {
       if (o->count() > 0 && args->backend != "can") {
         throw ConfigError(o->get_name() + ": only with --backend=can; fix: add --backend=can or " +
                           "drop " + o->get_name());

@@ -54,6 +54,17 @@ TrialResult run_grasp(const Scenario& s, const GraspRunSpec& spec, std::FILE* lo
   return runner.run(spec.kind, spec.offset, spec.seed, observe, attach);
 }
 
+ReflexRunPlan reflex_run_plan(const Scenario& s) {
+  const ControllerKind kind = controller_kind(s.controller.kind);
+  const ModelPtr model = build_model(s);  // measured for the goal, never simulated here
+  ReflexRunPlan plan;
+  plan.controller = to_string(kind);
+  plan.config = make_controller_config(s, kind);
+  plan.goal = GraspTrialRunner(model.get(), s).goal();
+  plan.time_limit = s.task.time_limit;
+  return plan;
+}
+
 TrialResult run_grasp(const Scenario& s, std::FILE* log,
                       const std::function<void(SimBackend&)>& attach, GraspStatus* live) {
   return run_grasp(s, {controller_kind(s.controller.kind), s.object.offset, s.seed}, log, attach,

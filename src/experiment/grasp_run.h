@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "control/reflex_run_plan.h"
 #include "experiment/grasp_trial.h"
 
 namespace rg {
@@ -32,5 +33,11 @@ TrialResult run_grasp(const Scenario& scenario, std::FILE* log,
 // The outcome and what led to it: one line, then one of where the object went, and a line for
 // command violations when there were any.
 void print_grasp_outcome(std::FILE* out, const TrialResult& result);
+
+// The scenario's run for any backend: controller.kind's configuration and the goal the
+// simulated trial commands (GraspTrialRunner::goal(): task.target_xy at the object's centre
+// height, from the scenario's object model on scene.surface_z; task.place_xy;
+// task.approach_yaw). A real cell without a planner has no better source of the height.
+ReflexRunPlan reflex_run_plan(const Scenario& scenario);
 
 }  // namespace rg

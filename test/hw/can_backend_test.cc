@@ -73,13 +73,13 @@ TEST(CanBackend, HoldAndCloseOverUdpMatchesTheSimulationWithinQuantization) {
   SensorFrame sensors;
   const int cycles = static_cast<int>(0.6 * config.loop_hz);
   for (int k = 0; k < cycles; ++k) {
-    ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+    ASSERT_EQ(robot.read(state, sensors), Status::kOk) << b.fault();
     if (k == 0) first = state;
     ASSERT_EQ(b.write(controller.update(state, sensors, Goal{})), Status::kOk) << b.fault();
   }
   // the emulator answers what is pending and stops; the next read collects those replies
   robot.stop();
-  ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+  ASSERT_EQ(robot.read(state, sensors), Status::kOk) << b.fault();
   const Emulator& e = robot.emulator();
   // the drives and the board pack in float (no clamp, truncated): a value lands at most one code
   // below the truth, or a float rounding of the range above it
@@ -144,7 +144,7 @@ TEST(CanBackend, EveryClampedFieldIsCountedByKindAndReported) {
   RobotState state;
   SensorFrame sensors;
   for (int tick = 0; tick < 3; ++tick) {
-    ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+    ASSERT_EQ(robot.read(state, sensors), Status::kOk) << b.fault();
     JointCommand c = controller.update(state, sensors, Goal{});
     // the closing reflex's feed-forward on both MCPs, past the board's +-1.44 N m field
     c.finger[kLeft * kFingerJointsPerFinger + kMcp].tau_ff = 2.8;
@@ -176,7 +176,7 @@ TEST(CanBackend, WithTwoBusesAFrameOnTheOtherBusIsCountedAndNeverUsed) {
   HoldAndClose controller(s, 10.0);
   RobotState before, after;
   SensorFrame sensors;
-  ASSERT_EQ(b.read(before, sensors), Status::kOk) << b.fault();
+  ASSERT_EQ(robot.read(before, sensors), Status::kOk) << b.fault();
   ASSERT_EQ(b.write(controller.update(before, sensors, Goal{})), Status::kOk) << b.fault();
   robot.stop();  // the emulator answers what is pending; its sockets are the test's now
   // the board's joint state on the drives' bus and a reply of drive j1 on the board's, with
@@ -190,7 +190,7 @@ TEST(CanBackend, WithTwoBusesAFrameOnTheOtherBusIsCountedAndNeverUsed) {
   ASSERT_EQ(robot.robot_board_bus().send(
                 encode_motor_reply(config.master_id, reply, config.motors[0].ranges)),
             Status::kOk);
-  ASSERT_EQ(b.read(after, sensors), Status::kOk) << b.fault();
+  ASSERT_EQ(robot.read(after, sensors), Status::kOk) << b.fault();
   EXPECT_EQ(b.wrong_bus_frames(), 2u) << b.report();
   EXPECT_NEAR(after.arm_q[0], before.arm_q[0], 0.05);
   for (int i = 0; i < kFingerJoints; ++i) EXPECT_GT(after.finger_q[i], -1.0) << i;

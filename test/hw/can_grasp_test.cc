@@ -14,9 +14,11 @@
 #include <thread>
 
 #include "emulated_robot.h"
+#include "experiment/grasp_run.h"
 #include "hw/can_backend.h"
 #include "hw/can_run.h"
 #include "hw/emulator.h"
+#include "hw/socket_io.h"
 #include "hw/udp_transport.h"
 #include "scenario/scenario_loader.h"
 
@@ -68,7 +70,8 @@ void expect_grasp(bool two_buses) {
     };
     CanBackend backend(connect(robot_bus), two_buses ? connect(robot_board_bus) : nullptr, config);
     std::FILE* log = std::tmpfile();
-    r = run_reflex_loop(backend, s, log);
+    DeadlinePacing pacing(1.0 / config.loop_hz, {monotonic_now, sleep_until});
+    r = run_reflex_loop(backend, reflex_run_plan(s), pacing, log);
     std::rewind(log);
     for (int c; (c = std::fgetc(log)) != EOF;) transcript += static_cast<char>(c);
     std::fclose(log);

@@ -10,8 +10,10 @@
 
 #include "control/gravity_compensation.h"
 #include "core/controller.h"
+#include "core/loop_pacing.h"
 #include "hw/can_backend.h"
 #include "hw/emulator.h"
+#include "hw/socket_io.h"
 #include "hw/udp_transport.h"
 #include "support/lab_drives.h"
 
@@ -105,6 +107,12 @@ class EmulatedRobot {
   UdpTransport& robot_board_bus() { return robot_board_bus_ ? *robot_board_bus_ : *robot_bus_; }
 
   CanBackend& backend() { return *backend_; }
+  // The backend's read() paced at config.loop_hz, as the control loop paces it (the backend
+  // itself does not wait).
+  Status read(RobotState& state, SensorFrame& sensors) {
+    pacing_.wait();
+    return backend_->read(state, sensors);
+  }
   Emulator& emulator() { return emulator_; }
   const Scenario& scenario() const { return scenario_; }
   const CanConfig& config() const { return config_; }
@@ -122,6 +130,7 @@ class EmulatedRobot {
   std::thread thread_;
   std::atomic<bool> stop_{false};
   Status status_ = Status::kOk;
+  DeadlinePacing pacing_{1.0 / config_.loop_hz, {monotonic_now, sleep_until}};
 };
 
 }  // namespace rg::hw::testing

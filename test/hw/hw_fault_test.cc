@@ -40,7 +40,7 @@ LoopResult run_until_stop(EmulatedRobot& robot, int max_cycles = 3000) {
   LoopResult r;
   double q5_start = NAN;
   for (; r.cycles < max_cycles; ++r.cycles) {
-    r.why = b.read(state, sensors);
+    r.why = robot.read(state, sensors);
     if (r.why != Status::kOk) {
       r.stopped_by = monotonic_now();
       return r;

@@ -43,7 +43,7 @@ int run_until_stop(EmulatedRobot& robot, int mute_device, int cycles_before, Sta
   int after = 0;
   for (int k = 0; k < 3000; ++k) {
     if (k == cycles_before) robot.emulator().set_muted(mute_device, true);
-    why = b.read(state, sensors);
+    why = robot.read(state, sensors);
     if (why != Status::kOk) return after;
     if (k >= cycles_before) ++after;
     why = b.write(controller.update(state, sensors, Goal{}));
@@ -95,12 +95,12 @@ TEST(CanBackendSafety, NonFiniteCommandStopsTheRobot) {
   b.activate();
   RobotState state;
   SensorFrame sensors;
-  ASSERT_EQ(b.read(state, sensors), Status::kOk);
+  ASSERT_EQ(robot.read(state, sensors), Status::kOk);
   JointCommand c = HoldAndClose(s).update(state, sensors, Goal{});
   c.arm[4].tau_ff = std::nan("");
   EXPECT_EQ(b.write(c), Status::kError);
   EXPECT_NE(b.fault().find("non-finite command for arm j5"), std::string::npos) << b.fault();
-  EXPECT_EQ(b.read(state, sensors), Status::kError);  // stays stopped
+  EXPECT_EQ(robot.read(state, sensors), Status::kError);  // stays stopped
   robot.stop();
   expect_all_damped_then_off(robot.emulator());
   // no command with the NaN reached any drive: they only saw damping after activation
@@ -114,9 +114,9 @@ TEST(CanBackendSafety, StopRequestIsAnOrderlyStop) {
   b.activate();
   RobotState state;
   SensorFrame sensors;
-  ASSERT_EQ(b.read(state, sensors), Status::kOk);
+  ASSERT_EQ(robot.read(state, sensors), Status::kOk);
   StopSignal::request();  // what Ctrl-C does
-  EXPECT_EQ(b.read(state, sensors), Status::kStop);
+  EXPECT_EQ(robot.read(state, sensors), Status::kStop);
   StopSignal::clear();
   EXPECT_TRUE(b.fault().empty());
   EXPECT_NE(b.stop_reason().find("Ctrl-C"), std::string::npos);
@@ -131,14 +131,14 @@ TEST(CanBackendSafety, LostPeerStopsTheRobot) {
   b.activate();
   RobotState state;
   SensorFrame sensors;
-  ASSERT_EQ(b.read(state, sensors), Status::kOk);
+  ASSERT_EQ(robot.read(state, sensors), Status::kOk);
   robot.stop();
   robot.unplug();
   HoldAndClose controller(s);
   Status st = Status::kOk;
   for (int k = 0; k < 100 && st == Status::kOk; ++k) {
     st = b.write(controller.update(state, sensors, Goal{}));
-    if (st == Status::kOk) st = b.read(state, sensors);
+    if (st == Status::kOk) st = robot.read(state, sensors);
   }
   EXPECT_EQ(st, Status::kError);
   EXPECT_NE(b.fault().find("refused"), std::string::npos) << b.fault();
