@@ -119,20 +119,51 @@ if(RG_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  file(GLOB_RECURSE RG_TEST_SRC CONFIGURE_DEPENDS test/*_test.cc)
-  # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
-  file(GLOB RG_FUZZ_TARGET_SRC CONFIGURE_DEPENDS test/fuzz/*_fuzz.cc)
-  file(GLOB RG_TEST_SUPPORT_SRC CONFIGURE_DEPENDS test/support/*.cc)
-  add_executable(reflexgrasp_tests ${RG_TEST_SRC} ${RG_FUZZ_TARGET_SRC} ${RG_TEST_SUPPORT_SRC})
+  # a test binary per layer, each linking only its layer and what is below it: the control
+  # tests need neither MuJoCo nor GL. `reflexgrasp_tests` builds them all.
+  add_library(rg_test_support OBJECT test/support/allocation_counter.cc)
+  target_include_directories(rg_test_support PRIVATE test)
+  set(RG_TEST_BINARIES)
+  function(rg_add_tests name)
+    cmake_parse_arguments(T "NEEDS_CLI" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:rg_test_support>)
+    target_include_directories(${name} PRIVATE test)
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    if(T_NEEDS_CLI)
+      target_compile_definitions(${name} PRIVATE RG_CLI_PATH="$<TARGET_FILE:reflexgrasp>")
+      add_dependencies(${name} reflexgrasp)
+    endif()
+    # a skipped test (GTEST_SKIP: e.g. no Xvfb for the viewer) shows as skipped, not passed
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                         SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+    set(RG_TEST_BINARIES ${RG_TEST_BINARIES} ${name} PARENT_SCOPE)
+  endfunction()
 
-  target_include_directories(reflexgrasp_tests PRIVATE test)
-  target_link_libraries(reflexgrasp_tests PRIVATE rg_clutter rg_hw GTest::gtest GTest::gtest_main)
-  target_compile_definitions(reflexgrasp_tests PRIVATE
-    RG_CLI_PATH="$<TARGET_FILE:reflexgrasp>")
-  add_dependencies(reflexgrasp_tests reflexgrasp)
-  # a skipped test (GTEST_SKIP: e.g. no Xvfb for the viewer) shows as skipped, not passed
-  gtest_discover_tests(reflexgrasp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
-                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  # core/ and control/ alone (the property test runs the scenario's controllers: experiment)
+  file(GLOB RG_TESTS_CONTROL CONFIGURE_DEPENDS test/core/*_test.cc test/control/*_test.cc)
+  list(REMOVE_ITEM RG_TESTS_CONTROL
+       ${CMAKE_CURRENT_SOURCE_DIR}/test/control/controller_property_test.cc)
+  rg_add_tests(tests_control SOURCES ${RG_TESTS_CONTROL} LIBS rg_control)
+
+  file(GLOB RG_TESTS_SIM CONFIGURE_DEPENDS test/scenario/*_test.cc test/sim/*_test.cc)
+  rg_add_tests(tests_sim NEEDS_CLI SOURCES ${RG_TESTS_SIM} LIBS rg_sim)
+
+  # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
+  file(GLOB RG_TESTS_HW CONFIGURE_DEPENDS test/hw/*_test.cc test/fuzz/*_test.cc test/fuzz/*_fuzz.cc)
+  rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_hw)
+
+  file(GLOB RG_TESTS_EXPERIMENT CONFIGURE_DEPENDS test/experiment/*_test.cc test/render/*_test.cc
+       test/vision/*_test.cc)
+  list(APPEND RG_TESTS_EXPERIMENT
+       ${CMAKE_CURRENT_SOURCE_DIR}/test/control/controller_property_test.cc)
+  rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_clutter rg_hw)
+
+  # the command line from outside: only the executable
+  file(GLOB RG_TESTS_APP CONFIGURE_DEPENDS test/app/*_test.cc test/cli/*_test.cc)
+  rg_add_tests(tests_app NEEDS_CLI SOURCES ${RG_TESTS_APP} LIBS)
+  target_compile_definitions(tests_app PRIVATE RG_SOURCE_DIR="${RG_SOURCE_DIR}")
+
+  add_custom_target(reflexgrasp_tests DEPENDS ${RG_TEST_BINARIES})
 endif()
 
 if(RG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

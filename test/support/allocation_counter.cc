@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <new>
 
-// The one replacement of the global allocation functions in reflexgrasp_tests. Every form is
+// The one replacement of the global allocation functions in each test binary. Every form is
 // replaced (plain, array, nothrow, aligned), so no allocation made by one runtime's operator new
 // is freed by another's (AddressSanitizer reports that as alloc-dealloc-mismatch).
 namespace {
