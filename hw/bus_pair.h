@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "control/platform_geometry.h"
+#include "core/joint_layout.h"
 #include "hw/transport.h"
 
 namespace rg::hw {

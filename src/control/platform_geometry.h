@@ -3,20 +3,14 @@
 //
 // The controller never reads the MJCF; it carries its own model of the robot, as it would on the
 // real hardware. models/platform.xml is written to the same numbers, and
-// test/control/kinematics_vs_model_test.cc checks the two agree (FK against MuJoCo's site poses).
+// test/sim/kinematics_vs_model_test.cc checks the two agree (FK against MuJoCo's site poses).
 // Lengths in metres, masses in kg, angles in radians.
 
 #include <array>
 
+#include "core/joint_layout.h"
+
 namespace rg {
-
-inline constexpr int kArmJoints = 7;
-inline constexpr int kFingerJointsPerFinger = 4;
-inline constexpr int kFingerJoints = 2 * kFingerJointsPerFinger;  // left finger first
-
-// Finger index and the joints of one finger, in the order of RobotState::finger_q.
-enum Finger : int { kLeft = 0, kRight = 1 };
-enum FingerJoint : int { kAbd = 0, kMcp = 1, kPip = 2, kDip = 3 };
 
 struct ArmGeometry {
   // shoulder centre (the intersection of joints 1-3) in the world frame.

@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "control/platform_geometry.h"
+#include "core/joint_layout.h"
 
 namespace rg {
 

@@ -9,7 +9,7 @@
 #include <array>
 #include <string>
 
-#include "control/platform_geometry.h"
+#include "core/joint_layout.h"
 #include "core/sensor_frame.h"
 
 namespace rg {
