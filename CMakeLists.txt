@@ -53,22 +53,18 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 # where the CLI and tests find models/ and scenarios/ when run from the build tree.
 set(RG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# one library per layer keeps the include rules of DESIGN.md §2 visible to the linker:
-# control/ and core/ never link MuJoCo.
+# one library per layer (or a few adjacent layers) keeps the include rules of docs/design.md
+# ("Layers", checked by scripts/check-layers.sh) visible to the linker: core/ and control/ never
+# link MuJoCo.
 file(GLOB RG_CORE_SRC CONFIGURE_DEPENDS src/core/*.cc src/control/*.cc)
 add_library(rg_control STATIC ${RG_CORE_SRC})
 target_include_directories(rg_control PUBLIC src)
 target_link_libraries(rg_control PUBLIC Eigen3::Eigen)
 
-# hw/'s pure CAN codecs and config (no I/O, no linux/can.h): below rg_sim, so the simulation's
-# sim.wire_codecs option quantizes with the very code the hardware backend sends
-set(RG_WIRE_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hw/mit_motor_codec.cc
-                ${CMAKE_CURRENT_SOURCE_DIR}/hw/drive_firmware.cc
-                ${CMAKE_CURRENT_SOURCE_DIR}/hw/gripper_codec.cc
-                ${CMAKE_CURRENT_SOURCE_DIR}/hw/can_config.cc
-                ${CMAKE_CURRENT_SOURCE_DIR}/hw/wire_clamps.cc)
+# the pure CAN codecs and config (no I/O, no linux/can.h): below rg_sim and rg_hw, so the
+# simulation's sim.wire_codecs option quantizes with the very code the hardware backend sends
+file(GLOB RG_WIRE_SRC CONFIGURE_DEPENDS src/wire/*.cc)
 add_library(rg_wire STATIC ${RG_WIRE_SRC})
-target_include_directories(rg_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rg_wire PUBLIC rg_control)
 
 file(GLOB RG_SIM_SRC CONFIGURE_DEPENDS src/scenario/*.cc src/sim/*.cc src/experiment/*.cc)
@@ -101,11 +97,10 @@ target_link_libraries(rg_clutter PUBLIC rg_render)
 
 # the hardware backend: the only code that includes linux/can.h
 file(GLOB RG_HW_SRC CONFIGURE_DEPENDS hw/*.cc)
-list(REMOVE_ITEM RG_HW_SRC ${RG_WIRE_SRC})
 if(RG_HW_SRC)
   add_library(rg_hw STATIC ${RG_HW_SRC})
   target_include_directories(rg_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(rg_hw PUBLIC rg_sim)
+  target_link_libraries(rg_hw PUBLIC rg_wire rg_sim)
 else()
   add_library(rg_hw INTERFACE)
   target_link_libraries(rg_hw INTERFACE rg_sim)

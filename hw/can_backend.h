@@ -25,12 +25,12 @@
 #include "control/platform_geometry.h"
 #include "core/backend.h"
 #include "hw/bus_pair.h"
-#include "hw/can_config.h"
 #include "hw/command_limiter.h"
-#include "hw/decode_stats.h"
 #include "hw/loop_stats.h"
 #include "hw/transport.h"
 #include "hw/watchdog.h"
+#include "wire/can_config.h"
+#include "wire/decode_stats.h"
 
 namespace rg::hw {
 

@@ -69,7 +69,8 @@ ReflexRunResult run_reflex_loop(Backend& backend, const Scenario& s, std::FILE* 
 
 int run_on_can(const Scenario& scenario, const CanRunOptions& options, std::FILE* log) {
   const RealtimeMode mode = parse_realtime_mode(options.realtime);
-  CanConfig config = default_can_config(scenario);
+  CanConfig config = default_can_config(scenario.hw, scenario.rates.controller_hz,
+                                        scenario.sensors.contact_force_floor);
   if (!(options.watchdog_ms > 0.0)) {
     throw ConfigError("--watchdog-ms: must be > 0 (default 10)");
   }

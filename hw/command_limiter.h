@@ -7,9 +7,9 @@
 
 #include "control/platform_geometry.h"
 #include "core/joint_command.h"
-#include "hw/can_config.h"
-#include "hw/quantize.h"
-#include "hw/wire_clamps.h"
+#include "wire/can_config.h"
+#include "wire/quantize.h"
+#include "wire/wire_clamps.h"
 
 namespace rg::hw {
 

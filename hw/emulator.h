@@ -26,11 +26,11 @@
 #include "core/robot_state.h"
 #include "core/sensor_frame.h"
 #include "hw/bus_pair.h"
-#include "hw/can_config.h"
 #include "hw/transport.h"
 #include "hw/watchdog.h"
 #include "sim/scene_builder.h"
 #include "sim/sim_backend.h"
+#include "wire/can_config.h"
 
 namespace rg::hw {
 

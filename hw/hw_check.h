@@ -8,8 +8,8 @@
 #include <string>
 
 #include "hw/bus_pair.h"
-#include "hw/can_config.h"
 #include "hw/transport.h"
+#include "wire/can_config.h"
 
 namespace rg::hw {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/status.h"
-#include "hw/can_frame.h"
+#include "wire/can_frame.h"
 
 namespace rg::hw {
 

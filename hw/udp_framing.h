@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "hw/can_frame.h"
+#include "wire/can_frame.h"
 
 namespace rg::hw {
 

@@ -9,11 +9,11 @@
 
 #include "app/commands.h"
 #include "core/error.h"
-#include "hw/can_config.h"
 #include "hw/emulator.h"
 #include "hw/stop_signal.h"
 #include "hw/transport_factory.h"
 #include "scenario/scenario_loader.h"
+#include "wire/can_config.h"
 
 namespace rg::app {
 namespace {
@@ -66,7 +66,8 @@ void check_faults(EmulateArgs& a) {
 
 int run_emulate(const EmulateArgs& args) {
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
-  const hw::CanConfig config = hw::default_can_config(s);
+  const hw::CanConfig config =
+      hw::default_can_config(s.hw, s.rates.controller_hz, s.sensors.contact_force_floor);
   EmulateArgs checked = args;
   check_faults(checked);
   hw::OpenBuses buses = hw::open_buses(

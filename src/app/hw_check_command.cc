@@ -6,10 +6,10 @@
 
 #include "app/commands.h"
 #include "core/error.h"
-#include "hw/can_config.h"
 #include "hw/hw_check.h"
 #include "hw/transport_factory.h"
 #include "scenario/scenario_loader.h"
+#include "wire/can_config.h"
 
 namespace rg::app {
 namespace {
@@ -25,7 +25,8 @@ int run_hw_check(const HwCheckArgs& args) {
     throw ConfigError("--backend: hw-check needs the CAN backend; fix: --backend=can");
   }
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
-  const hw::CanConfig config = hw::default_can_config(s);
+  const hw::CanConfig config =
+      hw::default_can_config(s.hw, s.rates.controller_hz, s.sensors.contact_force_floor);
   hw::check_can_config(config);
   hw::OpenBuses buses =
       hw::open_buses({args.transport, args.iface, args.board_transport, args.board_iface},

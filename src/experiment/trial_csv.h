@@ -1,5 +1,5 @@
 #pragma once
-// trials.csv (DESIGN.md §9): one row per finished trial, appended and flushed as trials finish so
+// trials.csv (docs/design.md): a row per finished trial, appended and flushed as trials finish so
 // a killed study loses nothing it already wrote and can resume. Numbers are printed with fixed,
 // locale-independent formats: offsets and positions "%.2f" mm, angles "%.2f" deg, times "%.4f" s,
 // forces "%.3f" N. peak_grip_force_n is the largest force one finger (or the palm) exerted on the
@@ -15,7 +15,7 @@
 //   arm_plans_unreachable,aim_assumed,wire_clamps_arm_tau,wire_clamps_arm_gain,
 //   wire_clamps_finger_tau,wire_clamps_finger_gain,wire_clamps_pos_vel
 // wire_clamps_* count the command fields sim.wire_codecs saturated at the wire's range ends, per
-// field and controller tick (hw/wire_clamps.h); 0 with the codecs off.
+// field and controller tick (src/wire/wire_clamps.h); 0 with the codecs off.
 // success is 0|1; outcome is one of success|missed|knocked_over|dropped|timeout|sim_fault.
 // Sentinels: time_to_grasp_s and first_contact_time_s are -1 when it never happened,
 // release_contacts is -1 when the controller never released; the mm/deg columns from obj_start_x_mm

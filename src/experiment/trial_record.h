@@ -1,12 +1,12 @@
 #pragma once
-// One finished trial of a study: a row of trials.csv. Offsets in millimetres (DESIGN.md §5),
-// times in simulated seconds.
+// One finished trial of a study: a row of trials.csv. Offsets in millimetres (docs/design.md,
+// "Frames"), times in simulated seconds.
 
 #include <array>
 #include <limits>
 #include <string>
 
-#include "hw/wire_clamps.h"
+#include "wire/wire_clamps.h"
 
 namespace rg {
 

@@ -16,7 +16,7 @@ struct ModelConfig {
 
 // Simulation-only options.
 struct SimConfig {
-  // every command and reading of the sim backend goes through hw/'s CAN codecs (default
+  // every command and reading of the sim backend goes through src/wire/'s CAN codecs (default
   // CanConfig ranges), so the controller sees the wire's quantization and saturation
   bool wire_codecs = false;
 };

@@ -1,12 +1,14 @@
 #include "sim/wire_quantizer.h"
 
 #include "core/error.h"
-#include "hw/gripper_codec.h"
-#include "hw/mit_motor_codec.h"
+#include "wire/gripper_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg {
 
-WireQuantizer::WireQuantizer(const Scenario& scenario) : config_(hw::default_can_config(scenario)) {
+WireQuantizer::WireQuantizer(const Scenario& scenario)
+    : config_(hw::default_can_config(scenario.hw, scenario.rates.controller_hz,
+                                     scenario.sensors.contact_force_floor)) {
   hw::check_can_config(config_);  // the drives' layouts and ranges are the configured ones
 }
 

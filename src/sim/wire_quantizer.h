@@ -1,16 +1,16 @@
 #pragma once
 // "Sim sees the wire" (scenario key sim.wire_codecs): the simulation's commands and readings make
-// the round trip through hw/'s CAN codecs with the default CanConfig (ids, ranges, torque
-// constants), so a controller in simulation sees the same fixed-point steps and saturation it
-// will see on the robot. Only the pure codecs are used (no transport, no linux/can.h); they are
-// compiled into rg_wire, below rg_sim, for exactly this.
+// the round trip through the CAN codecs of src/wire/ with the default CanConfig (ids, ranges,
+// torque constants), so a controller in simulation sees the same fixed-point steps and saturation
+// it will see on the robot. Only the pure codecs are used (no transport, no linux/can.h); they are
+// their own library, rg_wire, below rg_sim and rg_hw.
 
 #include "core/joint_command.h"
 #include "core/robot_state.h"
 #include "core/sensor_frame.h"
-#include "hw/can_config.h"
-#include "hw/wire_clamps.h"
 #include "scenario/scenario.h"
+#include "wire/can_config.h"
+#include "wire/wire_clamps.h"
 
 namespace rg {
 

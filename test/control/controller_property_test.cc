@@ -14,11 +14,11 @@
 #include "control/arm_ik.h"
 #include "control/grasp_controller.h"
 #include "experiment/controller_factory.h"
-#include "hw/can_config.h"
 #include "hw/command_limiter.h"
 #include "scenario/scenario_loader.h"
 #include "support/allocation_counter.h"
 #include "support/lab_drives.h"
+#include "wire/can_config.h"
 
 namespace rg {
 namespace {
@@ -142,7 +142,9 @@ void check_controller(ControllerKind kind, unsigned seed, const Run& run) {
   // the lab drives; the board's torque field carries only +-1.44 N m (T +-72 / 50, eb563df) while
   // the closing reflex commands up to a few N m per finger joint (hw/README.md "Known gaps"), so
   // the finger torque is held to the earlier +-8 N m design range here
-  hw::CanConfig wire = hw::default_can_config(rg::testing::with_lab_drives(scenario));
+  const Scenario lab = rg::testing::with_lab_drives(scenario);
+  hw::CanConfig wire =
+      hw::default_can_config(lab.hw, lab.rates.controller_hz, lab.sensors.contact_force_floor);
   wire.gripper.ranges.t = {-8.0, 8.0};
   const hw::CommandLimiter limiter(PlatformGeometry{}, wire);
   GraspController controller(PlatformGeometry{}, make_controller_config(scenario, kind));

@@ -1,6 +1,6 @@
 # libFuzzer targets (RG_FUZZ=ON, clang only; scripts/fuzz.sh configures build-fuzz/). Only the
-# code under test is compiled here: the scenario loader and the hw/ wire codecs and framing, all
-# with ASan + UBSan and libFuzzer's coverage instrumentation.
+# code under test is compiled here: the scenario loader, the wire codecs of src/wire/ and hw/'s
+# UDP framing, all with ASan + UBSan and libFuzzer's coverage instrumentation.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "RG_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
 endif()
@@ -16,8 +16,8 @@ add_library(rg_fuzz_code STATIC
   ${RG_ROOT}/src/core/input_file.cc
   ${RG_ROOT}/src/scenario/scenario_loader.cc
   ${RG_ROOT}/src/scenario/scenario_schema.cc
-  ${RG_ROOT}/hw/mit_motor_codec.cc
-  ${RG_ROOT}/hw/gripper_codec.cc
+  ${RG_ROOT}/src/wire/mit_motor_codec.cc
+  ${RG_ROOT}/src/wire/gripper_codec.cc
   ${RG_ROOT}/hw/udp_framing.cc)
 target_include_directories(rg_fuzz_code PUBLIC ${RG_ROOT}/src ${RG_ROOT})
 target_link_libraries(rg_fuzz_code PUBLIC yaml-cpp Eigen3::Eigen)

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <cstring>
 
-#include "hw/can_frame.h"
-#include "hw/quantize.h"
+#include "wire/can_frame.h"
+#include "wire/quantize.h"
 
 namespace rg::fuzz {
 

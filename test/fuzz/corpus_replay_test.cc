@@ -12,9 +12,9 @@
 
 #include "fuzz/can_frame_input.h"
 #include "fuzz/fuzz_check.h"
-#include "hw/gripper_codec.h"
-#include "hw/mit_motor_codec.h"
 #include "hw/udp_framing.h"
+#include "wire/gripper_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::fuzz {
 namespace {

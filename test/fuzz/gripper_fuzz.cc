@@ -1,4 +1,5 @@
-// Fuzz target: the gripper board's frame decoders (hw/gripper_codec.*), both sides of the bus.
+// Fuzz target: the gripper board's frame decoders (src/wire/gripper_codec.*), both sides of the
+// bus.
 //
 // Input: a CAN frame (can_frame_input.h). Properties:
 //  - a rejected frame leaves the output untouched, and every frame is counted once;
@@ -10,7 +11,7 @@
 
 #include "can_frame_input.h"
 #include "fuzz_check.h"
-#include "hw/gripper_codec.h"
+#include "wire/gripper_codec.h"
 
 namespace rg::fuzz {
 namespace {

@@ -1,7 +1,7 @@
-// Fuzz target: the MIT motor frame decoders (hw/mit_motor_codec.*), both sides of the bus.
+// Fuzz target: the MIT motor frame decoders (src/wire/mit_motor_codec.*), both sides of the bus.
 //
-// Input: a CAN frame (can_frame_input.h). Properties, for the DESIGN.md §11 ranges and for the
-// widened kd range hw/can_config.cc uses:
+// Input: a CAN frame (can_frame_input.h). Properties, for the ranges of hw/README.md ("MIT drive
+// frames") and the widened kd range src/wire/can_config.cc uses:
 //  - a rejected frame leaves the output untouched, and every frame is counted once;
 //  - an accepted command or reply has every field finite and in range; a command encodes back
 //    to the very bytes it was decoded from (decoding loses nothing the wire carries); a reply,
@@ -13,7 +13,7 @@
 
 #include "can_frame_input.h"
 #include "fuzz_check.h"
-#include "hw/mit_motor_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::fuzz {
 namespace {

@@ -11,9 +11,9 @@
 #include <string>
 #include <thread>
 
-#include "hw/mit_motor_codec.h"
 #include "hw/udp_transport.h"
 #include "support/cli_runner.h"
+#include "wire/mit_motor_codec.h"
 
 namespace {
 

@@ -14,7 +14,9 @@ namespace {
 class CommandLimiterTest : public ::testing::Test {
  protected:
   PlatformGeometry g_;
-  CanConfig config_ = default_can_config(Scenario{});
+  Scenario s_;
+  CanConfig config_ =
+      default_can_config(s_.hw, s_.rates.controller_hz, s_.sensors.contact_force_floor);
   CommandLimiter limiter_{g_, config_};
 };
 

@@ -55,7 +55,9 @@ class HoldAndClose final : public Controller {
 
 // Timings generous enough for a loaded CI machine; tests that time the watchdog set their own.
 inline CanConfig test_config(const Scenario& s) {
-  CanConfig c = default_can_config(rg::testing::with_lab_drives(s));
+  const Scenario lab = rg::testing::with_lab_drives(s);
+  CanConfig c =
+      default_can_config(lab.hw, lab.rates.controller_hz, lab.sensors.contact_force_floor);
   c.watchdog_timeout = 0.25;
   c.answer_timeout = 0.5;
   c.damping_time = 0.03;

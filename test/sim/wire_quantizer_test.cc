@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "control/arm_ik.h"
-#include "hw/quantize.h"
 #include "sim/sim_backend.h"
 #include "support/lab_drives.h"
+#include "wire/quantize.h"
 
 namespace rg {
 namespace {

@@ -2,7 +2,7 @@
 // every range, the board's slot order against ours, the ToF mapping to eq. (2)'s channels, and
 // rejection of malformed frames. Hand-worked bytes are in firmware_bytes_test.cc.
 
-#include "hw/gripper_codec.h"
+#include "wire/gripper_codec.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "hw/mit_motor_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 namespace {

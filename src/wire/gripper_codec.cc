@@ -1,9 +1,9 @@
-#include "hw/gripper_codec.h"
+#include "wire/gripper_codec.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "hw/mit_motor_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 namespace {

@@ -1,11 +1,11 @@
-#include "hw/quantize.h"
+#include "wire/quantize.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "hw/gripper_codec.h"
-#include "hw/mit_motor_codec.h"
+#include "wire/gripper_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 namespace {

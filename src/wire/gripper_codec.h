@@ -22,9 +22,9 @@
 #include "core/joint_command.h"
 #include "core/robot_state.h"
 #include "core/sensor_frame.h"
-#include "hw/can_frame.h"
-#include "hw/decode_stats.h"
-#include "hw/quantize.h"
+#include "wire/can_frame.h"
+#include "wire/decode_stats.h"
+#include "wire/quantize.h"
 
 namespace rg::hw {
 

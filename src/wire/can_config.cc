@@ -1,4 +1,4 @@
-#include "hw/can_config.h"
+#include "wire/can_config.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -19,9 +19,8 @@ MotorRanges motor_ranges(DriveFirmware firmware, const DriveFlash& flash) {
   return r;
 }
 
-CanConfig default_can_config(const Scenario& scenario) {
+CanConfig default_can_config(const HwConfig& hw, double loop_hz, double contact_force_floor) {
   CanConfig c;
-  const HwConfig& hw = scenario.hw;
   // "08bfade,08bfade,..." -> one version per drive; empty leaves every drive unset
   std::vector<std::string> names;
   std::stringstream in(hw.drive_firmware);
@@ -45,10 +44,10 @@ CanConfig default_can_config(const Scenario& scenario) {
     m.flash = {hw.drive_i_max[i], hw.drive_kt[i], hw.drive_gr[i], hw.drive_kd_max[i]};
     m.ranges = motor_ranges(m.firmware, m.flash);
   }
-  c.loop_hz = scenario.rates.controller_hz;
+  c.loop_hz = loop_hz;
   c.gripper.wrist_bus = hw.board_wrist_bus;
   c.gripper.state_hz = hw.board_state_hz;
-  c.gripper.contact_force = scenario.sensors.contact_force_floor;
+  c.gripper.contact_force = contact_force_floor;
   return c;
 }
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "hw/quantize.h"
+#include "wire/quantize.h"
 
 namespace rg::hw {
 

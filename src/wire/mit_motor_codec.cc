@@ -1,4 +1,4 @@
-#include "hw/mit_motor_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "hw/can_config.h"
-#include "hw/gripper_codec.h"
-#include "hw/mit_motor_codec.h"
+#include "wire/can_config.h"
+#include "wire/gripper_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 namespace {
@@ -30,7 +30,7 @@ TEST(FirmwareBytes, DriveCommandTable) {
   };
   // p: (x + 12.5) 65535 / 25; v: (x + 65) 4095 / 130; kp: x 4095 / 500; kd: x 4095 / 5;
   // t: (x + T) 4095 / 2T, T = I_MAX*KT*GR as the drive computes it in float: 21.84f =
-  // 21.8400002 (hw/drive_firmware.cc); each truncated
+  // 21.8400002 (src/wire/drive_firmware.cc); each truncated
   const double t_max = static_cast<double>(21.84f);
   const Row rows[] = {
       // zero: p 32767.5 -> 0x7FFF, v 2047.5 -> 0x7FF, t 2047.5 -> 0x7FF

@@ -11,10 +11,10 @@
 
 #include <cstdint>
 
-#include "hw/can_frame.h"
-#include "hw/decode_stats.h"
-#include "hw/drive_firmware.h"
-#include "hw/quantize.h"
+#include "wire/can_frame.h"
+#include "wire/decode_stats.h"
+#include "wire/drive_firmware.h"
+#include "wire/quantize.h"
 
 namespace rg::hw {
 

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <string>
 
-#include "control/platform_geometry.h"
 #include "core/joint_command.h"
-#include "hw/gripper_codec.h"
-#include "hw/mit_motor_codec.h"
+#include "core/joint_layout.h"
 #include "scenario/scenario.h"
+#include "wire/gripper_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 
@@ -53,9 +53,10 @@ struct CanConfig {
 // The field ranges a drive of `firmware` with `flash` uses (the other fields: the firmware's).
 MotorRanges motor_ranges(DriveFirmware firmware, const DriveFlash& flash);
 
-// From the scenario's hw.* keys, loop_hz = the scenario's controller rate. Throws ConfigError
+// From the scenario's hw.* keys, the controller's loop rate [Hz] (rates.controller_hz) and the
+// fingertip force that reads as contact [N] (sensors.contact_force_floor). Throws ConfigError
 // (naming the key) on a malformed hw.drive_firmware; a drive left unset stays kUnset.
-CanConfig default_can_config(const Scenario& scenario);
+CanConfig default_can_config(const HwConfig& hw, double loop_hz, double contact_force_floor);
 // Throws ConfigError naming the hw.* key and the fix unless every drive is configured (the
 // backend, the emulator and sim.wire_codecs call it before using a drive).
 void check_can_config(const CanConfig& config);

@@ -1,7 +1,7 @@
-#include "hw/wire_clamps.h"
+#include "wire/wire_clamps.h"
 
-#include "hw/can_config.h"
-#include "hw/quantize.h"
+#include "wire/can_config.h"
+#include "wire/quantize.h"
 
 namespace rg::hw {
 

@@ -1,7 +1,7 @@
-// The MIT motor protocol against DESIGN.md §11: byte layout, quantization, special frames, and
-// rejection of malformed frames.
+// The MIT motor protocol against hw/README.md ("MIT drive frames"): byte layout, quantization,
+// special frames, and rejection of malformed frames.
 
-#include "hw/mit_motor_codec.h"
+#include "wire/mit_motor_codec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,21 +1,24 @@
 // Every command field the encoders saturate at its wire range is counted, once per field per
 // call, under its kind; a field inside its range (or exactly at an end) is not.
 
-#include "hw/wire_clamps.h"
+#include "wire/wire_clamps.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "hw/can_config.h"
-#include "hw/gripper_codec.h"
-#include "hw/mit_motor_codec.h"
 #include "support/lab_drives.h"
+#include "wire/can_config.h"
+#include "wire/gripper_codec.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 namespace {
 
-CanConfig lab_config() { return default_can_config(rg::testing::with_lab_drives(Scenario{})); }
+CanConfig lab_config() {
+  const Scenario lab = rg::testing::with_lab_drives(Scenario{});
+  return default_can_config(lab.hw, lab.rates.controller_hz, lab.sensors.contact_force_floor);
+}
 
 // What the board decodes from our command frames.
 GripperCommand board_decodes(const JointCommand& c, const CanConfig& config) {

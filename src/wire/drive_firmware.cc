@@ -1,4 +1,4 @@
-#include "hw/drive_firmware.h"
+#include "wire/drive_firmware.h"
 
 namespace rg::hw {
 namespace {
