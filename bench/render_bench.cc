@@ -5,19 +5,20 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <memory>
 
 #include "control/arm_ik.h"
 #include "control/platform_geometry.h"
 #include "render/gl_context.h"
 #include "render/overlay.h"
+#include "render/rgbd_camera.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
 #include "scenario/scenario_loader.h"
 #include "sim/data_paths.h"
 #include "sim/scene_builder.h"
 #include "sim/sim_backend.h"
-#include "vision/camera.h"
 
 namespace rg {
 namespace {
@@ -80,7 +81,8 @@ void BM_VideoFrame1280x720(benchmark::State& state) {
   std::vector<unsigned char> rgb(1280 * 720 * 3);
   std::unique_ptr<VideoWriter> writer;
   if (state.range(0))
-    writer = std::make_unique<VideoWriter>("/tmp/rg_render_bench.mp4", 1280, 720, 30);
+    writer = std::make_unique<VideoWriter>(
+        (std::filesystem::temp_directory_path() / "rg_render_bench.mp4").string(), 1280, 720, 30);
   for (auto _ : state) {
     renderer.update(scene.backend->data());
     overlay.fill_defaults(m, renderer.snapshot(), overlay_state);

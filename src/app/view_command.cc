@@ -9,9 +9,9 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/output_path.h"
 #include "experiment/cell_replay.h"
 #include "experiment/controller_factory.h"
-#include "experiment/output_path.h"
 #include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"
 #include "render/viewer.h"

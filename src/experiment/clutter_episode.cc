@@ -13,7 +13,7 @@
 #include "experiment/clutter_scene.h"
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
-#include "vision/camera.h"
+#include "render/rgbd_camera.h"
 #include "vision/simulated_detector.h"
 
 namespace rg {

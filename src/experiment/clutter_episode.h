@@ -14,9 +14,9 @@
 
 #include "control/grasp_controller.h"
 #include "render/gl_context.h"
+#include "render/rgbd_camera.h"
 #include "scenario/scenario.h"
 #include "sim/sim_backend.h"
-#include "vision/camera.h"
 #include "vision/detection.h"
 
 namespace rg {

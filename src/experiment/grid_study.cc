@@ -16,11 +16,11 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/output_path.h"
 #include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
 #include "experiment/model_files_json.h"
-#include "experiment/output_path.h"
 #include "experiment/peak_memory.h"
 #include "experiment/progress_bar.h"
 #include "experiment/study_directory.h"

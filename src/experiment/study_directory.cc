@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/output_path.h"
 #include "experiment/controller_factory.h"
-#include "experiment/output_path.h"
 #include "experiment/trial_csv.h"
 
 namespace rg {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "experiment/output_path.h"
+#include "core/output_path.h"
 #include "scenario/scenario_loader.h"
 
 namespace rg {

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "experiment/output_path.h"
+#include "core/output_path.h"
 #include "render/png_writer.h"
 #include "sim/sim_backend.h"
 

@@ -11,9 +11,9 @@
 #include "render/frame_painter.h"
 #include "render/gl_context.h"
 #include "render/overlay.h"
+#include "render/rgbd_camera.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
-#include "vision/camera.h"
 
 namespace rg {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "vision/camera.h"
+#include "render/rgbd_camera.h"
 #include "vision/detection.h"
 
 namespace rg {

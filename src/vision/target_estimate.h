@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "vision/camera.h"
+#include "render/rgbd_camera.h"
 #include "vision/detection.h"
 
 namespace rg {

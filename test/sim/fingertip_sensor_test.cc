@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "inline_model.h"
+#include "support/inline_model.h"
 
 namespace rg {
 namespace {

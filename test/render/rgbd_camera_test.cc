@@ -1,6 +1,6 @@
 // The simulated RGB-D camera against scenes whose geometry is known exactly.
 
-#include "vision/camera.h"
+#include "render/rgbd_camera.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 #include "render/gl_context.h"
-#include "sim/inline_model.h"
+#include "support/inline_model.h"
 
 namespace rg {
 namespace {

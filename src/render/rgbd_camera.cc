@@ -1,4 +1,4 @@
-#include "vision/camera.h"
+#include "render/rgbd_camera.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "experiment/output_path.h"
+#include "core/output_path.h"
 
 #include <linux/magic.h>
 #include <sys/stat.h>
