@@ -128,6 +128,11 @@ if(RG_BUILD_TESTS)
   # a skipped test (GTEST_SKIP: e.g. no Xvfb for the viewer) shows as skipped, not passed
   gtest_discover_tests(reflexgrasp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  # the include rules of docs/design.md ("Layers"), and no file naming a path outside the repository
+  add_test(NAME layer_includes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-layers.sh
+                                       ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME repository_paths COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-paths.sh
+                                         ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
 if(RG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
