@@ -1,5 +1,5 @@
 #pragma once
-// Real-time set-up of the hardware loop's process (DESIGN.md §7): mlockall so that no page fault
+// Real-time set-up of the hardware loop's process: mlockall so that no page fault
 // stalls a cycle, and SCHED_FIFO so that the loop preempts ordinary work.
 //   enforce: both must succeed, else rg::ConfigError with the fix;
 //   ignore:  tried, and a failure is only reported.

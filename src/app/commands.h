@@ -1,7 +1,7 @@
 #pragma once
-// The CLI's subcommands (DESIGN.md §9). Each add_*_command registers one subcommand on the app;
-// its callback stores the process exit code in `exit_code`. A ConfigError escapes to main(),
-// which prints it as one line and exits with 2.
+// The CLI's subcommands (README "The command line"). Each add_*_command registers one
+// subcommand on the app; its callback stores the process exit code in `exit_code`. A ConfigError
+// escapes to main(), which prints it as one line and exits with 2.
 
 #include <CLI/CLI.hpp>
 #include <string>

@@ -1,8 +1,8 @@
 #pragma once
 // Kinematics of one finger of the gripper in the gripper frame (pure, allocation-free).
 //
-// Gripper frame (DESIGN.md §5): origin at the palm, x forward, y from the right finger to the
-// left finger, z up when horizontal. Lengths in metres, angles in radians.
+// Gripper frame (docs/design.md, "Frames"): origin at the palm, x forward, y from the right finger
+// to the left finger, z up when horizontal. Lengths in metres, angles in radians.
 //
 // Finger model, joint order [abd, mcp, pip, dip] (FingerJoint):
 //   base (abduction axis) at (base_x, +base_half_spacing, 0) for the left finger, -y for the right;

@@ -37,9 +37,9 @@ struct ReflexParams {
 };
 
 // How a potential field becomes finger motion (after the group's public gripper demos,
-// DESIGN.md §11): while a field acts on a finger, its flexion stiffness is scaled down, the tip
-// is damped in Cartesian space, the field force enters MCP and PIP as J^T F, and DIP holds the
-// fingertip's heading.
+// saloutos/brl_gripper): while a field acts on a finger, its flexion stiffness is scaled down,
+// the tip is damped in Cartesian space, the field force enters MCP and PIP as J^T F, and DIP
+// holds the fingertip's heading.
 struct FieldCompliance {
   double kp_scale = 0.05;    // flexion kp multiplier while the finger's field is active
   double tip_damping = 1.0;  // [N s/m] Cartesian damping at the fingertip

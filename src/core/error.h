@@ -1,5 +1,5 @@
 #pragma once
-// Errors at load/configure time (DESIGN.md §7) and the CHECK for internal invariants.
+// Errors at load/configure time (docs/design.md, "Errors") and the CHECK for internal invariants.
 
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Result of a call inside the control loop. Loop calls never throw (DESIGN.md §7).
+// Result of a call inside the control loop. Loop calls never throw (docs/design.md, "Errors").
 
 namespace rg {
 

@@ -3,7 +3,7 @@
 // cluttered shelves, split into scenes of clutter.episode_attempts that run on `jobs` threads
 // (each scene has its own seed, so results do not depend on --jobs). Writes DIR/trials.csv (one
 // row per attempt, in scene order, each scene's rows as soon as it and every earlier one are
-// done), DIR/summary.json (DESIGN.md §9) and DIR/scenario.yaml.
+// done), DIR/summary.json (docs/design.md, "Results") and DIR/scenario.yaml.
 
 #include <cstdio>
 #include <map>

@@ -1,7 +1,7 @@
 #pragma once
 // One simulated pick-and-place trial: the object displaced from the nominal grasp location, the
 // controller commanded to that nominal location, and the outcome judged from the simulation's
-// ground truth (DESIGN.md: the controller never sees it).
+// ground truth (docs/design.md, "The trial": the controller never sees it).
 
 #include <mujoco/mujoco.h>
 

@@ -1,7 +1,8 @@
 #pragma once
 // The grid study's numbers (paper Sec. V-A, Fig. 6), computed only from trials.csv rows plus the
 // study's geometry, so every reported number can be reproduced from trials.csv. Written as
-// DIR/summary.json (DESIGN.md §9) and printed as a terminal table beside the paper's numbers.
+// DIR/summary.json (docs/design.md, "Results") and printed as a terminal table beside the paper's
+// numbers.
 
 #include <array>
 #include <cstdint>

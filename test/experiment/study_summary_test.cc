@@ -166,7 +166,7 @@ TEST(StudySummary, JsonIsByteIdenticalForAnyRowOrder) {
   EXPECT_FALSE(ja.empty());
   EXPECT_EQ(ja, slurp(b / "summary.json"));
   EXPECT_FALSE(fs::exists(a / "summary.json.tmp"));
-  // fixed key order: the DESIGN.md §9 keys come first in each controller
+  // fixed key order: the result keys (docs/design.md, "Results") come first in each controller
   EXPECT_LT(ja.find("\"area_mm2\""), ja.find("\"successes\""));
   EXPECT_LT(ja.find("\"controllers\""), ja.find("\"increase_pct\""));
   fs::remove_all(a);
