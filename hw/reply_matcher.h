@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-#include "hw/mit_motor_codec.h"
+#include "wire/mit_motor_codec.h"
 #include "hw/watchdog.h"
 
 namespace rg::hw {
