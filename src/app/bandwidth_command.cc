@@ -37,7 +37,7 @@ void add_bandwidth_command(CLI::App& app, int& exit_code) {
     s.grid.step = args->sweep.step;
     BandwidthOptions o = args->study;
     o.grid.scenario_name = args->scenario.scenario;
-    o.grid.controllers = split_list(args->sweep.controllers);
+    o.grid.controllers = split_list(args->sweep.controllers, "--controllers");
     o.grid.jobs = args->sweep.jobs;
     o.grid.out_dir = args->sweep.out;
     o.grid.progress = !args->sweep.quiet;

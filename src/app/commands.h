@@ -26,8 +26,8 @@ struct SweepArgs {
   double step = 0.025;  // [m] the coarse grid
 };
 void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& default_controllers);
-// "a,b,,c" -> {a, b, c}
-std::vector<std::string> split_list(const std::string& text);
+// "a, b,c" -> {a, b, c} (scenario/list_value.h); a bad entry is a ConfigError naming `flag`
+std::vector<std::string> split_list(const std::string& text, const std::string& flag);
 
 void add_info_command(CLI::App& app, int& exit_code);
 void add_keys_command(CLI::App& app, int& exit_code);

@@ -10,18 +10,6 @@
 #include "scenario/scenario_loader.h"
 
 namespace rg::app {
-namespace {
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-}  // namespace
 
 void add_grid_command(CLI::App& app, int& exit_code) {
   struct Args {
@@ -61,7 +49,7 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     }
     GridStudyOptions o;
     o.scenario_name = args->scenario.scenario;
-    o.controllers = split(args->controllers);
+    o.controllers = split_list(args->controllers, "--controllers");
     o.jobs = args->jobs;
     o.out_dir = args->out;
     o.progress = !args->quiet;

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "scenario/list_value.h"
 
 namespace rg::app {
 
@@ -32,13 +33,12 @@ void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& defaul
   cmd->add_flag("--quiet", args.quiet, "no progress line");
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (!item.empty()) out.push_back(item);
+std::vector<std::string> split_list(const std::string& text, const std::string& flag) {
+  try {
+    return parse_list(text);
+  } catch (const ConfigError& e) {
+    throw ConfigError(flag + ": " + e.what());
   }
-  return out;
 }
 
 }  // namespace rg::app

@@ -62,7 +62,7 @@ void add_prob_command(CLI::App& app, int& exit_code) {
     o.finger_friction = parse_range(args->friction, "--friction");
     o.surface_friction = parse_range(args->surface_friction, "--surface-friction");
     o.grid.scenario_name = args->scenario.scenario;
-    o.grid.controllers = split_list(args->sweep.controllers);
+    o.grid.controllers = split_list(args->sweep.controllers, "--controllers");
     o.grid.jobs = args->sweep.jobs;
     o.grid.out_dir = args->sweep.out;
     o.grid.progress = !args->sweep.quiet;

@@ -46,7 +46,7 @@ void add_tune_command(CLI::App& app, int& exit_code) {
     TuneOptions o = args->study;
     o.output_step = s.grid.step;
     s.grid.step = args->step;
-    o.params = split_list(args->params);
+    o.params = split_list(args->params, "--params");
     o.grid.scenario_name = args->scenario.scenario;
     o.grid.jobs = args->jobs;
     o.grid.out_dir = args->out;
