@@ -16,8 +16,8 @@
 namespace rg {
 
 struct ArmGains {
-  std::array<double, kArmJoints> kp{};
-  std::array<double, kArmJoints> kd{};
+  std::array<double, kArmJoints> kp = {300, 300, 150, 150, 30, 30, 20};  // [N m/rad]
+  std::array<double, kArmJoints> kd = {12, 12, 6, 6, 1.0, 1.0, 0.6};     // [N m s/rad]
   bool gravity_compensation = true;
 };
 

@@ -30,19 +30,27 @@ struct FingerGains {
 
 // Motion of the task around the grasp (not in the paper's Table I; scenario keys task.*).
 struct TaskMotion {
-  double grasp_depth = 0.10;        // [m] palm -> target object centre along the approach
-  double approach_distance = 0.15;  // [m] the approach's straight final segment
-  double approach_speed = 0.25;     // [m/s] peak speed on it
+  // [m] palm (abduction axes) -> object centre at the target, along the approach: the palm ToF
+  // offset (21 mm) + d_near (50 mm) + the cup's radius (32.5 mm), so that the hand arrives at the
+  // nominal location as beta_near would stop it there (README, "What was changed in the simulated
+  // platform")
+  double grasp_depth = 0.1035;
+  double approach_distance = 0.20;                     // [m] the approach's straight final segment
+  double approach_speed = 0.25;                        // [m/s] peak speed on it
   CartesianLimits transport{0.5, 2.0, 2.0, 8.0, 0.2};  // everything else
   double lift_height = 0.10;                           // [m]
-  double transport_blend = 0.0;    // overlap of the carry's moves at its via points (scenario.h)
+  // the carry's via points (lifted, above the place) are passed without stopping: each move
+  // starts this fraction of the shorter of it and the previous move before that one ends
+  double transport_blend = 0.0;
   double place_clearance = 0.005;  // [m] palm height above the grasp height when releasing
   double release_time = 0.4;       // [s] fingers opening before the hand withdraws
   double retract_distance = 0.08;  // [m] back along -approach after release
 };
 
 struct GraspParams {
-  double squeeze_force = 7.0;        // [N] closing force per fingertip (scenario.h: its sizing)
+  // [N] per fingertip: holds the heaviest object of the shelf (a full can, 0.35 kg, mu 0.6 against
+  // the tips) at the transport's 2 m/s^2 with a safety factor of 2, m (g + a) S / (2 mu) = 6.9 N
+  double squeeze_force = 7.0;
   double hold_stiffness = 200.0;     // [N/m] holds the tip on its closing line
   double hold_damping = 2.0;         // [N s/m]
   double min_close_time = 0.25;      // [s] closing before a re-grasp may be planned

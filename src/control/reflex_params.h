@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the reflexive grasping controller. Defaults are the paper's Table I; what the
-// paper leaves open is documented here and exposed as scenario keys (`reflexgrasp keys`).
+// paper leaves open is documented here. Scenario embeds these structs and registers their
+// fields as keys (scenario_schema.cc, `reflexgrasp keys`): one set of defaults for every run.
 // SI units: m, s, N, rad.
 
 #include <numbers>
@@ -36,8 +37,8 @@ struct ReflexParams {
   double t_fail = 3.0;   // [s] from the trigger to giving up
 };
 
-// How a potential field becomes finger motion (after the group's public gripper demos,
-// DESIGN.md §11): while a field acts on a finger, its flexion stiffness is scaled down, the tip
+// How a potential field becomes finger motion (after the group's public gripper demos):
+// while a field acts on a finger, its flexion stiffness is scaled down, the tip
 // is damped in Cartesian space, the field force enters MCP and PIP as J^T F, and DIP holds the
 // fingertip's heading.
 struct FieldCompliance {

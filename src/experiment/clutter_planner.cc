@@ -107,7 +107,7 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
   const Eigen::Vector3d& p = plan.centre;
   g.target = {p.x(), p.y(), p.z()};
   plan.from_above = config.top_down && [&] {
-    const auto classes = split_list(config.top_down_classes);
+    const auto& classes = config.top_down_classes;
     return std::find(classes.begin(), classes.end(), d.label) != classes.end();
   }();
   if (plan.from_above) {

@@ -68,20 +68,9 @@ const char* to_string(ObjectPlace place) {
   return "parked";
 }
 
-std::vector<std::string> split_list(const std::string& csv) {
-  std::vector<std::string> items;
-  std::stringstream in(csv);
-  for (std::string item; std::getline(in, item, ',');) {
-    item.erase(0, item.find_first_not_of(' '));
-    item.erase(item.find_last_not_of(' ') + 1);
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 std::vector<std::string> clutter_kinds(const ClutterConfig& config) {
   std::vector<std::string> kinds;
-  for (const std::string& kind : split_list(config.kinds)) {
+  for (const std::string& kind : config.kinds) {
     if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) {
       throw ConfigError("clutter.kinds: '" + kind + "' is listed twice");
     }

@@ -73,8 +73,6 @@ class ClutterScene {
 
 // The ObjectSpecs the model is built with: pool_per_kind copies of every kind in config.kinds.
 std::vector<ObjectSpec> clutter_pool(const ClutterConfig& config);
-// Items of a comma-separated list, trimmed, empty ones dropped.
-std::vector<std::string> split_list(const std::string& csv);
 std::vector<std::string> clutter_kinds(const ClutterConfig& config);
 // The scenario's scene with the whole pool (every object parked until the scene fills the shelf).
 // `files_read`: as build_model's.

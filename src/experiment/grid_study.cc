@@ -31,16 +31,6 @@
 namespace rg {
 namespace {
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 // whole cells inside [lo, hi] (an offset of 0, the nominal location, is always a cell)
 int first_cell(double lo, double step) { return static_cast<int>(std::ceil(lo / step - 1e-9)); }
 int last_cell(double hi, double step) { return static_cast<int>(std::floor(hi / step + 1e-9)); }
@@ -140,7 +130,7 @@ StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
 
 GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   const std::vector<std::string> controllers =
-      o.controllers.empty() ? split_list(s.grid.controllers) : o.controllers;
+      o.controllers.empty() ? s.grid.controllers : o.controllers;
   if (controllers.empty()) throw ConfigError("grid.controllers: no controller to run");
   // the study's fixed order: baseline, partial, full (so shards and single runs agree)
   std::vector<std::string> ordered = controllers;

@@ -1,11 +1,16 @@
 #pragma once
-// The typed scenario: every parameter of a run, with its default. scenario_schema.cc registers
-// each field under its YAML key (with range and doc); scenarios/*.yaml set the defaults a user
-// runs. Units: SI (m, s, kg, N, rad) unless a key's name says otherwise (_hz, _deg).
+// The typed scenario: every parameter of a run, with its default. The controller's own parameter
+// structs (control/) are embedded as they are, so a run and the controller's unit tests share
+// one set of defaults; scenario_schema.cc registers each field once under its YAML key (with unit,
+// range and doc); scenarios/*.yaml set the values a user runs. Units: SI (m, s, kg, N, rad) unless
+// a key's name says otherwise (_hz, _deg).
 
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "control/grasp_controller_config.h"
 
 namespace rg {
 
@@ -76,47 +81,14 @@ struct SceneConfig {
   double surface_friction = 0.4;
 };
 
-struct ArmConfig {
-  std::array<double, 7> kp = {300, 300, 150, 150, 30, 30, 20};  // [N m/rad]
-  std::array<double, 7> kd = {12, 12, 6, 6, 1.0, 1.0, 0.6};     // [N m s/rad]
-  bool gravity_compensation = true;
+// The arm's PD gains (control/arm_tracker.h) and where a run starts.
+struct ArmConfig : ArmGains {
   std::array<double, 3> home_palm = {0.25, 0.0, 0.85};  // [m] palm position at start, world
   double home_yaw = 0.0;  // [rad] palm heading about world z there, the palm horizontal
 };
 
-struct FingerConfig {
-  double kp_abd = 8.0;   // [N m/rad]
-  double kp_flex = 2.5;  // [N m/rad]
-  double kd = 0.05;      // [N m s/rad]
-};
-
 struct ControllerConfig {
   std::string kind = "full";  // baseline | partial | full
-};
-
-// Table I and the thresholds the paper leaves open (control/reflex_params.h).
-struct ReflexConfig {
-  double d_out_thresh = 0.09, d_fwd_thresh = 0.09, d_in_thresh = 0.09, d_in_des = 0.06;
-  double k_out = 20.0, k_fwd = 30.0, k_in = 12.0;
-  double d_near = 0.05, d_far = 0.09, d_occlude = 0.04;
-  double theta_close_deg = 80.0;
-  double gamma_a_deg = 20.0, r_power = 0.03;
-  double gamma_v = 0.2, gamma_f = 0.5, t_fail = 3.0;
-  double field_kp_scale = 0.05, tip_damping = 1.0;
-};
-
-struct GraspConfig {
-  // [N] per fingertip: holds the heaviest object of the shelf (a full can, 0.35 kg, mu 0.6 against
-  // the tips) at the transport's 2 m/s^2 with a safety factor of 2, m (g + a) S / (2 mu) = 6.9 N
-  double squeeze_force = 7.0;
-  double hold_stiffness = 200.0;     // [N/m] keeps a closing tip on its line
-  double min_close_time = 0.25;      // [s]
-  double baseline_close_time = 0.8;  // [s]
-  int max_regrasps = 3;
-  double regrasp_move_time = 0.35;   // [s]
-  double regrasp_clearance = 0.008;  // [m]
-  double pull_depth = 0.08;          // [m]
-  double power_wrap_deg = 50.0;
 };
 
 // The two nominal hand poses of Fig. 3: the baseline's gap is the object's width plus a
@@ -128,24 +100,11 @@ struct PoseConfig {
   double tip_x = 0.12;                   // [m] fingertip centres ahead of the palm
 };
 
-struct TaskConfig {
+// The controller's motion (control/grasp_controller_config.h) and the trial around it.
+struct TaskConfig : TaskMotion {
   std::array<double, 2> target_xy = {0.55, 0.0};   // [m] nominal grasp location, world
   std::array<double, 2> place_xy = {0.45, -0.25};  // [m] where the object is set down
   double approach_yaw = 0.0;                       // [rad]
-  // [m] palm (abduction axes) -> object centre at the target: the palm ToF offset (21 mm) +
-  // d_near (50 mm) + the cup's radius (32.5 mm), so that the hand arrives at the nominal location
-  // as beta_near would stop it there (README, "What was changed in the simulated platform")
-  double grasp_depth = 0.1035;
-  double approach_distance = 0.20;  // [m]
-  double approach_speed = 0.25;     // [m/s]
-  double speed = 0.5;               // [m/s] peak palm speed elsewhere
-  double acceleration = 2.0;        // [m/s^2]
-  double lift_height = 0.10;        // [m]
-  // the carry's via points (lifted, above the place) are passed without stopping: each move
-  // starts this fraction of the shorter of it and the previous move before that one ends
-  double transport_blend = 0.0;
-  double release_time = 0.4;       // [s]
-  double retract_distance = 0.08;  // [m]
   // [m] success: xy moved at most this from release to rest; it tells a cup set down (the opening
   // fingers nudge it 1-4 cm) from one dropped from height or knocked away
   double set_down_tolerance = 0.05;
@@ -158,7 +117,7 @@ struct GridConfig {
   // [m] offsets from the nominal location the grid spans (rounded inward to whole cells)
   std::array<double, 2> x_range = {-0.20, 0.10};
   std::array<double, 2> y_range = {-0.10, 0.10};
-  std::string controllers = "baseline,partial,full";
+  std::vector<std::string> controllers = {"baseline", "partial", "full"};
 };
 
 // Clutter clearing with the vision planner (Sec. V-B, Table II).
@@ -166,11 +125,11 @@ struct ClutterConfig {
   int count = 6;          // objects put on the shelf at the start and at each refill
   int refill_below = 3;   // the "person" refills the shelf when fewer remain on it
   int pool_per_kind = 3;  // copies of each kind in the model (on the shelf or parked)
-  std::string kinds = "apple,coffee,cup,can,bowl";  // the objects of Fig. 5b
-  std::array<double, 2> region_x = {0.44, 0.62};    // [m] where objects are put, world
-  std::array<double, 2> region_y = {-0.16, 0.16};   // [m]
-  double touch_probability = 0.7;                   // a new object is put against one already there
-  int attempts = 20;                                // per run (--attempts)
+  std::vector<std::string> kinds = {"apple", "coffee", "cup", "can", "bowl"};  // Fig. 5b's objects
+  std::array<double, 2> region_x = {0.44, 0.62};   // [m] where objects are put, world
+  std::array<double, 2> region_y = {-0.16, 0.16};  // [m]
+  double touch_probability = 0.7;                  // a new object is put against one already there
+  int attempts = 20;                               // per run (--attempts)
   int episode_attempts = 10;     // attempts per seeded scene (the unit --jobs runs in parallel)
   int max_object_failures = 3;   // the person takes away an object failed this often
   int max_empty_captures = 3;    // images in a row with no detection end an episode
@@ -183,11 +142,11 @@ struct ClutterConfig {
   bool depth_noise = true;       // D435i-like depth noise
   std::string camera = "d435i";  // model camera of the planner
   bool top_down = true;          // wide, low objects: approach from above (beyond the paper)
-  std::string top_down_classes = "bowl";  // the classes it is used for
-  double top_down_depth = 0.02;           // [m] from above: the tips close this far below the top
-  double settle_time = 0.5;               // [s] simulated after each attempt and refill
-  double min_gap = 0.003;                 // [m] between objects not put against each other
-  double retry_radius = 0.03;  // [m] a target this near a failed one is a retry (yaw turns)
+  std::vector<std::string> top_down_classes = {"bowl"};  // the classes it is used for
+  double top_down_depth = 0.02;  // [m] from above: the tips close this far below the top
+  double settle_time = 0.5;      // [s] simulated after each attempt and refill
+  double min_gap = 0.003;        // [m] between objects not put against each other
+  double retry_radius = 0.03;    // [m] a target this near a failed one is a retry (yaw turns)
 };
 
 // The real robot's devices as flashed (hw/README.md "Configuration"): the CAN backend, the emulator
@@ -214,10 +173,12 @@ struct Scenario {
   ObjectConfig object;
   VariationConfig variation;
   ArmConfig arm;
-  FingerConfig finger;
+  FingerGains finger;
   ControllerConfig controller;
-  ReflexConfig reflex;
-  GraspConfig grasp;
+  ReflexParams reflex;
+  FieldCompliance compliance;  // keys reflex.field_kp_scale, reflex.tip_damping
+  GraspParams grasp;
+  RegraspGeometry regrasp;  // keys grasp.regrasp_clearance, grasp.pull_depth, grasp.power_wrap_deg
   PoseConfig pose;
   TaskConfig task;
   GridConfig grid;

@@ -345,6 +345,12 @@ std::vector<Case> cases() {
                 (d / "results").string();
        },
        "clutter.kinds"},
+      {"8", "clutter.top_down_classes naming no object class",
+       [](const fs::path& d, const fs::path&) {
+         return "clutter --scenario " + kClutter +
+                " --set 'clutter.top_down_classes=bowl, plate' --out " + (d / "results").string();
+       },
+       "clutter.top_down_classes: unknown entry 'plate' (expected cup|apple|can|bowl|coffee)"},
       {"8", "clutter home pose unreachable",
        [](const fs::path& d, const fs::path&) {
          return "clutter --scenario " + kClutter + " --set 'arm.home_palm=[3,3,3]' --out " +

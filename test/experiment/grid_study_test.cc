@@ -116,7 +116,7 @@ TEST(GridStudy, ResumeRunsOnlyTheMissingTrials) {
 TEST(GridStudy, ADirectoryOfAnotherScenarioIsRefused) {
   const fs::path dir = fresh_dir("other");
   Scenario s = coarse(0.05, 0.05);
-  s.grid.controllers = "baseline";
+  s.grid.controllers = {"baseline"};
   run(s, dir, 1);
   s.seed = 99;
   EXPECT_THROW(run(s, dir, 1), ConfigError);
