@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the reflexive grasping controller. Defaults are the paper's Table I; what the
-// paper leaves open is documented here and exposed as scenario keys (`reflexgrasp keys`).
+// paper leaves open is documented here. Scenario embeds these structs and registers their
+// fields as keys (scenario_schema.cc, `reflexgrasp keys`): one set of defaults for every run.
 // SI units: m, s, N, rad.
 
 #include <numbers>
