@@ -3,10 +3,10 @@
 #include <cairo-svg.h>
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace rg {
 namespace {
@@ -17,10 +17,56 @@ void check(cairo_status_t status, const std::string& what) {
   }
 }
 
-void rename_into_place(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": rename from " + tmp + " failed: " + ec.message());
+// Cairo writes its files through this: the bytes stay in memory until the atomic write
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void draw_on_white(cairo_surface_t* surface, const std::function<void(cairo_t*)>& draw,
+                   const std::string& path) {
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  draw(cr);
+  const cairo_status_t drawn = cairo_status(cr);
+  cairo_destroy(cr);
+  check(drawn, path);
+}
+
+std::string png_bytes(int width_px, int height_px, const std::function<void(cairo_t*)>& draw,
+                      const std::string& path) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px);
+  std::string bytes;
+  try {
+    draw_on_white(surface, draw, path);
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  const cairo_status_t written = cairo_surface_write_to_png_stream(surface, append_bytes, &bytes);
+  cairo_surface_destroy(surface);
+  check(written, path);
+  return bytes;
+}
+
+std::string svg_bytes(int width_px, int height_px, const std::function<void(cairo_t*)>& draw,
+                      const std::string& path) {
+  std::string bytes;
+  cairo_surface_t* surface =
+      cairo_svg_surface_create_for_stream(append_bytes, &bytes, width_px, height_px);
+  try {
+    draw_on_white(surface, draw, path);
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  cairo_surface_finish(surface);
+  const cairo_status_t written = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(written, path);
+  // Cairo numbers its surfaces with a process-wide counter: a fixed id keeps the bytes fixed
+  return std::regex_replace(bytes, std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
 }
 
 }  // namespace
@@ -31,50 +77,8 @@ void write_figure_files(const std::string& dir, const std::string& stem, int wid
   std::filesystem::create_directories(out);
   const std::string png = (out / (stem + ".png")).string();
   const std::string svg = (out / (stem + ".svg")).string();
-  {
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px);
-    cairo_t* cr = cairo_create(surface);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    draw(cr);
-    const cairo_status_t drawn = cairo_status(cr);
-    cairo_destroy(cr);
-    const cairo_status_t written = drawn == CAIRO_STATUS_SUCCESS
-                                       ? cairo_surface_write_to_png(surface, (png + ".tmp").c_str())
-                                       : drawn;
-    cairo_surface_destroy(surface);
-    check(written, png + ".tmp");
-    rename_into_place(png + ".tmp", png);
-  }
-  {
-    cairo_surface_t* surface =
-        cairo_svg_surface_create((svg + ".tmp").c_str(), width_px, height_px);
-    cairo_t* cr = cairo_create(surface);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    draw(cr);
-    const cairo_status_t drawn = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    const cairo_status_t written = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    check(drawn != CAIRO_STATUS_SUCCESS ? drawn : written, svg + ".tmp");
-    // Cairo numbers its surfaces with a process-wide counter: a fixed id keeps the bytes fixed
-    std::string text;
-    {
-      std::ifstream in(svg + ".tmp", std::ios::binary);
-      std::ostringstream buffer;
-      buffer << in.rdbuf();
-      text =
-          std::regex_replace(buffer.str(), std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
-    }
-    {
-      std::ofstream out_file(svg + ".tmp", std::ios::binary | std::ios::trunc);
-      out_file << text;
-      if (!out_file) throw std::runtime_error(svg + ".tmp: cannot write");
-    }
-    rename_into_place(svg + ".tmp", svg);
-  }
+  write_file_atomically(png, png_bytes(width_px, height_px, draw, png));
+  write_file_atomically(svg, svg_bytes(width_px, height_px, draw, svg));
 }
 
 }  // namespace rg

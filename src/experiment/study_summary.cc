@@ -1,11 +1,7 @@
 #include "experiment/study_summary.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -270,28 +266,6 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
   for (const char* name : {"baseline", "partial", "full"}) paper_area[name] = paper_area_mm2(name);
   j["model_files"] = model_files_to_json(info.model_files);
   return j;
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  // a temp file in the same directory, flushed to disk, then renamed over: readers see the old
-  // file or the new one, never a part; a failure removes the temp file
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) throw std::runtime_error(tmp + ": cannot create: " + std::strerror(errno));
-  bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  ok = std::fflush(f) == 0 && ok;
-  ok = ::fsync(fileno(f)) == 0 && ok;
-  const int saved = errno;
-  if (std::fclose(f) != 0 || !ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(tmp + ": write failed: " + std::strerror(ok ? errno : saved));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": rename from " + tmp + " failed: " + ec.message());
-  }
 }
 
 void write_summary_json(const StudySummary& summary, const std::string& dir) {

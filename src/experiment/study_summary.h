@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+// write_file_atomically: the study writers that include this header write their files with it
+#include "core/atomic_file.h"
 #include "experiment/trial_record.h"
 #include "sim/model_files.h"
 
@@ -106,8 +108,5 @@ void write_summary_json(const StudySummary& summary, const std::string& dir);
 
 // Our areas and increases beside the paper's.
 void print_summary_table(std::FILE* out, const StudySummary& summary);
-
-// Writes content to path.tmp, then renames it over path. Throws std::runtime_error on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace rg

@@ -3,24 +3,22 @@
 #include <png.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 #include <vector>
+
+#include "core/atomic_file.h"
 
 namespace rg {
 namespace {
 
 void write_png(const std::string& path, int width, int height, int bit_depth, int color_type,
                const std::uint8_t* data, int row_bytes) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error(path + ": cannot write PNG");
+  AtomicFile file(path);
+  std::FILE* f = file.open();
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    std::remove(tmp.c_str());
     throw std::runtime_error(path + ": libpng failed to write the image");
   }
   png_init_io(png, f);
@@ -35,8 +33,7 @@ void write_png(const std::string& path, int width, int height, int bit_depth, in
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) throw std::runtime_error(path + ": cannot write PNG");
-  std::filesystem::rename(tmp, path);
+  file.commit();
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // PNG files for single frames (libpng): 8-bit RGB colour and 16-bit grey (depth in millimetres,
-// labels). Rows top-down. Written to a temporary name and renamed, so a reader never sees half a
+// labels). Rows top-down. Written atomically (core/atomic_file.h), so a reader never sees half a
 // file. Throws std::runtime_error when the file cannot be written.
 
 #include <cstdint>

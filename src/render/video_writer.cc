@@ -19,7 +19,7 @@ extern char** environ;
 namespace rg {
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
-    : path_(path), tmp_(path + ".tmp"), width_(width), height_(height) {
+    : output_(path), width_(width), height_(height) {
   if (width % 2 != 0 || height % 2 != 0) {
     throw ConfigError("video size " + std::to_string(width) + "x" + std::to_string(height) +
                       ": H.264 (yuv420p) needs an even width and height");
@@ -37,13 +37,37 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   char size[32], rate[32];
   std::snprintf(size, sizeof(size), "%dx%d", width, height);
   std::snprintf(rate, sizeof(rate), "%.6g", fps);
-  std::vector<std::string> args = {"ffmpeg",  "-nostdin",  "-hide_banner", "-loglevel", "error",
-                                   "-y",      "-f",        "rawvideo",     "-pix_fmt",  "rgb24",
-                                   "-s",      size,        "-r",           rate,        "-i",
-                                   "-",       "-vf",       "vflip",        "-c:v",      "libx264",
-                                   "-preset", "veryfast",  "-crf",         "20",        "-pix_fmt",
-                                   "yuv420p", "-movflags", "+faststart",   "-f",        "mp4",
-                                   tmp_};
+  std::vector<std::string> args = {"ffmpeg",
+                                   "-nostdin",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   size,
+                                   "-r",
+                                   rate,
+                                   "-i",
+                                   "-",
+                                   "-vf",
+                                   "vflip",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   "veryfast",
+                                   "-crf",
+                                   "20",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-movflags",
+                                   "+faststart",
+                                   "-f",
+                                   "mp4",
+                                   output_.temp_path()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -69,9 +93,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
 
 VideoWriter::~VideoWriter() {
   if (pid_ < 0) return;
-  stop();
-  std::error_code ignored;
-  std::filesystem::remove(tmp_, ignored);
+  stop();  // then output_ removes the partial file
 }
 
 void VideoWriter::write(const unsigned char* rgb) {
@@ -80,7 +102,8 @@ void VideoWriter::write(const unsigned char* rgb) {
   while (left > 0) {
     const ssize_t n = ::write(pipe_, rgb, left);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("video: ffmpeg stopped reading frames (" + path_ + ")");
+    if (n <= 0)
+      throw std::runtime_error("video: ffmpeg stopped reading frames (" + output_.path() + ")");
     rgb += n;
     left -= static_cast<std::size_t>(n);
   }
@@ -100,11 +123,10 @@ bool VideoWriter::stop() {
 void VideoWriter::close() {
   if (pid_ < 0) return;
   if (!stop()) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp_, ignored);
-    throw std::runtime_error("video: ffmpeg failed writing " + path_);
+    output_.discard();
+    throw std::runtime_error("video: ffmpeg failed writing " + output_.path());
   }
-  std::filesystem::rename(tmp_, path_);
+  output_.commit();
 }
 
 }  // namespace rg

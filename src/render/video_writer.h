@@ -1,10 +1,13 @@
 #pragma once
 // H.264 MP4 from raw RGB frames piped to Debian's ffmpeg (libx264, yuv420p, +faststart). The
-// file is written to PATH.tmp and renamed by close(), so a killed run leaves no truncated video.
+// file is written atomically (core/atomic_file.h): close() puts it in place, so a killed run
+// leaves no truncated video.
 
 #include <sys/types.h>
 
 #include <string>
+
+#include "core/atomic_file.h"
 
 namespace rg {
 
@@ -24,12 +27,12 @@ class VideoWriter {
   void close();
 
   int frames() const { return frames_; }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return output_.path(); }
 
  private:
   bool stop();  // closes the pipe and waits; true when ffmpeg succeeded
 
-  std::string path_, tmp_;
+  AtomicFile output_;  // ffmpeg writes its temp_path()
   int width_, height_;
   int frames_ = 0;
   int pipe_ = -1;
