@@ -1,18 +1,14 @@
 #include "experiment/grid_figure.h"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <regex>
 #include <set>
-#include <sstream>
-#include <stdexcept>
+
+#include "experiment/figure_file.h"
 
 namespace rg {
 
@@ -60,15 +56,11 @@ struct PanelSets {
   std::set<GridCell> success, tried;
 };
 
-void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay, int p,
-                const std::vector<PanelSets>& sets, const GridFigureOptions& options) {
-  const StudyInfo& info = s.info;
-  const double step = info.step_mm;
+// the area and its increase over the baseline, as in the paper's caption, and the counts under it
+void draw_panel_title(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay, int p) {
   const std::string& name = lay.panels()[p];
   const ControllerSummary* c = s.find(name);
   const double cx = lay.panel_left(p) + 0.5 * lay.panel_width();
-
-  // title: the area and its increase over the baseline, as in the paper's caption.
   std::string title = name + ": " + fmt("%.0f", c->area_mm2) + " mm\u00b2";
   if (const AreaIncrease* a = find_increase(s, name, "baseline")) {
     title += " (" + fmt("%+.1f%%", a->pct) + ")";
@@ -86,25 +78,28 @@ void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
   font(cr, 12.5, false);
   if (!c->bounded) set_colour(cr, kFingerBaseColour);
   text_at(cr, cx, 45, sub, 0.5);
+}
 
-  // cells: the colour of the first panel (left to right) that also succeeds here.
-  const int nx = info.ix_max - info.ix_min + 1, ny = info.iy_max - info.iy_min + 1;
+// a cell's colour: that of the first panel (left to right) that also succeeds there
+Rgb cell_colour(const GridFigureLayout& lay, int p, const std::vector<PanelSets>& sets,
+                const GridCell& cell) {
+  if (sets[p].success.count(cell) == 0) return kFailureColour;
+  if (cell == GridCell{0, 0}) return kNominalColour;
+  for (int j = 0; j < p; ++j) {
+    if (sets[j].success.count(cell) > 0) return controller_colour(lay.panels()[j]);
+  }
+  return controller_colour(lay.panels()[p]);
+}
+
+void draw_cells(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, int p,
+                const std::vector<PanelSets>& sets) {
+  const double step = info.step_mm;
   for (int ix = info.ix_min; ix <= info.ix_max; ++ix) {
     for (int iy = info.iy_min; iy <= info.iy_max; ++iy) {
       const auto tl = lay.to_page(p, (ix + 0.5) * step, (iy + 0.5) * step);
       const auto br = lay.to_page(p, (ix - 0.5) * step, (iy - 0.5) * step);
       const GridCell cell{ix, iy};
-      Rgb colour = kFailureColour;
-      if (sets[p].success.count(cell) > 0) {
-        for (int j = 0; j <= p; ++j) {
-          if (sets[j].success.count(cell) > 0) {
-            colour = controller_colour(lay.panels()[j]);
-            break;
-          }
-        }
-        if (ix == 0 && iy == 0) colour = kNominalColour;
-      }
-      set_colour(cr, colour);
+      set_colour(cr, cell_colour(lay, p, sets, cell));
       cairo_rectangle(cr, tl[0], tl[1], br[0] - tl[0], br[1] - tl[1]);
       cairo_fill(cr);
       if (sets[p].tried.count(cell) == 0) {
@@ -122,11 +117,21 @@ void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
       }
     }
   }
+}
 
-  // thin grid lines, then the grid's outline.
-  const auto g_tl = lay.to_page(p, (info.ix_max + 0.5) * step, (info.iy_max + 0.5) * step);
-  const auto g_br = lay.to_page(p, (info.ix_min - 0.5) * step, (info.iy_min - 0.5) * step);
-  const double cell_px = step * lay.mm_to_page();
+// the grid's corners on the page: top left, bottom right
+std::array<std::array<double, 2>, 2> grid_corners(const StudyInfo& info,
+                                                  const GridFigureLayout& lay, int p) {
+  const double step = info.step_mm;
+  return {lay.to_page(p, (info.ix_max + 0.5) * step, (info.iy_max + 0.5) * step),
+          lay.to_page(p, (info.ix_min - 0.5) * step, (info.iy_min - 0.5) * step)};
+}
+
+// thin lines between the cells, then the grid's outline
+void draw_grid_lines(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, int p) {
+  const auto [g_tl, g_br] = grid_corners(info, lay, p);
+  const int nx = info.ix_max - info.ix_min + 1, ny = info.iy_max - info.iy_min + 1;
+  const double cell_px = info.step_mm * lay.mm_to_page();
   cairo_set_source_rgb(cr, 0.72, 0.72, 0.72);
   cairo_set_line_width(cr, 0.5);
   for (int i = 1; i < nx; ++i) {
@@ -142,8 +147,14 @@ void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
   cairo_set_line_width(cr, 1.0);
   cairo_rectangle(cr, g_tl[0], g_tl[1], g_br[0] - g_tl[0], g_br[1] - g_tl[1]);
   cairo_stroke(cr);
+}
 
-  // ticks every 50 mm (25 mm on a small grid) on the left (x) and below (y).
+// ticks every 50 mm (25 mm on a small grid) on the left (x) and below (y), with the axis names;
+// drawn with the outline's 1 px line
+void draw_axes(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, int p) {
+  const double step = info.step_mm;
+  const auto [g_tl, g_br] = grid_corners(info, lay, p);
+  const int nx = info.ix_max - info.ix_min + 1, ny = info.iy_max - info.iy_min + 1;
   const double span = std::max(nx, ny) * step;
   const double tick = span > 200.0 ? 50.0 : 25.0;
   font(cr, 11, false);
@@ -171,16 +182,27 @@ void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
   cairo_rel_move_to(cr, -0.5 * text_width(cr, "x [mm] (forward)"), 0);
   cairo_show_text(cr, "x [mm] (forward)");
   cairo_restore(cr);
+}
 
-  // the finger bases: only on the left-most panel, as in the paper.
-  if (p == 0) {
-    set_colour(cr, kFingerBaseColour);
-    for (const auto& f : options.finger_bases_mm) {
-      const auto q = lay.to_page(p, f[0], f[1]);
-      cairo_arc(cr, q[0], q[1], std::max(4.0, 0.3 * cell_px), 0, 2 * std::numbers::pi);
-      cairo_fill(cr);
-    }
+void draw_finger_bases(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, int p,
+                       const GridFigureOptions& options) {
+  const double cell_px = info.step_mm * lay.mm_to_page();
+  set_colour(cr, kFingerBaseColour);
+  for (const auto& f : options.finger_bases_mm) {
+    const auto q = lay.to_page(p, f[0], f[1]);
+    cairo_arc(cr, q[0], q[1], std::max(4.0, 0.3 * cell_px), 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
   }
+}
+
+void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay, int p,
+                const std::vector<PanelSets>& sets, const GridFigureOptions& options) {
+  draw_panel_title(cr, s, lay, p);
+  draw_cells(cr, s.info, lay, p, sets);
+  draw_grid_lines(cr, s.info, lay, p);
+  draw_axes(cr, s.info, lay, p);
+  // only on the left-most panel, as in the paper
+  if (p == 0) draw_finger_bases(cr, s.info, lay, p, options);
 }
 
 void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
@@ -235,9 +257,8 @@ void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay
 }
 
 void draw_figure(cairo_t* cr, const StudySummary& s, const GridFigureOptions& options) {
+  // on the white page of write_figure_files
   const GridFigureLayout lay(s, options);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
   std::vector<PanelSets> sets;
   bool any_not_run = false;
   for (const std::string& n : lay.panels()) {
@@ -252,18 +273,6 @@ void draw_figure(cairo_t* cr, const StudySummary& s, const GridFigureOptions& op
     draw_panel(cr, s, lay, p, sets, options);
   }
   draw_legend(cr, s, lay, options, any_not_run);
-}
-
-void check(cairo_status_t status, const std::string& what) {
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(what + ": " + cairo_status_to_string(status));
-  }
-}
-
-void rename_into_place(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": rename from " + tmp + " failed: " + ec.message());
 }
 
 }  // namespace
@@ -311,51 +320,8 @@ std::array<double, 2> GridFigureLayout::cell_center(int panel, int ix, int iy) c
 
 void write_grid_figure(const StudySummary& summary, const GridFigureOptions& options,
                        const std::string& dir) {
-  const std::filesystem::path out(dir);
-  std::filesystem::create_directories(out);
-  const std::string png = (out / "grid.png").string(), svg = (out / "grid.svg").string();
-  {
-    cairo_surface_t* surface =
-        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, options.width_px, options.height_px);
-    cairo_t* cr = cairo_create(surface);
-    draw_figure(cr, summary, options);
-    const cairo_status_t drawn = cairo_status(cr);
-    cairo_destroy(cr);
-    const cairo_status_t written = drawn == CAIRO_STATUS_SUCCESS
-                                       ? cairo_surface_write_to_png(surface, (png + ".tmp").c_str())
-                                       : drawn;
-    cairo_surface_destroy(surface);
-    check(written, png + ".tmp");
-    rename_into_place(png + ".tmp", png);
-  }
-  {
-    cairo_surface_t* surface =
-        cairo_svg_surface_create((svg + ".tmp").c_str(), options.width_px, options.height_px);
-    cairo_t* cr = cairo_create(surface);
-    draw_figure(cr, summary, options);
-    const cairo_status_t drawn = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    const cairo_status_t written = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    check(drawn != CAIRO_STATUS_SUCCESS ? drawn : written, svg + ".tmp");
-    // Cairo numbers its surfaces with a process-wide counter ("surface167"): make the id fixed
-    // so the same study always writes the same bytes (shards merged, resumed runs)
-    std::string text;
-    {
-      std::ifstream in(svg + ".tmp", std::ios::binary);
-      std::ostringstream buffer;
-      buffer << in.rdbuf();
-      text =
-          std::regex_replace(buffer.str(), std::regex("id=\"surface[0-9]+\""), "id=\"surface1\"");
-    }
-    {
-      std::ofstream out_file(svg + ".tmp", std::ios::binary | std::ios::trunc);
-      out_file << text;
-      if (!out_file) throw std::runtime_error(svg + ".tmp: cannot write");
-    }
-    rename_into_place(svg + ".tmp", svg);
-  }
+  write_figure_files(dir, "grid", options.width_px, options.height_px,
+                     [&](cairo_t* cr) { draw_figure(cr, summary, options); });
 }
 
 }  // namespace rg
