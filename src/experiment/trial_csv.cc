@@ -21,8 +21,6 @@ namespace {
 
 constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
                                          "dropped", "timeout", "sim_fault"};
-constexpr int kBaseColumns = 37;  // then one wire_clamps_<kind> column per hw::ClampKind
-constexpr int kColumns = kBaseColumns + hw::kClampKinds;
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
@@ -131,7 +129,117 @@ std::string read_all(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// Column makers: the member a column holds and how it is printed and parsed.
+TrialCsvColumn string_column(const char* name, std::string TrialRecord::*field) {
+  return {name, [field](std::string& out, const TrialRecord& r) { append_string(out, r.*field); },
+          [field](const std::string& s, TrialRecord& r, const std::string&) { r.*field = s; }};
+}
+
+TrialCsvColumn int_column(const char* name, int TrialRecord::*field) {
+  return {name,
+          [field](std::string& out, const TrialRecord& r) { out += std::to_string(r.*field); },
+          [name, field](const std::string& s, TrialRecord& r, const std::string& where) {
+            r.*field = parse_int(s, name, where);
+          }};
+}
+
+// always printed, "%.<precision>f"
+TrialCsvColumn fixed_column(const char* name, double TrialRecord::*field, int precision) {
+  return {name,
+          [field, precision](std::string& out, const TrialRecord& r) {
+            append_fixed(out, r.*field, precision);
+          },
+          [name, field](const std::string& s, TrialRecord& r, const std::string& where) {
+            r.*field = parse_double(s, name, where);
+          }};
+}
+
+// empty when not measured; mm and degrees alike to 0.01
+TrialCsvColumn measured_column(const char* name, double TrialRecord::*field) {
+  return {name,
+          [field](std::string& out, const TrialRecord& r) { append_measured(out, r.*field, 2); },
+          [name, field](const std::string& s, TrialRecord& r, const std::string& where) {
+            r.*field = parse_measured(s, name, where);
+          }};
+}
+
+TrialCsvColumn wire_clamps_column(int kind) {
+  std::string name = "wire_clamps_";
+  name += hw::clamp_kind_name(static_cast<hw::ClampKind>(kind));
+  return {name,
+          [kind](std::string& out, const TrialRecord& r) {
+            out += std::to_string(r.wire_clamps[kind]);
+          },
+          [name, kind](const std::string& s, TrialRecord& r, const std::string& where) {
+            r.wire_clamps[kind] = parse_int(s, name.c_str(), where);
+          }};
+}
+
+std::vector<TrialCsvColumn> make_columns() {
+  using R = TrialRecord;
+  std::vector<TrialCsvColumn> c;
+  c.push_back({"controller", [](std::string& out, const R& r) { append_string(out, r.controller); },
+               [](const std::string& s, R& r, const std::string& where) {
+                 if (s.empty()) fail(where, "controller: empty");
+                 r.controller = s;
+               }});
+  c.push_back(int_column("cell", &R::cell));
+  c.push_back(int_column("ix", &R::ix));
+  c.push_back(int_column("iy", &R::iy));
+  c.push_back(fixed_column("dx_mm", &R::dx_mm, 2));
+  c.push_back(fixed_column("dy_mm", &R::dy_mm, 2));
+  c.push_back({"success", [](std::string& out, const R& r) { out += r.success ? '1' : '0'; },
+               [](const std::string& s, R& r, const std::string& where) {
+                 if (s != "0" && s != "1") fail(where, "success: expected 0 or 1, got '" + s + "'");
+                 r.success = s == "1";
+               }});
+  c.push_back({"outcome", [](std::string& out, const R& r) { out += to_string(r.outcome); },
+               [](const std::string& s, R& r, const std::string& where) {
+                 try {
+                   r.outcome = outcome_from_string(s);
+                 } catch (const ConfigError& e) {
+                   fail(where, std::string("outcome: ") + e.what());
+                 }
+               }});
+  c.push_back(fixed_column("time_to_grasp_s", &R::time_to_grasp, 4));
+  c.push_back(fixed_column("trial_time_s", &R::trial_time, 4));
+  c.push_back(int_column("regrasps", &R::regrasps));
+  c.push_back(string_column("regrasp_kinds", &R::regrasp_kinds));
+  c.push_back(fixed_column("peak_force_n", &R::peak_force, 3));
+  c.push_back(string_column("trigger", &R::trigger));
+  c.push_back(string_column("fault", &R::fault));
+  c.push_back(fixed_column("peak_grip_force_n", &R::peak_grip_force, 3));
+  c.push_back(int_column("command_violations", &R::command_violations));
+  c.push_back(measured_column("obj_start_x_mm", &R::obj_start_x_mm));
+  c.push_back(measured_column("obj_start_y_mm", &R::obj_start_y_mm));
+  c.push_back(measured_column("obj_end_x_mm", &R::obj_end_x_mm));
+  c.push_back(measured_column("obj_end_y_mm", &R::obj_end_y_mm));
+  c.push_back(measured_column("obj_end_z_mm", &R::obj_end_z_mm));
+  c.push_back(measured_column("obj_end_tilt_deg", &R::obj_end_tilt_deg));
+  c.push_back(measured_column("obj_end_yaw_deg", &R::obj_end_yaw_deg));
+  c.push_back(measured_column("place_error_mm", &R::place_error_mm));
+  c.push_back(measured_column("grasp_dx_mm", &R::grasp_dx_mm));
+  c.push_back(measured_column("grasp_dy_mm", &R::grasp_dy_mm));
+  c.push_back(measured_column("grasp_dz_mm", &R::grasp_dz_mm));
+  c.push_back(fixed_column("first_contact_time_s", &R::first_contact_time, 4));
+  c.push_back(int_column("ik_unreachable", &R::ik_unreachable));
+  c.push_back(string_column("regrasp_reasons", &R::regrasp_reasons));
+  c.push_back(int_column("release_contacts", &R::release_contacts));
+  c.push_back(measured_column("set_down_mm", &R::set_down_mm));
+  c.push_back(int_column("arm_ik_held", &R::arm_ik_held));
+  c.push_back(int_column("arm_swivel_jumps", &R::arm_swivel_jumps));
+  c.push_back(int_column("arm_plans_unreachable", &R::arm_plans_unreachable));
+  c.push_back(int_column("aim_assumed", &R::aim_assumed));
+  for (int k = 0; k < hw::kClampKinds; ++k) c.push_back(wire_clamps_column(k));
+  return c;
+}
+
 }  // namespace
+
+const std::vector<TrialCsvColumn>& trial_csv_columns() {
+  static const std::vector<TrialCsvColumn> columns = make_columns();
+  return columns;
+}
 
 const char* to_string(TrialOutcome outcome) {
   const int i = static_cast<int>(outcome);
@@ -149,16 +257,10 @@ TrialOutcome outcome_from_string(const std::string& name) {
 
 const std::string& trial_csv_header() {
   static const std::string header = [] {
-    std::string h =
-        "controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,"
-        "regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,"
-        "obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,"
-        "obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,"
-        "ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,"
-        "arm_plans_unreachable,aim_assumed";
-    for (int k = 0; k < hw::kClampKinds; ++k) {
-      h += ",wire_clamps_";
-      h += hw::clamp_kind_name(static_cast<hw::ClampKind>(k));
+    std::string h;
+    for (const TrialCsvColumn& c : trial_csv_columns()) {
+      if (!h.empty()) h += ',';
+      h += c.name;
     }
     return h;
   }();
@@ -168,44 +270,12 @@ const std::string& trial_csv_header() {
 std::string format_trial_row(const TrialRecord& r) {
   std::string out;
   out.reserve(320);
-  append_string(out, r.controller);
-  out += ',' + std::to_string(r.cell) + ',' + std::to_string(r.ix) + ',' + std::to_string(r.iy);
-  out += ',';
-  append_fixed(out, r.dx_mm, 2);
-  out += ',';
-  append_fixed(out, r.dy_mm, 2);
-  out += r.success ? ",1," : ",0,";
-  out += to_string(r.outcome);
-  out += ',';
-  append_fixed(out, r.time_to_grasp, 4);
-  out += ',';
-  append_fixed(out, r.trial_time, 4);
-  out += ',' + std::to_string(r.regrasps) + ',';
-  append_string(out, r.regrasp_kinds);
-  out += ',';
-  append_fixed(out, r.peak_force, 3);
-  out += ',';
-  append_string(out, r.trigger);
-  out += ',';
-  append_string(out, r.fault);
-  out += ',';
-  append_fixed(out, r.peak_grip_force, 3);
-  out += ',' + std::to_string(r.command_violations);
-  for (double mm : {r.obj_start_x_mm, r.obj_start_y_mm, r.obj_end_x_mm, r.obj_end_y_mm,
-                    r.obj_end_z_mm, r.obj_end_tilt_deg, r.obj_end_yaw_deg, r.place_error_mm,
-                    r.grasp_dx_mm, r.grasp_dy_mm, r.grasp_dz_mm}) {
-    out += ',';
-    append_measured(out, mm, 2);  // mm and degrees alike: 0.01
+  bool first = true;
+  for (const TrialCsvColumn& c : trial_csv_columns()) {
+    if (!first) out += ',';
+    first = false;
+    c.write(out, r);
   }
-  out += ',';
-  append_fixed(out, r.first_contact_time, 4);
-  out += ',' + std::to_string(r.ik_unreachable) + ',';
-  append_string(out, r.regrasp_reasons);
-  out += ',' + std::to_string(r.release_contacts) + ',';
-  append_measured(out, r.set_down_mm, 2);
-  out += ',' + std::to_string(r.arm_ik_held) + ',' + std::to_string(r.arm_swivel_jumps) + ',' +
-         std::to_string(r.arm_plans_unreachable) + ',' + std::to_string(r.aim_assumed);
-  for (int n : r.wire_clamps) out += ',' + std::to_string(n);
   return out;
 }
 
@@ -214,61 +284,18 @@ std::vector<std::string> split_trial_row(const std::string& line, const std::str
 }
 
 TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
+  const std::vector<TrialCsvColumn>& columns = trial_csv_columns();
   const std::vector<std::string> f = split_fields(line, where);
-  if (static_cast<int>(f.size()) != kColumns) {
-    fail(where, std::to_string(f.size()) + " columns (expected " + std::to_string(kColumns) + ")");
+  if (f.size() != columns.size()) {
+    fail(where,
+         std::to_string(f.size()) + " columns (expected " + std::to_string(columns.size()) + ")");
   }
   TrialRecord r;
-  r.controller = f[0];
-  if (r.controller.empty()) fail(where, "controller: empty");
-  r.cell = parse_int(f[1], "cell", where);
-  r.ix = parse_int(f[2], "ix", where);
-  r.iy = parse_int(f[3], "iy", where);
-  r.dx_mm = parse_double(f[4], "dx_mm", where);
-  r.dy_mm = parse_double(f[5], "dy_mm", where);
-  if (f[6] != "0" && f[6] != "1") fail(where, "success: expected 0 or 1, got '" + f[6] + "'");
-  r.success = f[6] == "1";
-  try {
-    r.outcome = outcome_from_string(f[7]);
-  } catch (const ConfigError& e) {
-    fail(where, std::string("outcome: ") + e.what());
-  }
+  for (std::size_t i = 0; i < columns.size(); ++i) columns[i].read(f[i], r, where);
+  // the one rule across columns
   if (r.success != (r.outcome == TrialOutcome::kSuccess)) {
-    fail(where, "success " + f[6] + " contradicts outcome '" + f[7] + "'");
-  }
-  r.time_to_grasp = parse_double(f[8], "time_to_grasp_s", where);
-  r.trial_time = parse_double(f[9], "trial_time_s", where);
-  r.regrasps = parse_int(f[10], "regrasps", where);
-  r.regrasp_kinds = f[11];
-  r.peak_force = parse_double(f[12], "peak_force_n", where);
-  r.trigger = f[13];
-  r.fault = f[14];
-  r.peak_grip_force = parse_double(f[15], "peak_grip_force_n", where);
-  r.command_violations = parse_int(f[16], "command_violations", where);
-  r.obj_start_x_mm = parse_measured(f[17], "obj_start_x_mm", where);
-  r.obj_start_y_mm = parse_measured(f[18], "obj_start_y_mm", where);
-  r.obj_end_x_mm = parse_measured(f[19], "obj_end_x_mm", where);
-  r.obj_end_y_mm = parse_measured(f[20], "obj_end_y_mm", where);
-  r.obj_end_z_mm = parse_measured(f[21], "obj_end_z_mm", where);
-  r.obj_end_tilt_deg = parse_measured(f[22], "obj_end_tilt_deg", where);
-  r.obj_end_yaw_deg = parse_measured(f[23], "obj_end_yaw_deg", where);
-  r.place_error_mm = parse_measured(f[24], "place_error_mm", where);
-  r.grasp_dx_mm = parse_measured(f[25], "grasp_dx_mm", where);
-  r.grasp_dy_mm = parse_measured(f[26], "grasp_dy_mm", where);
-  r.grasp_dz_mm = parse_measured(f[27], "grasp_dz_mm", where);
-  r.first_contact_time = parse_double(f[28], "first_contact_time_s", where);
-  r.ik_unreachable = parse_int(f[29], "ik_unreachable", where);
-  r.regrasp_reasons = f[30];
-  r.release_contacts = parse_int(f[31], "release_contacts", where);
-  r.set_down_mm = parse_measured(f[32], "set_down_mm", where);
-  r.arm_ik_held = parse_int(f[33], "arm_ik_held", where);
-  r.arm_swivel_jumps = parse_int(f[34], "arm_swivel_jumps", where);
-  r.arm_plans_unreachable = parse_int(f[35], "arm_plans_unreachable", where);
-  r.aim_assumed = parse_int(f[36], "aim_assumed", where);
-  for (int k = 0; k < hw::kClampKinds; ++k) {
-    const std::string column =
-        std::string("wire_clamps_") + hw::clamp_kind_name(static_cast<hw::ClampKind>(k));
-    r.wire_clamps[k] = parse_int(f[kBaseColumns + k], column.c_str(), where);
+    fail(where, std::string("success ") + (r.success ? "1" : "0") + " contradicts outcome '" +
+                    to_string(r.outcome) + "'");
   }
   return r;
 }

@@ -6,14 +6,7 @@
 // object; command_violations counts the controller ticks whose command broke a joint or torque
 // limit (command_check.h). The object columns are simulation ground truth (trial_record.h).
 //
-// Columns, in order:
-//   controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,regrasps,
-//   regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,command_violations,
-//   obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,obj_end_z_mm,obj_end_tilt_deg,
-//   obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,grasp_dz_mm,first_contact_time_s,
-//   ik_unreachable,regrasp_reasons,release_contacts,set_down_mm,arm_ik_held,arm_swivel_jumps,
-//   arm_plans_unreachable,aim_assumed,wire_clamps_arm_tau,wire_clamps_arm_gain,
-//   wire_clamps_finger_tau,wire_clamps_finger_gain,wire_clamps_pos_vel
+// Columns, in order: trial_csv_columns() below (the header line names them).
 // wire_clamps_* count the command fields sim.wire_codecs saturated at the wire's range ends, per
 // field and controller tick (hw/wire_clamps.h); 0 with the codecs off.
 // success is 0|1; outcome is one of success|missed|knocked_over|dropped|timeout|sim_fault.
@@ -26,6 +19,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -33,6 +27,18 @@
 #include "experiment/trial_record.h"
 
 namespace rg {
+
+// One column of trials.csv: its name in the header, how a record's field is appended to a row
+// and how a field is read back into a record (throwing ConfigError "where: name: reason; fix").
+struct TrialCsvColumn {
+  std::string name;
+  std::function<void(std::string& row, const TrialRecord& record)> write;
+  std::function<void(const std::string& field, TrialRecord& record, const std::string& where)> read;
+};
+
+// The columns in file order: the header, format_trial_row and parse_trial_row all derive from
+// this one table.
+const std::vector<TrialCsvColumn>& trial_csv_columns();
 
 // The header line, without the newline.
 const std::string& trial_csv_header();

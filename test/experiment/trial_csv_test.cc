@@ -130,6 +130,62 @@ TEST(TrialCsv, OutcomeNamesRoundTrip) {
   EXPECT_THROW(outcome_from_string("knocked over"), ConfigError);
 }
 
+TEST(TrialCsv, HeaderIsTheColumnTable) {
+  // the documented file format: these names, in this order
+  EXPECT_EQ(trial_csv_header(),
+            "controller,cell,ix,iy,dx_mm,dy_mm,success,outcome,time_to_grasp_s,trial_time_s,"
+            "regrasps,regrasp_kinds,peak_force_n,trigger,fault,peak_grip_force_n,"
+            "command_violations,obj_start_x_mm,obj_start_y_mm,obj_end_x_mm,obj_end_y_mm,"
+            "obj_end_z_mm,obj_end_tilt_deg,obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,"
+            "grasp_dz_mm,first_contact_time_s,ik_unreachable,regrasp_reasons,release_contacts,"
+            "set_down_mm,arm_ik_held,arm_swivel_jumps,arm_plans_unreachable,aim_assumed,"
+            "wire_clamps_arm_tau,wire_clamps_arm_gain,wire_clamps_finger_tau,"
+            "wire_clamps_finger_gain,wire_clamps_pos_vel");
+  const std::vector<std::string> names = split_trial_row(trial_csv_header(), "header");
+  const std::vector<TrialCsvColumn>& columns = trial_csv_columns();
+  ASSERT_EQ(names.size(), columns.size());
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(names[i], columns[i].name);
+  EXPECT_EQ(split_trial_row(format_trial_row(awkward(2)), "row").size(), columns.size());
+}
+
+TEST(TrialCsv, EachColumnRoundTripsItsField) {
+  // each column alone: its field read into an empty record writes out as it was, and changes
+  // that record's field (so no column reads into another's member)
+  TrialRecord full = awkward(6);
+  full.success = true;  // every field off its default
+  full.outcome = TrialOutcome::kSuccess;
+  full.time_to_grasp = 2.5;
+  full.wire_clamps[3] = 4;
+  int changed = 0;
+  for (const TrialCsvColumn& c : trial_csv_columns()) {
+    std::string field;
+    c.write(field, full);
+    TrialRecord back;
+    std::string before;
+    c.write(before, back);
+    c.read(split_trial_row(field, "x").at(0), back, "x");  // as parse_trial_row: quotes undone
+    std::string after;
+    c.write(after, back);
+    EXPECT_EQ(after, field) << c.name;
+    if (before != field) {
+      EXPECT_NE(before, after) << c.name;
+      ++changed;
+    }
+    // a malformed field names its column
+    if (c.name != "controller" && c.name.find("regrasp_") != 0 && c.name != "trigger" &&
+        c.name != "fault") {
+      try {
+        c.read("bad", back, "trials.csv:2");
+        ADD_FAILURE() << c.name << " read 'bad'";
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("trials.csv:2: " + c.name), std::string::npos)
+            << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(changed, static_cast<int>(trial_csv_columns().size()));
+}
+
 TEST(TrialCsv, RowUsesFixedFormats) {
   TrialRecord r;
   r.controller = "baseline";
