@@ -12,6 +12,7 @@
 
 #include "control/arm_ik.h"
 #include "control/platform_geometry.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "experiment/clutter_scene.h"
 #include "experiment/controller_factory.h"
@@ -106,9 +107,7 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
   j["paper"] = paper;
   j["speed"] = {{"simulated_s", s.simulated}, {"wall_s", s.wall}};
   j["model_files"] = model_files_to_json(model_files);
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  write_file_atomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -175,22 +174,17 @@ ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
   return s;
 }
 
-ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o) {
-  namespace fs = std::filesystem;
-  const ControllerKind kind = controller_kind(s.controller.kind);
-  const int total = o.attempts >= 0 ? o.attempts : s.clutter.attempts;
-  const int per_scene = s.clutter.episode_attempts;
-  const int scenes = (total + per_scene - 1) / per_scene;
-  const GlBackend gl = select_gl_backend(o.gl);
-  std::vector<ModelFileEntry> model_files;
-  const ModelPtr model = build_clutter_model(s, &model_files);
-  // fail on a bad camera or pool before any thread starts
-  ClutterScene check(model.get(), s.clutter, s.scene.surface_z);
-  if (mj_name2id(model.get(), mjOBJ_CAMERA, s.clutter.camera.c_str()) < 0) {
+namespace {
+
+// Everything that can refuse the run, before anything is written: a refused run leaves --out as
+// it was.
+void check_clutter_inputs(const mjModel* model, const Scenario& s, const ClutterStudyOptions& o) {
+  // a bad camera or pool fails here, before any thread starts
+  ClutterScene check(model, s.clutter, s.scene.surface_z);
+  if (mj_name2id(model, mjOBJ_CAMERA, s.clutter.camera.c_str()) < 0) {
     throw ConfigError("clutter.camera: the model has no camera '" + s.clutter.camera +
                       "'; name one of the scene's cameras (models/scenes/shelf.xml: d435i)");
   }
-  // validate then write: a refused run leaves --out as it was
   check_output_dir(o.out_dir, "--out");
   if (!o.video_dir.empty()) check_output_dir(o.video_dir, "--video");
   if (!solve_arm_ik_horizontal(PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()),
@@ -200,8 +194,8 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
         "arm.home_palm: no IK solution for the home pose; fix: choose a reachable "
         "palm position");
   }
-  const fs::path old_yaml = fs::path(o.out_dir) / "scenario.yaml";
-  if (fs::exists(old_yaml)) {
+  const std::filesystem::path old_yaml = std::filesystem::path(o.out_dir) / "scenario.yaml";
+  if (std::filesystem::exists(old_yaml)) {
     std::ifstream in(old_yaml);
     std::stringstream text;
     text << in.rdbuf();
@@ -211,108 +205,158 @@ ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o
                         "another --out or delete the directory");
     }
   }
+}
+
+// The output directories, DIR/scenario.yaml and DIR/trials.csv with its header (returned open).
+std::ofstream open_clutter_output(const Scenario& s, const ClutterStudyOptions& o) {
   std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
+  std::filesystem::create_directories(o.out_dir, ec);
   if (ec)
     throw ConfigError("--out " + o.out_dir + ": cannot create the directory: " + ec.message());
   if (!o.video_dir.empty()) {
-    fs::create_directories(o.video_dir, ec);
+    std::filesystem::create_directories(o.video_dir, ec);
     if (ec) throw ConfigError("--video " + o.video_dir + ": cannot create the directory");
   }
-  {
-    std::ofstream y(o.out_dir + "/scenario.yaml");
-    y << scenario_to_yaml(s);
-  }
+  write_file_atomically(o.out_dir + "/scenario.yaml", scenario_to_yaml(s));
   std::ofstream csv(o.out_dir + "/trials.csv");
   if (!csv) throw ConfigError("--out " + o.out_dir + ": cannot write trials.csv");
   csv << kClutterCsvHeader << "\n" << std::flush;
+  return csv;
+}
 
+// --video: the hooks that film scene `scene`'s first video_attempts attempts and save the
+// planner's pictures; `recorder` holds the attempt's video while it runs.
+void add_video_hooks(const Scenario& s, const ClutterStudyOptions& o, int scene,
+                     std::unique_ptr<VideoRecorder>& recorder, ClutterHooks& hooks) {
+  hooks.begin = [&s, &o, &recorder, scene](int attempt, SimBackend& backend,
+                                           const GraspStatus& status) {
+    if (o.video_attempts >= 0 && attempt >= o.video_attempts) return;
+    VideoOptions v;
+    char name[64];
+    std::snprintf(name, sizeof(name), "/attempt_%03d_%02d.mp4", scene, attempt);
+    v.out = o.video_dir + name;
+    v.gl = o.gl;
+    v.view.camera = "front";  // models/scenes/shelf.xml: robot, shelf and bin in view
+    v.tof_max_range = s.sensors.tof_max_range;
+    recorder = std::make_unique<VideoRecorder>(v, overlay_from(status));
+    recorder->attach(backend);
+  };
+  hooks.picture = [&o, scene](int attempt, const RgbdFrame& frame,
+                              const std::vector<Detection>& detections, int chosen) {
+    if (o.video_attempts >= 0 && attempt >= o.video_attempts) return;
+    char name[64];
+    std::snprintf(name, sizeof(name), "/picture_%03d_%02d.png", scene, attempt);
+    write_picture_png(o.video_dir + name, frame, detections, chosen);
+  };
+  hooks.end = [&recorder](int, SimBackend& backend) {
+    if (!recorder) return;
+    backend.set_observer(0.0, {});
+    recorder->finish();
+    recorder.reset();
+  };
+}
+
+// Collects the scenes as the threads finish them and writes their rows to trials.csv in scene
+// order, each scene's as soon as it and every earlier one are done. Thread-safe.
+class SceneRows {
+ public:
+  SceneRows(int scenes, std::ofstream& csv)
+      : results_(scenes), finished_(scenes, false), csv_(csv) {}
+
+  void finish(int scene, ClutterEpisode episode) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    results_[scene] = std::move(episode);
+    finished_[scene] = true;
+    while (next_to_write_ < static_cast<int>(results_.size()) && finished_[next_to_write_]) {
+      for (const ClutterAttempt& a : results_[next_to_write_].attempts) {
+        csv_ << clutter_csv_row(a) << "\n";
+      }
+      csv_ << std::flush;
+      ++next_to_write_;
+    }
+  }
+  std::vector<ClutterEpisode> take() { return std::move(results_); }
+
+ private:
+  std::vector<ClutterEpisode> results_;
+  std::vector<bool> finished_;
+  std::ofstream& csv_;
+  std::mutex mutex_;
+  int next_to_write_ = 0;
+};
+
+// The scenes of `total` attempts on o.jobs threads; an episode that throws ends its scene with
+// the error (in ClutterEpisode::end), the others go on.
+std::vector<ClutterEpisode> run_scenes(const mjModel* model, const Scenario& s, ControllerKind kind,
+                                       GlBackend gl, const ClutterStudyOptions& o, int total,
+                                       std::ofstream& csv) {
+  const int per_scene = s.clutter.episode_attempts;
+  const int scenes = (total + per_scene - 1) / per_scene;
   ProgressBar progress(total, "clutter", 0, stderr,
                        o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
-  std::vector<ClutterEpisode> results(scenes);
-  std::vector<bool> finished(scenes, false);
-  std::vector<std::string> errors(scenes);
-  std::mutex mutex;
-  int next_to_write = 0;
+  SceneRows rows(scenes, csv);
   std::atomic<int> next_scene{0};
-  const auto start = std::chrono::steady_clock::now();
-
   auto worker = [&] {
     for (int e; (e = next_scene.fetch_add(1)) < scenes;) {
       const int attempts = std::min(per_scene, total - e * per_scene);
       ClutterHooks hooks;
-      GraspStatus live;
       std::unique_ptr<VideoRecorder> recorder;
-      if (!o.video_dir.empty()) {
-        hooks.begin = [&](int attempt, SimBackend& backend, const GraspStatus& status) {
-          if (o.video_attempts >= 0 && attempt >= o.video_attempts) return;
-          VideoOptions v;
-          char name[64];
-          std::snprintf(name, sizeof(name), "/attempt_%03d_%02d.mp4", e, attempt);
-          v.out = o.video_dir + name;
-          v.gl = o.gl;
-          v.view.camera = "front";  // models/scenes/shelf.xml: robot, shelf and bin in view
-          v.tof_max_range = s.sensors.tof_max_range;
-          recorder = std::make_unique<VideoRecorder>(v, overlay_from(status));
-          recorder->attach(backend);
-        };
-        hooks.picture = [&](int attempt, const RgbdFrame& frame,
-                            const std::vector<Detection>& detections, int chosen) {
-          if (o.video_attempts >= 0 && attempt >= o.video_attempts) return;
-          char name[64];
-          std::snprintf(name, sizeof(name), "/picture_%03d_%02d.png", e, attempt);
-          write_picture_png(o.video_dir + name, frame, detections, chosen);
-        };
-        hooks.end = [&](int, SimBackend& backend) {
-          if (!recorder) return;
-          backend.set_observer(0.0, {});
-          recorder->finish();
-          recorder.reset();
-        };
-      }
+      if (!o.video_dir.empty()) add_video_hooks(s, o, e, recorder, hooks);
       hooks.done = [&](const ClutterAttempt& a) {
         progress.advance(1, std::string(a.object) + " " + to_string(a.outcome));
       };
       ClutterEpisode episode;
       try {
-        episode = run_clutter_episode(model.get(), s, kind, e, attempts, gl, hooks);
+        episode = run_clutter_episode(model, s, kind, e, attempts, gl, hooks);
       } catch (const std::exception& ex) {
         episode.end = std::string("error: ") + ex.what();
       }
-      std::lock_guard<std::mutex> lock(mutex);
+      // the attempts an ended scene did not run still move the bar
       progress.advance(attempts - static_cast<int>(episode.attempts.size()));
-      results[e] = std::move(episode);
-      finished[e] = true;
-      while (next_to_write < scenes && finished[next_to_write]) {
-        for (const ClutterAttempt& a : results[next_to_write].attempts) {
-          csv << clutter_csv_row(a) << "\n";
-        }
-        csv << std::flush;
-        ++next_to_write;
-      }
+      rows.finish(e, std::move(episode));
     }
   };
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, std::min(o.jobs, scenes)); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   progress.finish();
+  return rows.take();
+}
 
+// The study's numbers over every scene's attempts, in scene order.
+ClutterSummary summarize_scenes(const std::vector<ClutterEpisode>& scenes,
+                                const std::string& controller) {
   std::vector<ClutterAttempt> all;
   double simulated = 0;
   int arm_pixels = 0;
   std::vector<std::string> ends;
-  for (int e = 0; e < scenes; ++e) {
-    all.insert(all.end(), results[e].attempts.begin(), results[e].attempts.end());
-    simulated += results[e].simulated;
-    arm_pixels += results[e].arm_pixels_in_boxes;
-    if (!results[e].end.empty())
-      ends.push_back("scene " + std::to_string(e) + ": " + results[e].end);
+  for (int e = 0; e < static_cast<int>(scenes.size()); ++e) {
+    all.insert(all.end(), scenes[e].attempts.begin(), scenes[e].attempts.end());
+    simulated += scenes[e].simulated;
+    arm_pixels += scenes[e].arm_pixels_in_boxes;
+    if (!scenes[e].end.empty()) ends.push_back("scene " + std::to_string(e) + ": " + scenes[e].end);
   }
   ClutterSummary summary = summarize_clutter(all);
-  summary.controller = s.controller.kind;
+  summary.controller = controller;
   summary.scene_ends = ends;
   summary.arm_pixels_in_boxes = arm_pixels;
   summary.simulated = simulated;
+  return summary;
+}
+
+}  // namespace
+
+ClutterSummary run_clutter_study(const Scenario& s, const ClutterStudyOptions& o) {
+  const ControllerKind kind = controller_kind(s.controller.kind);
+  const int total = o.attempts >= 0 ? o.attempts : s.clutter.attempts;
+  const GlBackend gl = select_gl_backend(o.gl);
+  std::vector<ModelFileEntry> model_files;
+  const ModelPtr model = build_clutter_model(s, &model_files);
+  check_clutter_inputs(model.get(), s, o);
+  std::ofstream csv = open_clutter_output(s, o);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<ClutterEpisode> scenes = run_scenes(model.get(), s, kind, gl, o, total, csv);
+  ClutterSummary summary = summarize_scenes(scenes, s.controller.kind);
   summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_summary(o.out_dir + "/summary.json", summary, o.scenario_name, total, model_files);
   return summary;
