@@ -39,6 +39,8 @@ const char* to_string(GraspPhase phase) {
   switch (phase) {
     case GraspPhase::kApproach:
       return "approach";
+    case GraspPhase::kAim:
+      return "aim";
     case GraspPhase::kClosing:
       return "closing";
     case GraspPhase::kRegrasp:
@@ -391,7 +393,6 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
   status_.trigger_time = time;
   hold_arm(time);
   enter(GraspPhase::kClosing, time);
-  aiming_ = false;
   if (config_.reflexes.contour_following && !from_above_) {
     // aim the close at the object the proximity sensors see: its near surface is d_palm ahead
     // of the palm ToF, its radius is what the inward rays leave of the gap between the tips
@@ -414,7 +415,7 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
       }
       move_t0_ = time;
       finger_mode_ = FingerMode::kMove;
-      aiming_ = true;
+      enter(GraspPhase::kAim, time);
       return;
     }
   }
@@ -481,111 +482,26 @@ void GraspController::start_squeeze() {
 
 void GraspController::step_phase(const RobotState& state, const SensorFrame& sensors) {
   const double t = state.time;
-  const ReflexParams& p = config_.reflex;
-  const ReflexSwitches& on = config_.reflexes;
-  const double elapsed = t - phase_start_;
   switch (status_.phase) {
-    case GraspPhase::kApproach: {
-      // the triggers of eq. (6) act on the approach to the target, not on the transit there
-      if (!in_transit_) observe_between_tips(sensors);
-      if (on.triggering && !from_above_ && !in_transit_ && t >= triggers_from_) {
-        TriggerConditions conditions = trigger_conditions(sensors, q_tip_, p);
-        if (occlude_answered_) conditions.occlude = false;
-        const TriggerCause cause = trigger_cause(conditions);
-        if (cause != TriggerCause::kNone) {
-          trigger(cause, sensors, t);
-          break;
-        }
-      }
-      if (t - trajectory_t0_ >= trajectory_.duration()) trigger(TriggerCause::kTarget, sensors, t);
+    case GraspPhase::kApproach:
+      step_approach(sensors, t);
       break;
-    }
-    case GraspPhase::kClosing: {
-      if (aiming_) {
-        // the open hand moves its tips to the object's widest line, then closes
-        if (t - move_t0_ >= config_.grasp.regrasp_move_time) {
-          aiming_ = false;
-          start_squeeze();
-          phase_start_ = t;
-        }
-        break;
-      }
-      if (!on.evaluation || from_above_) {
-        // the baseline: no feedback, lift after a fixed closing time (and the from-above close:
-        // eq. (10) expects the side contacts of a horizontal grasp, not a flared wall's)
-        if (elapsed >= config_.grasp.baseline_close_time) {
-          status_.grasp_time = t;
-          begin_transport(t);
-        }
-        break;
-      }
-      const GraspEvaluation eval = evaluate_grasp(sensors, tip_speed_, p);
-      // an attempt has ended when the tips have stayed below gamma_v for settle_time: gamma_v
-      // alone is met while they are still closing
-      if (!eval.tips_still) {
-        still_since_ = -1.0;
-      } else if (still_since_ < 0) {
-        still_since_ = t;
-      }
-      const bool settled = still_since_ >= 0 && t - still_since_ >= config_.grasp.settle_time;
-      const bool accept = eval.success();  // eq. (10), as the paper
-      if (accept && elapsed >= config_.grasp.min_close_time) {
-        status_.grasp_time = t;
-        begin_transport(t);
-      } else if (t - status_.trigger_time > p.t_fail) {
-        begin_retract(t, true);
-      } else if (elapsed >= config_.grasp.min_close_time && settled) {
-        const bool touching = sensors.tip[0].in_contact || sensors.tip[1].in_contact;
-        const bool closed =
-            q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
-        const bool early = status_.trigger != TriggerCause::kTarget;
-        const bool may_regrasp =
-            on.regrasp && !from_above_ && status_.regrasps < config_.grasp.max_regrasps;
-        if (!touching && closed && early && may_regrasp) {
-          reopen(t, RegraspReason::kEmptyEarly);
-        } else if (!touching && closed) {
-          status_.failed_empty = true;
-          begin_retract(t, true);
-        } else if (may_regrasp && begin_regrasp(sensors, t) == RegraspStart::kNoPlan && early) {
-          // an early close stopped on something the contacts do not place as one object (a
-          // neighbour in a finger's lane, the shelf): re-open and go on to the target, as after
-          // an empty close
-          reopen(t, RegraspReason::kBlockedEarly);
-        }
-      }
+    case GraspPhase::kAim:
+      step_aim(t);
       break;
-    }
-    case GraspPhase::kRegrasp: {
-      if (t - status_.trigger_time > p.t_fail) {
-        begin_retract(t, true);
-      } else if (t - move_t0_ >= config_.grasp.regrasp_move_time) {
-        if (++plan_waypoint_ < plan_.waypoints) {
-          start_move(plan_waypoint_, t);
-        } else {
-          object_.centre = plan_.squeeze_centre;
-          have_object_ = true;
-          start_squeeze();
-          enter(GraspPhase::kClosing, t);
-        }
-      }
+    case GraspPhase::kClosing:
+      step_closing(sensors, t);
       break;
-    }
+    case GraspPhase::kRegrasp:
+      step_regrasp(t);
+      break;
     case GraspPhase::kLift:
     case GraspPhase::kTransport:
-    case GraspPhase::kPlace: {
-      const double tt = t - trajectory_t0_;
-      if (tt >= trajectory_.duration()) {
-        finger_mode_ = FingerMode::kOpen;
-        enter(GraspPhase::kRelease, t);
-      } else if (tt >= trajectory_.segment_start_time(trajectory_.size() - 1)) {
-        status_.phase = GraspPhase::kPlace;
-      } else if (tt >= trajectory_.segment_start_time(1)) {
-        status_.phase = GraspPhase::kTransport;
-      }
+    case GraspPhase::kPlace:
+      step_carry(t);
       break;
-    }
     case GraspPhase::kRelease:
-      if (elapsed >= config_.task.release_time) begin_retract(t, false);
+      if (t - phase_start_ >= config_.task.release_time) begin_retract(t, false);
       break;
     case GraspPhase::kRetract:
       if (t - trajectory_t0_ >= trajectory_.duration()) {
@@ -597,6 +513,108 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
       break;
   }
   if (status_.phase != GraspPhase::kApproach) status_.field_active = {};
+}
+
+void GraspController::step_approach(const SensorFrame& sensors, double t) {
+  // the triggers of eq. (6) act on the approach to the target, not on the transit there
+  if (!in_transit_) observe_between_tips(sensors);
+  if (config_.reflexes.triggering && !from_above_ && !in_transit_ && t >= triggers_from_) {
+    TriggerConditions conditions = trigger_conditions(sensors, q_tip_, config_.reflex);
+    if (occlude_answered_) conditions.occlude = false;
+    const TriggerCause cause = trigger_cause(conditions);
+    if (cause != TriggerCause::kNone) {
+      trigger(cause, sensors, t);
+      return;
+    }
+  }
+  if (t - trajectory_t0_ >= trajectory_.duration()) trigger(TriggerCause::kTarget, sensors, t);
+}
+
+void GraspController::step_aim(double t) {
+  // the open hand moves its tips to the object's widest line, then closes
+  if (t - move_t0_ >= config_.grasp.regrasp_move_time) {
+    start_squeeze();
+    enter(GraspPhase::kClosing, t);
+  }
+}
+
+void GraspController::step_closing(const SensorFrame& sensors, double t) {
+  const double elapsed = t - phase_start_;
+  if (!config_.reflexes.evaluation || from_above_) {
+    // the baseline: no feedback, lift after a fixed closing time (and the from-above close:
+    // eq. (10) expects the side contacts of a horizontal grasp, not a flared wall's)
+    if (elapsed >= config_.grasp.baseline_close_time) {
+      status_.grasp_time = t;
+      begin_transport(t);
+    }
+    return;
+  }
+  const GraspEvaluation eval = evaluate_grasp(sensors, tip_speed_, config_.reflex);
+  // an attempt has ended when the tips have stayed below gamma_v for settle_time: gamma_v
+  // alone is met while they are still closing
+  if (!eval.tips_still) {
+    still_since_ = -1.0;
+  } else if (still_since_ < 0) {
+    still_since_ = t;
+  }
+  const bool settled = still_since_ >= 0 && t - still_since_ >= config_.grasp.settle_time;
+  const bool accept = eval.success();  // eq. (10), as the paper
+  if (accept && elapsed >= config_.grasp.min_close_time) {
+    status_.grasp_time = t;
+    begin_transport(t);
+  } else if (t - status_.trigger_time > config_.reflex.t_fail) {
+    begin_retract(t, true);
+  } else if (elapsed >= config_.grasp.min_close_time && settled) {
+    end_settled_close(sensors, t);
+  }
+}
+
+void GraspController::end_settled_close(const SensorFrame& sensors, double t) {
+  const bool touching = sensors.tip[0].in_contact || sensors.tip[1].in_contact;
+  const bool closed =
+      q_tip_[0] < config_.grasp.empty_q_tip && q_tip_[1] < config_.grasp.empty_q_tip;
+  const bool early = status_.trigger != TriggerCause::kTarget;
+  const bool may_regrasp =
+      config_.reflexes.regrasp && !from_above_ && status_.regrasps < config_.grasp.max_regrasps;
+  if (!touching && closed && early && may_regrasp) {
+    reopen(t, RegraspReason::kEmptyEarly);
+  } else if (!touching && closed) {
+    status_.failed_empty = true;
+    begin_retract(t, true);
+  } else if (may_regrasp && begin_regrasp(sensors, t) == RegraspStart::kNoPlan && early) {
+    // an early close stopped on something the contacts do not place as one object (a
+    // neighbour in a finger's lane, the shelf): re-open and go on to the target, as after
+    // an empty close
+    reopen(t, RegraspReason::kBlockedEarly);
+  }
+}
+
+void GraspController::step_regrasp(double t) {
+  if (t - status_.trigger_time > config_.reflex.t_fail) {
+    begin_retract(t, true);
+  } else if (t - move_t0_ >= config_.grasp.regrasp_move_time) {
+    if (++plan_waypoint_ < plan_.waypoints) {
+      start_move(plan_waypoint_, t);
+    } else {
+      object_.centre = plan_.squeeze_centre;
+      have_object_ = true;
+      start_squeeze();
+      enter(GraspPhase::kClosing, t);
+    }
+  }
+}
+
+void GraspController::step_carry(double t) {
+  // one trajectory: the lift's segment, the transport's, the lowering's last
+  const double tt = t - trajectory_t0_;
+  if (tt >= trajectory_.duration()) {
+    finger_mode_ = FingerMode::kOpen;
+    enter(GraspPhase::kRelease, t);
+  } else if (tt >= trajectory_.segment_start_time(trajectory_.size() - 1)) {
+    status_.phase = GraspPhase::kPlace;
+  } else if (tt >= trajectory_.segment_start_time(1)) {
+    status_.phase = GraspPhase::kTransport;
+  }
 }
 
 GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& sensors,

@@ -4,6 +4,7 @@
 //
 //   approach --(trigger, eq. 6 | target reached)--> closing --(eq. 10)--> lift -> transport
 //     -> place -> release -> retract -> done
+//   approach --(palm trigger, contour following)--> aim (tips to the seen object) --> closing
 //   closing --(settled, not successful)--> re-grasp (eqs. 7-9) --> closing ...
 //   closing --(t_fail | empty hand)--> release -> retract -> failed
 //
@@ -72,7 +73,15 @@ class GraspController final : public Controller {
   // to the grasp pose
   void reopen(double time, RegraspReason reason);
   void enter(GraspPhase phase, double time);
+  // one tick of the state machine: the current phase's stage, which may enter the next phase
   void step_phase(const RobotState& state, const SensorFrame& sensors);
+  void step_approach(const SensorFrame& sensors, double time);
+  void step_aim(double time);
+  void step_closing(const SensorFrame& sensors, double time);
+  // the tips have stayed still and eq. (10) did not accept: re-open, give up or re-grasp
+  void end_settled_close(const SensorFrame& sensors, double time);
+  void step_regrasp(double time);
+  void step_carry(double time);  // lift, transport and place: one trajectory
   void trigger(TriggerCause cause, const SensorFrame& sensors, double time);
   enum class RegraspStart { kPlanned, kKeepSqueezing, kNoPlan };
   RegraspStart begin_regrasp(const SensorFrame& sensors, double time);
@@ -128,8 +137,7 @@ class GraspController final : public Controller {
   std::array<FingerVector, 2> move_from_{}, move_to_{};
   double move_t0_ = 0.0;
   bool retract_failed_ = false;
-  double still_since_ = -1.0;  // [s] since when both tips are below gamma_v (closing)
-  bool aiming_ = false;        // moving the open tips to the seen object before closing
+  double still_since_ = -1.0;                // [s] since when both tips are below gamma_v (closing)
   std::array<double, 2> squeeze_heading_{};  // DIP holds this fingertip heading while squeezing
   std::array<Eigen::Vector3d, 2> squeeze_hold_{};   // tip position the squeeze line runs through
   std::array<Eigen::Vector3d, 2> squeeze_slide_{};  // how far that line slides (pull re-grasp)

@@ -11,8 +11,11 @@ namespace rg {
 
 enum class GraspPhase {
   kApproach,  // arm to the target, fingers in the open-hand pose with the fields active
-  kClosing,   // grasp attempt: force-controlled close, evaluated by eq. (10)
-  kRegrasp,   // executing a re-grasp plan
+  // contour following's aimed close: the open tips move to the line through the object's widest
+  // point the proximity sensors see, then the closing starts (reflex controllers, palm trigger)
+  kAim,
+  kClosing,  // grasp attempt: force-controlled close, evaluated by eq. (10)
+  kRegrasp,  // executing a re-grasp plan
   kLift,
   kTransport,
   kPlace,    // lowering to the place height

@@ -37,7 +37,9 @@ TrialResult run_grasp(const Scenario& s, const GraspRunSpec& spec, std::FILE* lo
     if (!log) return;
     if (t.status.phase != last) {
       std::fprintf(log, "t=%5.2f s -> %s", t.state.time, to_string(t.status.phase));
-      if (t.status.phase == GraspPhase::kClosing && t.status.regrasps == 0) {
+      const bool triggered =
+          t.status.phase == GraspPhase::kAim || t.status.phase == GraspPhase::kClosing;
+      if (triggered && t.status.regrasps == 0) {
         std::fprintf(log, " (trigger: %s)", to_string(t.status.trigger));
       }
       if (t.status.phase == GraspPhase::kRegrasp) {

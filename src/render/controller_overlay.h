@@ -15,7 +15,8 @@ inline OverlayFill overlay_from(const GraspStatus& status) {
     const auto& f = status.field_active;
     o.field_active = {f[0][0], f[0][1], f[0][2], false, f[1][2], f[1][1], f[1][0]};
     o.phase = to_string(status.phase);
-    if (status.phase == GraspPhase::kClosing && status.regrasps == 0) {
+    const bool triggered = status.phase == GraspPhase::kAim || status.phase == GraspPhase::kClosing;
+    if (triggered && status.regrasps == 0) {
       o.phase += std::string(" (") + to_string(status.trigger) + ")";
     }
     if (status.phase == GraspPhase::kRegrasp && status.regrasps > 0) {

@@ -117,19 +117,41 @@ GraspStatus after_palm_trigger(ControllerKind kind, double d_in) {
 }
 
 TEST(GraspController, PalmProximityTriggersTheGraspEarly) {
+  // contour following aims the close first; the baseline, without the trigger, approaches on
   const GraspStatus status = after_palm_trigger(ControllerKind::kFull, 0.2);
-  EXPECT_EQ(status.phase, GraspPhase::kClosing);
+  EXPECT_EQ(status.phase, GraspPhase::kAim);
   EXPECT_EQ(status.trigger, TriggerCause::kNear);
+  EXPECT_EQ(after_palm_trigger(ControllerKind::kBaseline, 0.2).phase, GraspPhase::kApproach);
+}
+
+TEST(GraspController, TheAimEndsInTheClosingAfterTheMoveTime) {
+  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kPalm] = 0.045;
+  c.update(s, f, nominal_goal());
+  ASSERT_EQ(c.status().phase, GraspPhase::kAim);
+  EXPECT_STREQ(to_string(GraspPhase::kAim), "aim");
+  s.time = 0.5 + 0.5 * cfg.grasp.regrasp_move_time;
+  c.update(s, f, nominal_goal());
+  EXPECT_EQ(c.status().phase, GraspPhase::kAim);
+  s.time = 0.5 + cfg.grasp.regrasp_move_time + 1e-6;
+  c.update(s, f, nominal_goal());
+  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
+  EXPECT_EQ(c.status().trigger, TriggerCause::kNear);  // the aim's trigger is the close's
 }
 
 TEST(GraspController, AnAimAtAnObjectTheInwardRaysNeverSawIsCounted) {
   // the palm ray triggers; with nothing seen between the tips the aim assumes the object on the
   // palm's axis with the default radius, and says so
   const GraspStatus unseen = after_palm_trigger(ControllerKind::kFull, 0.2);
-  ASSERT_EQ(unseen.phase, GraspPhase::kClosing);
+  ASSERT_EQ(unseen.phase, GraspPhase::kAim);
   EXPECT_EQ(unseen.aim_assumed, 1);
   const GraspStatus seen = after_palm_trigger(ControllerKind::kFull, 0.02);
-  ASSERT_EQ(seen.phase, GraspPhase::kClosing);
+  ASSERT_EQ(seen.phase, GraspPhase::kAim);
   EXPECT_EQ(seen.aim_assumed, 0);
   // the baseline does not aim: nothing to assume
   EXPECT_EQ(after_palm_trigger(ControllerKind::kBaseline, 0.2).aim_assumed, 0);
