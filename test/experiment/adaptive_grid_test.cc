@@ -24,7 +24,7 @@ Scenario strip() {
   Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml");
   s.grid.step = 0.025;
   s.grid.y_range = {0.0, 0.0};
-  s.grid.controllers = "partial";
+  s.grid.controllers = {"partial"};
   return s;
 }
 

@@ -63,7 +63,9 @@ class FakeRobot {
 };
 
 CanConfig fast_config() {
-  CanConfig c = default_can_config(rg::testing::with_lab_drives(Scenario{}));
+  const Scenario lab = rg::testing::with_lab_drives(Scenario{});
+  CanConfig c =
+      default_can_config(lab.hw, lab.rates.controller_hz, lab.sensors.contact_force_floor);
   c.watchdog_timeout = 0.05;
   c.answer_timeout = 0.02;
   c.damping_time = 0.005;
