@@ -10,13 +10,13 @@
 #include "experiment/command_check.h"
 #include "experiment/controller_factory.h"
 #include "experiment/trial_classification.h"
+#include "experiment/trial_stop.h"
 
 namespace rg {
 namespace {
 
 constexpr double kLiftedHeight = 0.03;       // [m] above its start: the object was carried
 constexpr double kFallenTilt = 60.0 * kDeg;  // the object lies on its side
-constexpr double kSettleTime = 0.5;          // [s] simulated after the controller finishes
 
 double tilt_of(const Pose3& p) {
   // angle between the body's z axis and world up: from the quaternion (w, x, y, z)
@@ -123,19 +123,31 @@ class TrialWatch {
     }
   }
 
-  // After every read: true ends the trial.
+  // After every read: true ends the trial, as soon as its outcome cannot change (trial_stop.h).
   bool done(const RobotState& state) {
     const Pose3 object = backend_.body_pose(object_body_);
     if (object.pos[2] > start_.pos[2] + kLiftedHeight) lifted_ = true;
-    if (!lifted_ && tilt_of(object) > kFallenTilt) {
-      fell_before_lift_ = true;
-      return true;  // nothing can bring it back: save the rest of the trial's time
+    TrialProgress p;
+    p.time = state.time;
+    p.lifted = lifted_;
+    p.tilted_over = tilt_of(object) > kFallenTilt;
+    if (controller_.status().finished() && finished_at_ < 0) finished_at_ = state.time;
+    p.finished_at = finished_at_;
+    p.robot_touches = backend_.robot_object_contacts() > 0;
+    mjtNum v[6];  // [angular; linear] at the object's centre of mass, world frame
+    mj_objectVelocity(backend_.model(), backend_.data(), mjOBJ_BODY, object_body_, v, 0);
+    const bool at_rest = mju_norm3(v + 3) < kRestSpeed && mju_norm3(v) < kRestSpin;
+    if (!at_rest) {
+      rest_since_ = -1.0;
+    } else if (rest_since_ < 0) {
+      rest_since_ = state.time;
     }
-    if (controller_.status().finished()) {
-      if (finished_at_ < 0) finished_at_ = state.time;
-      if (state.time - finished_at_ >= kSettleTime) return true;
-    }
-    return state.time >= time_limit_;
+    p.rest_since = rest_since_;
+    stop_ = decide_trial_stop(p);
+    if (stop_ == TrialStop::kFellBeforeLift) fell_before_lift_ = true;
+    if (stop_ != TrialStop::kRunning) return true;
+    if (state.time >= time_limit_) stop_ = TrialStop::kTimeLimit;
+    return stop_ != TrialStop::kRunning;
   }
 
   const Pose3& start() const { return start_; }
@@ -143,6 +155,7 @@ class TrialWatch {
   bool release_seen() const { return release_seen_; }
   bool lifted() const { return lifted_; }
   bool fell_before_lift() const { return fell_before_lift_; }
+  TrialStop stop() const { return stop_; }
 
  private:
   const SimBackend& backend_;
@@ -153,7 +166,8 @@ class TrialWatch {
   Pose3 start_, at_release_;
   bool lift_seen_ = false, release_seen_ = false;
   bool lifted_ = false, fell_before_lift_ = false;
-  double finished_at_ = -1.0;
+  double finished_at_ = -1.0, rest_since_ = -1.0;
+  TrialStop stop_ = TrialStop::kRunning;
 };
 
 template <typename Enum, std::size_t N>
@@ -270,6 +284,7 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   result.status = controller.status();
   result.simulated = state.time;
   rec.trial_time = state.time;
+  rec.stop = to_string(watch.stop());
   record_controller(result.status, rec);
   record_backend(backend, command_check, rec);
   result.first_command_violation = command_check.first();

@@ -231,6 +231,7 @@ std::vector<TrialCsvColumn> make_columns() {
   c.push_back(int_column("arm_plans_unreachable", &R::arm_plans_unreachable));
   c.push_back(int_column("aim_assumed", &R::aim_assumed));
   for (int k = 0; k < hw::kClampKinds; ++k) c.push_back(wire_clamps_column(k));
+  c.push_back(string_column("stop", &R::stop));
   return c;
 }
 

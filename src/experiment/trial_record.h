@@ -73,6 +73,9 @@ struct TrialRecord {
   // sim.wire_codecs: command fields the wire's encoders saturated over the trial (one per field
   // per controller tick), indexed by hw::ClampKind; all zero with the codecs off.
   std::array<int, hw::kClampKinds> wire_clamps{};
+  // why the trial ended when it did (experiment/trial_stop.h): its outcome could no longer
+  // change, or the time limit
+  std::string stop;
 };
 
 }  // namespace rg

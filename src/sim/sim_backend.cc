@@ -268,6 +268,18 @@ int SimBackend::finger_object_contacts() const {
   return n;
 }
 
+int SimBackend::robot_object_contacts() const {
+  if (object_body_ < 0) return 0;
+  int n = 0;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+    const int other = b1 == object_body_ ? c.geom2 : b2 == object_body_ ? c.geom1 : -1;
+    if (other >= 0 && (m_->geom_contype[other] & 2)) ++n;
+  }
+  return n;
+}
+
 void SimBackend::track_object_contacts(double time) {
   if (object_body_ < 0) return;
   // after mj_step2 the contacts and their efc forces belong to the same step

@@ -70,6 +70,9 @@ class SimBackend final : public Backend {
   // Contacts between a finger geom and body "object" in the current contact list (the last
   // physics step's): the hand holds the object, ground truth.
   int finger_object_contacts() const;
+  // contacts of any robot geom (contype bit 1, models/README.md) with the object, palm and arm
+  // links included: the early stop of a trial waits until the robot has let go entirely
+  int robot_object_contacts() const;
   const PlatformMap& map() const { return map_; }
   const mjModel* model() const { return m_; }
   const mjData* data() const { return d_.get(); }

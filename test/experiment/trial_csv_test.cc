@@ -66,6 +66,7 @@ TrialRecord awkward(int cell) {
   r.first_contact_time = 1.234;
   r.ik_unreachable = cell + 1;
   r.regrasp_reasons = "beyond_tips+straddle";
+  r.stop = "settled";
   r.release_contacts = 3;
   r.set_down_mm = 4.5;
   r.arm_ik_held = 12;
@@ -140,7 +141,7 @@ TEST(TrialCsv, HeaderIsTheColumnTable) {
             "grasp_dz_mm,first_contact_time_s,ik_unreachable,regrasp_reasons,release_contacts,"
             "set_down_mm,arm_ik_held,arm_swivel_jumps,arm_plans_unreachable,aim_assumed,"
             "wire_clamps_arm_tau,wire_clamps_arm_gain,wire_clamps_finger_tau,"
-            "wire_clamps_finger_gain,wire_clamps_pos_vel");
+            "wire_clamps_finger_gain,wire_clamps_pos_vel,stop");
   const std::vector<std::string> names = split_trial_row(trial_csv_header(), "header");
   const std::vector<TrialCsvColumn>& columns = trial_csv_columns();
   ASSERT_EQ(names.size(), columns.size());
@@ -173,7 +174,7 @@ TEST(TrialCsv, EachColumnRoundTripsItsField) {
     }
     // a malformed field names its column
     if (c.name != "controller" && c.name.find("regrasp_") != 0 && c.name != "trigger" &&
-        c.name != "fault") {
+        c.name != "fault" && c.name != "stop") {
       try {
         c.read("bad", back, "trials.csv:2");
         ADD_FAILURE() << c.name << " read 'bad'";
