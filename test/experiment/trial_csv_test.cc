@@ -223,16 +223,17 @@ TEST(TrialCsv, RowUsesFixedFormats) {
   r.arm_plans_unreachable = 1;
   r.aim_assumed = 5;
   r.wire_clamps = {0, 3, 812, 0, 1};
+  r.stop = "settled";
   EXPECT_EQ(format_trial_row(r),
             "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3,"
             "512.50,50.00,448.12,-251.00,755.00,1.50,0.00,2.20,120.00,3.46,-1.00,0.9500,2,,4,1.25,"
-            "7,0,1,5,0,3,812,0,1");
+            "7,0,1,5,0,3,812,0,1,settled");
   // the sentinels: never lifted, never released, never touched
   TrialRecord none;
   none.controller = "partial";
   EXPECT_EQ(format_trial_row(none),
             "partial,0,0,0,0.00,0.00,0,missed,-1.0000,0.0000,0,,0.000,,,0.000,0,"
-            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0,0");
+            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0,0,");
 }
 
 TEST(TrialCsv, RoundTripsAwkwardStrings) {
