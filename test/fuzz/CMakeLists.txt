@@ -16,6 +16,7 @@ add_library(rg_fuzz_code STATIC
   ${RG_ROOT}/src/core/input_file.cc
   ${RG_ROOT}/src/scenario/scenario_loader.cc
   ${RG_ROOT}/src/scenario/scenario_schema.cc
+  ${RG_ROOT}/src/scenario/list_value.cc
   ${RG_ROOT}/src/wire/mit_motor_codec.cc
   ${RG_ROOT}/src/wire/gripper_codec.cc
   ${RG_ROOT}/hw/udp_framing.cc)
