@@ -5,18 +5,24 @@
 # bench/RESULTS.md: machine, commit, every figure and the goals reached or not, followed by
 # bench/speed_notes.md (the hand-written reading of the figures and what was changed for speed).
 #
-#   scripts/bench.sh [--no-study] [extra cmake args, e.g. -DCMAKE_CXX_COMPILER_LAUNCHER=ccache]
+#   scripts/bench.sh [--no-study] [--no-fresh] [extra cmake args, e.g. -DCMAKE_CXX_COMPILER_LAUNCHER=ccache]
+#   (--no-fresh: skip the fresh clone's scripts/run-study.sh, about 5 min)
 #   scripts/bench.sh --report-only   # rewrite RESULTS.md from the last run's raw outputs
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${RG_BENCH_BUILD_DIR:-$root/build-bench}"
 work="$build/bench-results"
 study=1
+fresh=1
 measure=1
-case "${1:-}" in
-  --no-study) study=0 && shift ;;
-  --report-only) measure=0 && shift ;;
-esac
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-study) study=0 && shift ;;
+    --no-fresh) fresh=0 && shift ;;
+    --report-only) measure=0 && shift ;;
+    *) break ;;
+  esac
+done
 cd "$root"
 
 # builds, runs everything and leaves the raw outputs in $work
@@ -56,12 +62,27 @@ measure_all() {
   callgrind_annotate --inclusive=yes --threshold=100 "$work/callgrind.out" >"$work/callgrind.txt" \
     2>/dev/null
 
-  # the full study, once
+  # the full study once, exhaustive and adaptive; each with the load average before it
   if [ "$study" = 1 ]; then
-    echo "bench.sh: the full grid study (12.5 mm, 3 controllers, --jobs 2)" >&2
     TIMEFORMAT="%R %U %S"
+    echo "bench.sh: the full grid study (12.5 mm, 3 controllers, --jobs 2)" >&2
+    cut -d' ' -f1 /proc/loadavg >"$work/study.load"
     { time "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --jobs 2 \
       --out "$work/study" --quiet >"$work/study.txt"; } 2>"$work/study.time"
+    echo "bench.sh: the same study, --adaptive" >&2
+    cut -d' ' -f1 /proc/loadavg >"$work/adaptive.load"
+    { time "$build/reflexgrasp" grid --scenario scenarios/grid_cup.yaml --jobs 2 --adaptive \
+      --out "$work/adaptive" --quiet >"$work/adaptive.txt"; } 2>"$work/adaptive.time"
+  fi
+  # a new user's first run: a fresh clone of this commit (packages installed), the README's
+  # main command to its printed table
+  if [ "$fresh" = 1 ]; then
+    echo "bench.sh: scripts/run-study.sh in a fresh clone" >&2
+    rm -rf "$work/fresh"
+    git clone -q "$root" "$work/fresh"
+    cut -d' ' -f1 /proc/loadavg >"$work/fresh.load"
+    { time (cd "$work/fresh" && scripts/run-study.sh >"$work/fresh.txt" 2>&1); } \
+      2>"$work/fresh.time"
   fi
   cut -d' ' -f1-3 /proc/loadavg >"$work/load_end"
 }
@@ -98,6 +119,25 @@ if [ -f "$work/study.txt" ]; then
 else
   study=0
 fi
+
+adaptive_wall="" adaptive_cpu="" adaptive_trials="" study_trials="" adaptive_same="not compared"
+if [ -f "$work/adaptive.txt" ] && [ -f "$work/study.txt" ]; then
+  adaptive_wall="$(tail -1 "$work/adaptive.time" | awk '{print $1}')"
+  adaptive_cpu="$(tail -1 "$work/adaptive.time" | awk '{print $2 + $3}')"
+  adaptive_trials="$(($(wc -l <"$work/adaptive/trials.csv") - 1))"
+  study_trials="$(($(wc -l <"$work/study/trials.csv") - 1))"
+  areas() { jq -c '[.controllers | to_entries[] | [.key, .value.area_mm2]]' "$1/summary.json"; }
+  adaptive_same="differ ($(areas "$work/adaptive") against $(areas "$work/study"))"
+  [ "$(areas "$work/adaptive")" = "$(areas "$work/study")" ] && adaptive_same=identical
+fi
+fresh_wall="" fresh_cpu=""
+if [ -f "$work/fresh.time" ]; then
+  fresh_wall="$(tail -1 "$work/fresh.time" | awk '{print $1}')"
+  fresh_cpu="$(tail -1 "$work/fresh.time" | awk '{print $2 + $3}')"
+fi
+# simulated seconds per wall second of one grasp trial on one core (full controller, nominal)
+trial_rate="$(jq -r '[.benchmarks[] | select(.run_name | startswith("BM_GraspTrial/2/0"))][0].sim_s_per_wall_s' \
+  "$work/grid_bench.json")"
 
 cu_b_med="$(counter BM_ControllerUpdate/0/manual_time median_ns controller_update_bench)"
 cu_b_p99="$(counter BM_ControllerUpdate/0/manual_time p99_ns controller_update_bench)"
@@ -167,16 +207,26 @@ profile_row() {  # label, symbol
   echo
   echo "## Goals"
   echo
-  echo "| goal | figure | |"
-  echo "|---|---|---|"
-  echo "| controller update <= 5 us | p99 $(fmt "$cu_worst_p99") ns (worst of baseline and full) | $(goal "$cu_worst_p99" 5000 le) |"
-  echo "| harness step within 1.15x of raw mj_step | $(fmt "$ratio_max" 3)x (CPU time, worst scene); $ratio_ir x in instructions | $(goal "$ratio_max" 1.15 le) |"
-  echo "| parallel efficiency >= 85 % on 2 jobs | $efficiency % (wall); CPU per trial 1 job / 2 jobs: $cpu_eff % | $(goal "$efficiency" 85 ge) |"
+  echo "| goal | figure | load | |"
+  echo "|---|---|---|---|"
+  echo "| controller update <= 5 us | p99 $(fmt "$cu_worst_p99") ns (worst of baseline and full) | | $(goal "$cu_worst_p99" 5000 le) |"
+  echo "| harness step <= 1.05x a raw mj_step of the same state | $(fmt "$ratio_max" 3)x (CPU time, worst scene); $ratio_ir x in instructions | | $(goal "$ratio_max" 1.05 le) |"
+  echo "| simulated s per wall s per core >= 40 in a grasp trial | $(fmt "$trial_rate" 1) (\`grid_bench\`, full controller at the nominal location, one core) | | $(goal "$trial_rate" 40 ge) |"
+  echo "| parallel efficiency >= 85 % on 2 jobs | $efficiency % (wall); CPU per trial 1 job / 2 jobs: $cpu_eff % | | $(goal "$efficiency" 85 ge) |"
   if [ "$study" = 1 ]; then
-    echo "| full 12.5 mm study < 2 min | $(fmt "$study_wall" 1) s wall ($(fmt "$study_cpu" 1) CPU s: $(awk -v c="$study_cpu" 'BEGIN {printf "%.1f", c / 2}') s on 2 free cores) | $(goal "$study_wall" 120 le) |"
+    echo "| exhaustive 12.5 mm study <= 60 s wall on 2 cores | $(fmt "$study_wall" 1) s wall, $(fmt "$study_cpu" 1) CPU s | $(cat "$work/study.load") | $(goal "$study_wall" 60 le) |"
+    echo "| \`--adaptive\` <= 20 s with identical areas | $(fmt "$adaptive_wall" 1) s wall, $(fmt "$adaptive_cpu" 1) CPU s; $adaptive_trials of $study_trials trials; areas $adaptive_same | $(cat "$work/adaptive.load") | $(if [ "$adaptive_same" = identical ]; then goal "$adaptive_wall" 20 le; else echo "not reached"; fi) |"
   else
-    echo "| full 12.5 mm study < 2 min | not measured (--no-study) | |"
+    echo "| exhaustive 12.5 mm study <= 60 s wall on 2 cores | not measured (--no-study) | | |"
   fi
+  if [ -f "$work/fresh.time" ]; then
+    echo "| \`scripts/run-study.sh\` on a fresh clone (packages installed) <= 4 min to the table | $(fmt "$fresh_wall" 1) s wall, $(fmt "$fresh_cpu" 1) CPU s (build of the CLI and the study) | $(cat "$work/fresh.load") | $(goal "$fresh_wall" 240 le) |"
+  else
+    echo "| \`scripts/run-study.sh\` on a fresh clone <= 4 min | not measured (--no-fresh) | | |"
+  fi
+  echo
+  echo "Load: the 1-minute load average just before that figure's run (2 cores: near 2 or above"
+  echo "means other work shared them). CPU s = user + system of the whole process tree."
   echo
   echo "## Controller update (\`bench/controller_update_bench.cc\`)"
   echo
@@ -239,6 +289,17 @@ profile_row() {  # label, symbol
   [ -n "$memory_line" ] && echo "$memory_line"
   [ -n "$study_wall" ] && echo "wall $study_wall s, user + system CPU $study_cpu s"
   echo '```'
+  if [ -n "$adaptive_wall" ]; then
+    echo
+    echo "The same study with \`--adaptive\` (each success set grown from the nominal cell, README"
+    echo "\"Speed\"): $adaptive_trials of $study_trials trials, areas $adaptive_same:"
+    echo
+    echo '```'
+    grep '^adaptive:' "$work/adaptive.txt" || true
+    grep '^speed:' "$work/adaptive.txt" || true
+    echo "wall $adaptive_wall s, user + system CPU $adaptive_cpu s"
+    echo '```'
+  fi
   echo
   echo "## Where the time goes (callgrind)"
   echo
