@@ -16,7 +16,7 @@ namespace rg {
 
 struct ModelConfig {
   std::string scene = "models/scenes/table.xml";  // relative to the repo root or absolute
-  double timestep = 0.001;                        // [s] physics step (<= 1 ms)
+  double timestep = 0.001;                        // [s] physics step (<= 2.5 ms)
 };
 
 // Simulation-only options.
