@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <string>
 
-#include "wire/mit_motor_codec.h"
 #include "hw/watchdog.h"
+#include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
 

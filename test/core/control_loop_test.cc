@@ -106,7 +106,7 @@ TEST(ControlLoop, AFailedWriteOrReadEndsTheRunWithItsStatus) {
 
 TEST(ControlLoop, TheRingKeepsTheLastTicksOldestFirstWithoutAllocating) {
   ScriptedBackend backend;
-  backend.fail_read = 11;  // ten ticks written, then the eleventh read fails
+  backend.fail_read = 11;     // ten ticks written, then the eleventh read fails
   backend.calls.reserve(64);  // the script's own log must not count
   EchoController controller(nullptr);
   NoPacing pacing;
