@@ -29,6 +29,7 @@ printf "%-14s %-9s %12s %12s %6s %6s %8s  %s\n" variant controller exhaustive ad
   ran_a islands same
 for v in "${variants[@]}"; do
   name="${v%%|*}"
+  mkdir -p "$out/$name"
   sets=(--set "grid.step=$step")
   [ -n "${v#*|}" ] && sets+=(--set "${v#*|}")
   for mode in exhaustive adaptive; do
