@@ -230,7 +230,8 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
         simulated += trial_simulated;
         trials_run += row.has_value();
         const bool ran = row.has_value();
-        if (ran) succeeded[index] = row->success;
+        // only the adaptive sweep reads outcomes back: an exhaustive study keeps nothing per trial
+        if (ran && o.adaptive) succeeded[index] = row->success;
         pending.emplace(m, std::move(row));
         while (!pending.empty() && pending.begin()->first == next_to_write) {
           if (pending.begin()->second) {
