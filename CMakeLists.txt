@@ -13,6 +13,16 @@ option(RG_WERROR "Treat warnings as errors (CI)" OFF)
 option(RG_BUILD_TESTS "Build the tests" ON)
 option(RG_BUILD_BENCH "Build the benchmarks" ON)
 
+# A clean build in half the CPU time: each library compiles as a few large translation units, so
+# the heavy headers (CLI11 2.1 is header-only, Eigen, MuJoCo, nlohmann/json) are parsed and their
+# inline code generated once per batch rather than once per file. Developers who rebuild one file
+# at a time may prefer -DRG_UNITY_BUILD=OFF.
+option(RG_UNITY_BUILD "Compile each target as a few large translation units" ON)
+if(RG_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+
 option(RG_FUZZ "Build only the libFuzzer targets of test/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(RG_SANITIZE "Build everything with AddressSanitizer + UBSan (scripts/test.sh: build-asan)" OFF)
 
@@ -109,6 +119,8 @@ endif()
 file(GLOB RG_APP_SRC CONFIGURE_DEPENDS src/app/*.cc)
 add_executable(reflexgrasp ${RG_APP_SRC})
 target_link_libraries(reflexgrasp PRIVATE rg_clutter rg_hw CLI11::CLI11)
+# every command includes CLI11: two batches keep both cores of a first build busy
+set_target_properties(reflexgrasp PROPERTIES UNITY_BUILD_BATCH_SIZE 7)
 
 if(RG_BUILD_TESTS)
   enable_testing()
@@ -122,6 +134,8 @@ if(RG_BUILD_TESTS)
   function(rg_add_tests name)
     cmake_parse_arguments(T "NEEDS_CLI" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:rg_test_support>)
+    # test files keep their own helpers in anonymous namespaces, which a batch would merge
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
     target_include_directories(${name} PRIVATE test)
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
     if(T_NEEDS_CLI)

@@ -9,40 +9,16 @@
 #include <set>
 
 #include "experiment/figure_file.h"
+#include "experiment/figure_text.h"
 
 namespace rg {
 
 namespace {
 
 // page margins of one panel: title above, tick labels left and below, the legend at the bottom.
-constexpr double kTop = 62.0, kBottom = 92.0, kLeft = 62.0, kRight = 18.0;
+constexpr double kPanelTop = 62.0, kPanelBottom = 92.0, kPanelLeft = 62.0, kPanelRight = 18.0;
 constexpr double kViewMarginMm = 8.0;  // room around finger bases outside the grid
-constexpr const char* kFont = "sans-serif";
-
 void set_colour(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
-
-double text_width(cairo_t* cr, const std::string& s) {
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, s.c_str(), &ext);
-  return ext.x_advance;
-}
-
-void font(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-void text_at(cairo_t* cr, double x, double y, const std::string& s, double align) {
-  cairo_move_to(cr, x - align * text_width(cr, s), y);
-  cairo_show_text(cr, s.c_str());
-}
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
-}
 
 const AreaIncrease* find_increase(const StudySummary& s, const std::string& num,
                                   const std::string& den) {
@@ -61,21 +37,21 @@ void draw_panel_title(cairo_t* cr, const StudySummary& s, const GridFigureLayout
   const std::string& name = lay.panels()[p];
   const ControllerSummary* c = s.find(name);
   const double cx = lay.panel_left(p) + 0.5 * lay.panel_width();
-  std::string title = name + ": " + fmt("%.0f", c->area_mm2) + " mm\u00b2";
+  std::string title = name + ": " + format_number("%.0f", c->area_mm2) + " mm\u00b2";
   if (const AreaIncrease* a = find_increase(s, name, "baseline")) {
-    title += " (" + fmt("%+.1f%%", a->pct) + ")";
+    title += " (" + format_number("%+.1f%%", a->pct) + ")";
   }
   set_colour(cr, {0, 0, 0});
-  font(cr, 18, true);
+  figure_font(cr, 18, true);
   text_at(cr, cx, 26, title, 0.5);
   std::string sub = std::to_string(c->successes) + " of " + std::to_string(c->trials) + " trials";
   for (const AreaIncrease& a : s.increases) {
     if (a.valid && a.num == name && a.den != "baseline") {
-      sub += ", " + fmt("%+.1f%%", a.pct) + " vs " + a.den;
+      sub += ", " + format_number("%+.1f%%", a.pct) + " vs " + a.den;
     }
   }
   if (!c->bounded) sub += " \u2014 successes on the border: widen the grid";
-  font(cr, 12.5, false);
+  figure_font(cr, 12.5, false);
   if (!c->bounded) set_colour(cr, kFingerBaseColour);
   text_at(cr, cx, 45, sub, 0.5);
 }
@@ -157,7 +133,7 @@ void draw_axes(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, 
   const int nx = info.ix_max - info.ix_min + 1, ny = info.iy_max - info.iy_min + 1;
   const double span = std::max(nx, ny) * step;
   const double tick = span > 200.0 ? 50.0 : 25.0;
-  font(cr, 11, false);
+  figure_font(cr, 11, false);
   cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
   for (double v = std::ceil((info.ix_min - 0.5) * step / tick) * tick;
        v <= (info.ix_max + 0.5) * step; v += tick) {
@@ -165,7 +141,7 @@ void draw_axes(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, 
     cairo_move_to(cr, q[0] - 4, q[1]);
     cairo_line_to(cr, q[0], q[1]);
     cairo_stroke(cr);
-    text_at(cr, q[0] - 6, q[1] + 4, fmt("%.0f", v), 1.0);
+    text_at(cr, q[0] - 6, q[1] + 4, format_number("%.0f", v), 1.0);
   }
   for (double v = std::ceil((info.iy_min - 0.5) * step / tick) * tick;
        v <= (info.iy_max + 0.5) * step; v += tick) {
@@ -173,7 +149,7 @@ void draw_axes(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay, 
     cairo_move_to(cr, q[0], q[1]);
     cairo_line_to(cr, q[0], q[1] + 4);
     cairo_stroke(cr);
-    text_at(cr, q[0], q[1] + 16, fmt("%.0f", v), 0.5);
+    text_at(cr, q[0], q[1] + 16, format_number("%.0f", v), 0.5);
   }
   text_at(cr, 0.5 * (g_tl[0] + g_br[0]), g_br[1] + 32, "y [mm] (+y to the left)", 0.5);
   cairo_save(cr);
@@ -221,9 +197,10 @@ void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay
   items.push_back({kFailureColour, "failure", 0});
   if (any_not_run) items.push_back({kFailureColour, "not run", 2});
   if (!options.finger_bases_mm.empty()) items.push_back({kFingerBaseColour, "finger base", 1});
-  const std::string note = fmt("%.1f mm grid", s.info.step_mm) + " \u00b7 " + s.info.scenario;
+  const std::string note =
+      format_number("%.1f mm grid", s.info.step_mm) + " \u00b7 " + s.info.scenario;
 
-  font(cr, 13, false);
+  figure_font(cr, 13, false);
   constexpr double kBox = 14.0, kGap = 8.0, kSpace = 26.0;
   double total = text_width(cr, note);
   for (const Item& it : items) total += kBox + kGap + text_width(cr, it.label) + kSpace;
@@ -300,13 +277,13 @@ GridFigureLayout::GridFigureLayout(const StudySummary& s, const GridFigureOption
   }
   const int n = std::max<int>(1, static_cast<int>(panels_.size()));
   panel_width_ = static_cast<double>(options.width_px) / n;
-  const double inner_w = panel_width_ - kLeft - kRight;
-  const double inner_h = options.height_px - kTop - kBottom;
+  const double inner_w = panel_width_ - kPanelLeft - kPanelRight;
+  const double inner_h = options.height_px - kPanelTop - kPanelBottom;
   scale_ = std::min(inner_w / (u_max - u_min), inner_h / (v_max - v_min));
   u_min_ = u_min;
   v_max_ = v_max;
-  origin_x_ = kLeft + 0.5 * (inner_w - (u_max - u_min) * scale_);
-  origin_y_ = kTop + 0.5 * (inner_h - (v_max - v_min) * scale_);
+  origin_x_ = kPanelLeft + 0.5 * (inner_w - (u_max - u_min) * scale_);
+  origin_y_ = kPanelTop + 0.5 * (inner_h - (v_max - v_min) * scale_);
 }
 
 std::array<double, 2> GridFigureLayout::to_page(int panel, double dx_mm, double dy_mm) const {

@@ -4,31 +4,14 @@
 #include <cstdio>
 
 #include "experiment/figure_file.h"
+#include "experiment/figure_text.h"
 
 namespace rg {
 namespace {
 
-constexpr double kTop = 70.0, kBottom = 95.0, kLeft = 78.0, kRight = 22.0;
-constexpr const char* kFont = "sans-serif";
+constexpr double kPlotTop = 70.0, kPlotBottom = 95.0, kPlotLeft = 78.0, kPlotRight = 22.0;
 
-void font(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-void text_at(cairo_t* cr, double x, double y, const std::string& s, double align) {
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, s.c_str(), &ext);
-  cairo_move_to(cr, x - align * ext.x_advance, y);
-  cairo_show_text(cr, s.c_str());
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
+std::string number(double v) { return format_number("%g", v); }
 
 // a "nice" step for about `n` ticks over [0, hi]
 double nice_step(double hi, int n) {
@@ -55,15 +38,15 @@ void draw(cairo_t* cr, const LineFigure& f) {
   y_max = std::ceil(y_max * 1.05 / y_step) * y_step;
 
   cairo_set_source_rgb(cr, 0, 0, 0);
-  font(cr, 18, true);
+  figure_font(cr, 18, true);
   text_at(cr, f.width_px / 2.0, 28, f.title, 0.5);
 
   const int n = std::max<int>(1, static_cast<int>(f.panels.size()));
   const double pw = static_cast<double>(f.width_px) / n;
-  const double h = f.height_px - kTop - kBottom;
+  const double h = f.height_px - kPlotTop - kPlotBottom;
   for (int k = 0; k < n && k < static_cast<int>(f.panels.size()); ++k) {
     const LinePanel& p = f.panels[k];
-    const double x0 = k * pw + kLeft, w = pw - kLeft - kRight, y0 = kTop;
+    const double x0 = k * pw + kPlotLeft, w = pw - kPlotLeft - kPlotRight, y0 = kPlotTop;
     double lo = 1e300, hi = -1e300;
     for (double t : p.x_ticks) lo = std::min(lo, t), hi = std::max(hi, t);
     for (const auto& s : p.series) {
@@ -85,26 +68,26 @@ void draw(cairo_t* cr, const LineFigure& f) {
       cairo_line_to(cr, x0 + w, fy(y));
       cairo_stroke(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
-      font(cr, 11, false);
+      figure_font(cr, 11, false);
       text_at(cr, x0 - 6, fy(y) + 4, number(y), 1.0);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_rectangle(cr, x0, y0, w, h);
     cairo_stroke(cr);
-    font(cr, 11, false);
+    figure_font(cr, 11, false);
     for (double t : p.x_ticks) {
       cairo_move_to(cr, fx(t), y0 + h);
       cairo_line_to(cr, fx(t), y0 + h + 5);
       cairo_stroke(cr);
       text_at(cr, fx(t), y0 + h + 18, number(t), 0.5);
     }
-    font(cr, 13, false);
+    figure_font(cr, 13, false);
     text_at(cr, x0 + w / 2, y0 + h + 38, p.x_label, 0.5);
-    font(cr, 14, true);
+    figure_font(cr, 14, true);
     text_at(cr, x0 + w / 2, y0 - 12, p.title, 0.5);
     if (k == 0) {
       cairo_save(cr);
-      font(cr, 13, false);
+      figure_font(cr, 13, false);
       cairo_translate(cr, 18, y0 + h / 2);
       cairo_rotate(cr, -M_PI / 2);
       text_at(cr, 0, 0, f.y_label, 0.5);
@@ -144,9 +127,9 @@ void draw(cairo_t* cr, const LineFigure& f) {
   }
   // legend: the series of the first panel
   if (!f.panels.empty()) {
-    double x = kLeft;
+    double x = kPlotLeft;
     const double y = f.height_px - 22;
-    font(cr, 13, false);
+    figure_font(cr, 13, false);
     for (const auto& s : f.panels[0].series) {
       cairo_set_source_rgb(cr, s.colour.r, s.colour.g, s.colour.b);
       cairo_set_line_width(cr, 3);

@@ -4,33 +4,15 @@
 
 #include "control/platform_geometry.h"
 #include "experiment/figure_file.h"
+#include "experiment/figure_text.h"
 #include "experiment/grid_figure.h"
 
 namespace rg {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
 Rgb shade(double p) {
   const Rgb g = kFullExtraColour;
   return {1 + (g.r - 1) * p, 1 + (g.g - 1) * p, 1 + (g.b - 1) * p};
-}
-
-void text_at(cairo_t* cr, double x, double y, const std::string& s, double align) {
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, s.c_str(), &ext);
-  cairo_move_to(cr, x - align * ext.x_advance, y);
-  cairo_show_text(cr, s.c_str());
-}
-
-void font(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
 }
 
 }  // namespace
@@ -61,13 +43,15 @@ void write_probability_figure(const ProbabilityReport& r, const Scenario& s,
       }
       const double cx = lay.panel_left(p) + 0.5 * lay.panel_width();
       cairo_set_source_rgb(cr, 0, 0, 0);
-      font(cr, 17, true);
-      text_at(cr, cx, 26, c->name + ": E[area] " + fmt("%.0f", c->expected_area_mm2) + " mm\u00b2",
+      figure_font(cr, 17, true);
+      text_at(cr, cx, 26,
+              c->name + ": E[area] " + format_number("%.0f", c->expected_area_mm2) + " mm\u00b2",
               0.5);
-      font(cr, 12.5, false);
+      figure_font(cr, 12.5, false);
       text_at(cr, cx, 45,
-              "95 % " + fmt("%.0f", c->area_ci_mm2.lo) + "\u2013" + fmt("%.0f", c->area_ci_mm2.hi) +
-                  " mm\u00b2 over " + std::to_string(r.repeats) + " repeats",
+              "95 % " + format_number("%.0f", c->area_ci_mm2.lo) + "\u2013" +
+                  format_number("%.0f", c->area_ci_mm2.hi) + " mm\u00b2 over " +
+                  std::to_string(r.repeats) + " repeats",
               0.5);
       const double cell_px = step * lay.mm_to_page();
       for (const CellProbability& cell : c->cells) {
@@ -83,9 +67,9 @@ void write_probability_figure(const ProbabilityReport& r, const Scenario& s,
         cairo_stroke(cr);
         if (cell_px >= 22 && cell.p > 0) {
           cairo_set_source_rgb(cr, 0, 0, 0);
-          font(cr, std::min(11.0, cell_px * 0.36), false);
+          figure_font(cr, std::min(11.0, cell_px * 0.36), false);
           const auto mid = lay.cell_center(p, cell.ix, cell.iy);
-          text_at(cr, mid[0], mid[1] + 4, fmt("%.1f", cell.p), 0.5);
+          text_at(cr, mid[0], mid[1] + 4, format_number("%.1f", cell.p), 0.5);
         }
         if (cell.ix == 0 && cell.iy == 0) {
           cairo_set_source_rgb(cr, kNominalColour.r, kNominalColour.g, kNominalColour.b);
@@ -115,12 +99,12 @@ void write_probability_figure(const ProbabilityReport& r, const Scenario& s,
     cairo_set_line_width(cr, 0.8);
     cairo_rectangle(cr, x0, y0, w, h);
     cairo_stroke(cr);
-    font(cr, 12, false);
+    figure_font(cr, 12, false);
     text_at(cr, x0, y0 + h + 14, "p = 0", 0.5);
     text_at(cr, x0 + w, y0 + h + 14, "1", 0.5);
     text_at(cr, x0 + w + 20, y0 + 11,
             "success probability per cell (robot below the page; +x up, +y left; offsets of " +
-                fmt("%.1f", step) + " mm cells)",
+                format_number("%.1f", step) + " mm cells)",
             0.0);
   });
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "experiment/figure_text.h"
 #include "experiment/probability_figure.h"
 #include "experiment/study_sweep.h"
 #include "scenario/scenario_loader.h"
@@ -18,18 +19,13 @@
 namespace rg {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
 // 4 decimals: the friction a repeat draws is written to its scenario.yaml and read back exactly
 double round4(double v) { return std::round(v * 1e4) / 1e4; }
 
 void check_range(const std::array<double, 2>& r, const char* flag) {
   if (!(r[0] > 0 && r[0] <= r[1] && r[1] <= 2)) {
-    throw ConfigError(std::string(flag) + " " + fmt("%g", r[0]) + ":" + fmt("%g", r[1]) +
+    throw ConfigError(std::string(flag) + " " + format_number("%g", r[0]) + ":" +
+                      format_number("%g", r[1]) +
                       ": expected LO:HI with 0 < LO <= HI <= 2; fix: e.g. " + flag + " 0.6:1.0");
   }
 }
@@ -58,9 +54,11 @@ std::string cells_csv(const ProbabilityReport& r) {
   for (const auto& c : r.controllers) {
     for (const auto& cell : c.cells) {
       csv << c.name << "," << cell.cell << "," << cell.ix << "," << cell.iy << ","
-          << fmt("%.2f", cell.ix * r.info.step_mm) << "," << fmt("%.2f", cell.iy * r.info.step_mm)
-          << "," << cell.trials << "," << cell.successes << "," << fmt("%.6f", cell.p) << ","
-          << fmt("%.6f", cell.wilson.lo) << "," << fmt("%.6f", cell.wilson.hi) << "\n";
+          << format_number("%.2f", cell.ix * r.info.step_mm) << ","
+          << format_number("%.2f", cell.iy * r.info.step_mm) << "," << cell.trials << ","
+          << cell.successes << "," << format_number("%.6f", cell.p) << ","
+          << format_number("%.6f", cell.wilson.lo) << "," << format_number("%.6f", cell.wilson.hi)
+          << "\n";
     }
   }
   return csv.str();
@@ -192,7 +190,7 @@ ProbabilityReport run_probability_study(const Scenario& s, const ProbabilityOpti
   check_sweep_dir(o.grid.out_dir, "--out");
   std::vector<SweepVariant> variants;
   for (int r = 0; r < o.repeats; ++r) {
-    variants.push_back({"repeat_" + fmt("%02.0f", r), repeat_scenario(s, o, r)});
+    variants.push_back({"repeat_" + format_number("%02.0f", r), repeat_scenario(s, o, r)});
   }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<StudySummary> summaries;
@@ -224,7 +222,7 @@ void print_probability_table(std::FILE* out, const ProbabilityReport& r) {
     const double paper = paper_area_mm2(c.name);
     std::fprintf(out, "%-10s %14.1f %10.1f..%-10.1f %10.1f..%-10.1f %12s\n", c.name.c_str(),
                  c.expected_area_mm2, c.area_ci_mm2.lo, c.area_ci_mm2.hi, c.wilson_sum_mm2.lo,
-                 c.wilson_sum_mm2.hi, paper > 0 ? fmt("%.0f", paper).c_str() : "-");
+                 c.wilson_sum_mm2.hi, paper > 0 ? format_number("%.0f", paper).c_str() : "-");
   }
   for (const auto& a : r.increases) {
     std::fprintf(out, "%-24s %+8.1f%% [%+.1f, %+.1f]  paper %+.1f%% %s\n", a.key.c_str(),
