@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "sim/contact_prefilter.h"
 #include "sim/model_files.h"
 
 namespace rg {
@@ -92,6 +93,8 @@ void install_mujoco_handlers() {
   std::call_once(once, [] {
     mju_user_warning = on_mujoco_warning;
     mju_user_error = on_mujoco_error;
+    // the same contacts for fewer narrowphase calls (sim/contact_prefilter.h)
+    install_contact_prefilter();
   });
 }
 
