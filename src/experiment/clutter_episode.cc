@@ -4,13 +4,10 @@
 #include <map>
 #include <random>
 
-#include "control/arm_ik.h"
-#include "control/arm_reach.h"
-#include "control/finger_ik.h"
 #include "control/home_pose.h"
-#include "control/joint_move.h"
 #include "core/control_loop.h"
 #include "core/error.h"
+#include "experiment/arm_mover.h"
 #include "experiment/clutter_planner.h"
 #include "experiment/clutter_scene.h"
 #include "experiment/controller_factory.h"
@@ -25,128 +22,6 @@ constexpr double kRetryWait = 0.2;  // [s] simulated between images that showed 
 // a retry on an object that failed before turns the approach by this much, alternating sides: the
 // planner changes what it does, as a person would, rather than repeat the same failure
 constexpr double kRetryYaw = 0.35;  // [rad], 20 degrees
-
-// Holds the hand open and moves the arm between attempts: to the camera-clear pose before each
-// picture (the paper's grasps start about 35 cm from the objects, out of the camera's view).
-class ArmMover {
- public:
-  ArmMover(const GraspControllerConfig& config, const PlatformGeometry& geometry)
-      : config_(config), geometry_(geometry), tracker_(geometry.arm, config.arm, config.swivel) {
-    for (Finger f : {kLeft, kRight}) {
-      const TipTarget& t = config.nominal_tip;
-      open_[f] =
-          solve_finger_ik_within_limits(geometry.finger, f, t.x, finger_side(f) * t.y, t.heading).q;
-    }
-  }
-  // Simulates `duration` holding the palm where it is; false on a fault.
-  bool hold(SimBackend& backend, double duration, RobotState& state, SensorFrame& sensors) {
-    const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
-    CartesianTrajectory path({palm.p, std::atan2(palm.R(1, 0), palm.R(0, 0))});
-    int held = 0;
-    return run(backend, path, duration, state, sensors, held);
-  }
-  // Moves the palm to `goal` (yaw [rad]) on a minimum-jerk line, first up to the goal's height
-  // when the palm is below it (it leaves the shelf upwards), then holds for `settle` [s]. The
-  // path is checked before it runs; when the arm cannot follow all of it (`reachable` false),
-  // the palm goes up (where it can) and the arm moves in joint space to `goal_q`, the goal's
-  // configuration, so the next attempt starts from the same wrist branch. `held` counts the ticks
-  // that held the last target. False on a fault.
-  bool move(SimBackend& backend, const Eigen::Vector3d& goal, double yaw, const ArmVector& goal_q,
-            double settle, RobotState& state, SensorFrame& sensors, int& held, bool& reachable) {
-    const FramePose palm = palm_pose(geometry_.arm, to_arm_vector(state.arm_q));
-    tracker_.reset(state.arm_q);
-    // straight there, or through a point in front of the shoulder when the straight line
-    // passes the arm's own axis (out of reach at the shoulder's height)
-    CartesianTrajectory path, fitted;
-    TrajectoryReach reach;
-    for (bool via_front : {false, true}) {
-      path.reset({palm.p, std::atan2(palm.R(1, 0), palm.R(0, 0))});
-      if (palm.p.z() < goal.z() - 0.01) {
-        path.add({Eigen::Vector3d(palm.p.x(), palm.p.y(), goal.z()), path.start().yaw}, 0.0,
-                 config_.task.transport);
-      }
-      if (via_front) {
-        path.add({front_of_shoulder(palm.p, goal, goal.z()), yaw}, 0.0, config_.task.transport);
-      }
-      path.add({goal, yaw}, 0.0, config_.task.transport);
-      fitted = fit_joint_speeds(geometry_.arm, path, config_.control_period,
-                                tracker_.swivel_selector(), config_.arm_speed_fraction, reach);
-      if (reach.reachable) break;
-    }
-    reachable = reach.reachable;
-    if (reachable) {
-      // then into the home configuration itself: the same palm pose at another swivel would
-      // leave the elbow in the camera's view
-      return run(backend, fitted, fitted.duration(), state, sensors, held) &&
-             move_joints(backend, goal_q, settle, state, sensors);
-    }
-    // first up out of the shelf where that much is reachable (a joint-space move from inside it
-    // would sweep the hand through the objects), then in joint space
-    if (palm.p.z() < goal.z() - 0.01) {
-      CartesianTrajectory up({palm.p, std::atan2(palm.R(1, 0), palm.R(0, 0))});
-      up.add({Eigen::Vector3d(palm.p.x(), palm.p.y(), goal.z()), up.start().yaw}, 0.0,
-             config_.task.transport);
-      TrajectoryReach up_reach;
-      const CartesianTrajectory lift =
-          fit_joint_speeds(geometry_.arm, up, config_.control_period, tracker_.swivel_selector(),
-                           config_.arm_speed_fraction, up_reach);
-      if (up_reach.reachable && !run(backend, lift, lift.duration(), state, sensors, held)) {
-        return false;
-      }
-    }
-    return move_joints(backend, goal_q, settle, state, sensors);
-  }
-  const std::array<FingerVector, 2>& open() const { return open_; }
-
- private:
-  // A minimum-jerk joint-space move to q_goal (control/joint_move.h), then `settle` [s].
-  bool move_joints(SimBackend& backend, const ArmVector& q_goal, double settle, RobotState& state,
-                   SensorFrame& sensors) {
-    const JointMove move(geometry_.arm, to_arm_vector(state.arm_q), q_goal,
-                         config_.arm_speed_fraction);
-    const double t0 = state.time, end = state.time + move.duration() + settle;
-    while (state.time < end - 1e-9) {
-      ArmVector q, qd;
-      move.sample(state.time - t0, q, qd);
-      JointCommand cmd;
-      tracker_.track_joints(q, qd, state.arm_q, {}, cmd);
-      open_hand(cmd);
-      if (backend.write(cmd) != Status::kOk) return false;
-      if (backend.read(state, sensors) != Status::kOk) return false;
-    }
-    tracker_.reset(state.arm_q);
-    return true;
-  }
-  void open_hand(JointCommand& cmd) const {
-    for (Finger f : {kLeft, kRight}) {
-      for (int j = 0; j < kFingerJointsPerFinger; ++j) {
-        const double kp = j == kAbd ? config_.finger.kp_abd : config_.finger.kp_flex;
-        cmd.finger[f * kFingerJointsPerFinger + j] = {open_[f][j], 0.0, kp, config_.finger.kd, 0.0};
-      }
-    }
-  }
-  bool run(SimBackend& backend, const CartesianTrajectory& path, double duration, RobotState& state,
-           SensorFrame& sensors, int& held) {
-    tracker_.reset(state.arm_q);
-    const double t0 = state.time, end = state.time + duration;
-    double last = state.time;
-    while (state.time < end - 1e-9) {
-      JointCommand cmd;
-      if (!tracker_.track(path.sample(state.time - t0), state.arm_q, {}, state.time - last, cmd))
-        ++held;
-      last = state.time;
-      open_hand(cmd);
-      if (backend.write(cmd) != Status::kOk) return false;
-      if (backend.read(state, sensors) != Status::kOk) return false;
-    }
-    return true;
-  }
-
-  GraspControllerConfig config_;
-  PlatformGeometry geometry_;
-  ArmTracker tracker_;
-  std::array<FingerVector, 2> open_{};
-};
 
 // What the ray from site `name` (along its z axis) hits first, named for the attempt's record.
 std::string ray_hit(const mjModel* m, const mjData* d, const char* name, int robot_root,
