@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "control/grasp_controller.h"
+#include "experiment/clutter_outcome.h"
 #include "render/gl_context.h"
 #include "render/rgbd_camera.h"
 #include "scenario/scenario.h"
@@ -20,16 +21,6 @@
 #include "vision/detection.h"
 
 namespace rg {
-
-enum class ClutterOutcome {
-  kSuccess,        // the targeted object ended in the bin
-  kDropped,        // grasped, but not in the bin at the end
-  kMissed,         // the controller gave up without lifting it
-  kFalsePositive,  // the target was a detection of nothing
-  kTimeout,        // task.time_limit ran out
-  kSimFault,       // MuJoCo warned: the scene ends there
-};
-const char* to_string(ClutterOutcome outcome);
 
 struct ClutterAttempt {
   int episode = 0;
