@@ -5,9 +5,9 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "experiment/cell_replay.h"
-#include "experiment/controller_factory.h"
 #include "experiment/grasp_run.h"
 #include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"

@@ -2,10 +2,10 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "core/output_path.h"
 #include "experiment/cell_replay.h"
-#include "experiment/controller_factory.h"
 #include "experiment/grasp_run.h"
 #include "experiment/trial_csv.h"
 #include "hw/can_run.h"

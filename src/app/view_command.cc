@@ -8,10 +8,10 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "core/output_path.h"
 #include "experiment/cell_replay.h"
-#include "experiment/controller_factory.h"
 #include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"
 #include "render/viewer.h"

@@ -8,6 +8,7 @@
 #include "control/grasp_evaluator.h"
 #include "control/joint_move.h"
 #include "control/potential_field.h"
+#include "core/error.h"
 
 namespace rg {
 
@@ -21,6 +22,13 @@ const char* to_string(ControllerKind kind) {
       break;
   }
   return "full";
+}
+
+ControllerKind controller_kind(const std::string& name) {
+  if (name == "baseline") return ControllerKind::kBaseline;
+  if (name == "partial") return ControllerKind::kPartial;
+  if (name == "full") return ControllerKind::kFull;
+  throw ConfigError("controller '" + name + "': unknown (expected baseline|partial|full)");
 }
 
 ReflexSwitches reflexes_of(ControllerKind kind) {

@@ -1,7 +1,9 @@
 #pragma once
 // Everything that configures a GraspController. The three controllers of Sec. V-A share it and
 // differ only in `reflexes` and the nominal hand pose (make_controller_config in
-// src/experiment builds them from the scenario).
+// src/experiment builds them from the scenario; nominal_tip in home_pose.h the pose).
+
+#include <string>
 
 #include "control/arm_reach.h"
 #include "control/arm_tracker.h"
@@ -13,6 +15,8 @@ namespace rg {
 
 enum class ControllerKind { kBaseline, kPartial, kFull };
 const char* to_string(ControllerKind kind);
+// The kind named `name` (baseline | partial | full); throws ConfigError for an unknown name.
+ControllerKind controller_kind(const std::string& name);
 
 struct ReflexSwitches {
   bool collision_avoidance = false;  // out and forward potential fields
@@ -64,6 +68,16 @@ struct GraspParams {
   double regrasp_move_time = 0.35;  // [s] per re-grasp waypoint
   double empty_q_tip = 0.35;        // [rad] tips this far closed with no contact: empty hand
   double default_radius = 0.03;     // [m] object radius assumed when the inward rays see nothing
+};
+
+// The two nominal hand poses of Fig. 3 (scenario keys pose.*): the baseline's gap is the
+// object's width plus a clearance; the reflex controllers open wider. nominal_tip() (home_pose.h)
+// makes GraspControllerConfig::nominal_tip of them.
+struct NominalPoses {
+  double baseline_object_width = 0.065;  // [m] the width the planner hands the baseline
+  double baseline_clearance = 0.010;     // [m] added to it
+  double reflex_gap = 0.16;              // [m] fingertip surface gap of the wide pose
+  double tip_x = 0.12;                   // [m] fingertip centres ahead of the palm
 };
 
 struct GraspControllerConfig {

@@ -1,5 +1,6 @@
 #include "control/home_pose.h"
 
+#include <cmath>
 #include <string>
 
 #include "control/arm_ik.h"
@@ -21,6 +22,19 @@ std::array<double, kArmJoints> to_joint_array(const ArmVector& q) {
   std::array<double, kArmJoints> out{};
   for (int i = 0; i < kArmJoints; ++i) out[i] = q[i];
   return out;
+}
+
+double nominal_gap(const NominalPoses& poses, ControllerKind kind) {
+  return kind == ControllerKind::kBaseline ? poses.baseline_object_width + poses.baseline_clearance
+                                           : poses.reflex_gap;
+}
+
+TipTarget nominal_tip(const FingerGeometry& finger, const NominalPoses& poses,
+                      ControllerKind kind) {
+  const double tip_y = 0.5 * nominal_gap(poses, kind) + finger.tip_radius;
+  // the fingertip's heading is the base-to-tip direction, so the finger is nearly straight
+  const double heading = std::atan2(finger.base_half_spacing - tip_y, poses.tip_x - finger.base_x);
+  return {poses.tip_x, tip_y, heading};
 }
 
 std::array<double, kFingerJoints> open_hand_q(const FingerGeometry& finger, const TipTarget& tip) {

@@ -3,8 +3,8 @@
 #include <charconv>
 #include <filesystem>
 
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
-#include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"

@@ -11,12 +11,12 @@
 #include <thread>
 
 #include "control/arm_ik.h"
+#include "control/grasp_controller_config.h"
 #include "control/platform_geometry.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/output_path.h"
 #include "experiment/clutter_scene.h"
-#include "experiment/controller_factory.h"
 #include "experiment/model_files_json.h"
 #include "experiment/progress_bar.h"
 #include "render/controller_overlay.h"

@@ -1,17 +1,8 @@
 #include "experiment/controller_factory.h"
 
-#include <cmath>
-
-#include "core/error.h"
+#include "control/home_pose.h"
 
 namespace rg {
-
-ControllerKind controller_kind(const std::string& name) {
-  if (name == "baseline") return ControllerKind::kBaseline;
-  if (name == "partial") return ControllerKind::kPartial;
-  if (name == "full") return ControllerKind::kFull;
-  throw ConfigError("controller '" + name + "': unknown (expected baseline|partial|full)");
-}
 
 GraspControllerConfig make_controller_config(const Scenario& s, ControllerKind kind) {
   GraspControllerConfig c;
@@ -32,16 +23,8 @@ GraspControllerConfig make_controller_config(const Scenario& s, ControllerKind k
   c.finger = s.finger;
 
   // Fig. 3: (a) the baseline's gap is the object's width plus a clearance, (b) the reflex
-  // controllers' wide pose
-  const double tip_radius = PlatformGeometry{}.finger.tip_radius;
-  const double gap = kind == ControllerKind::kBaseline
-                         ? s.pose.baseline_object_width + s.pose.baseline_clearance
-                         : s.pose.reflex_gap;
-  // the fingertip's heading is the base-to-tip direction, so the finger is nearly straight
-  const FingerGeometry finger;
-  const double tip_y = 0.5 * gap + tip_radius;
-  const double heading = std::atan2(finger.base_half_spacing - tip_y, s.pose.tip_x - finger.base_x);
-  c.nominal_tip = {s.pose.tip_x, tip_y, heading};
+  // controllers' wide pose (control/home_pose.h, so the emulator starts in the same pose)
+  c.nominal_tip = nominal_tip(PlatformGeometry{}.finger, s.pose, kind);
   return c;
 }
 

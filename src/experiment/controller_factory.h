@@ -2,15 +2,11 @@
 // Scenario -> controller configuration. The three controllers of Sec. V-A are built from the
 // same scenario and differ only in their reflex switches and their nominal hand pose.
 
-#include <string>
-
 #include "control/grasp_controller_config.h"
 #include "scenario/scenario.h"
 
 namespace rg {
 
-// Throws ConfigError for an unknown name.
-ControllerKind controller_kind(const std::string& name);
 GraspControllerConfig make_controller_config(const Scenario& scenario, ControllerKind kind);
 
 }  // namespace rg

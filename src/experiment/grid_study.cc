@@ -16,10 +16,10 @@
 #include <sstream>
 #include <thread>
 
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "core/output_path.h"
 #include "experiment/adaptive_sweep.h"
-#include "experiment/controller_factory.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
 #include "experiment/model_files_json.h"

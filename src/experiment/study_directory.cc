@@ -6,9 +6,9 @@
 #include <sstream>
 #include <utility>
 
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "core/output_path.h"
-#include "experiment/controller_factory.h"
 #include "experiment/trial_csv.h"
 
 namespace rg {

@@ -13,8 +13,8 @@
 #include <nlopt.hpp>
 #include <sstream>
 
+#include "control/grasp_controller_config.h"
 #include "core/error.h"
-#include "experiment/controller_factory.h"
 #include "experiment/line_figure.h"
 #include "experiment/study_summary.h"
 #include "experiment/study_sweep.h"

@@ -91,15 +91,6 @@ struct ControllerConfig {
   std::string kind = "full";  // baseline | partial | full
 };
 
-// The two nominal hand poses of Fig. 3: the baseline's gap is the object's width plus a
-// clearance; the reflex controllers open wider.
-struct PoseConfig {
-  double baseline_object_width = 0.065;  // [m] the width the planner hands the baseline
-  double baseline_clearance = 0.010;     // [m] added to it
-  double reflex_gap = 0.16;              // [m] fingertip surface gap of the wide pose
-  double tip_x = 0.12;                   // [m] fingertip centres ahead of the palm
-};
-
 // The controller's motion (control/grasp_controller_config.h) and the trial around it.
 struct TaskConfig : TaskMotion {
   std::array<double, 2> target_xy = {0.55, 0.0};   // [m] nominal grasp location, world
@@ -179,7 +170,7 @@ struct Scenario {
   FieldCompliance compliance;  // keys reflex.field_kp_scale, reflex.tip_damping
   GraspParams grasp;
   RegraspGeometry regrasp;  // keys grasp.regrasp_clearance, grasp.pull_depth, grasp.power_wrap_deg
-  PoseConfig pose;
+  NominalPoses pose;        // Fig. 3's two hand poses (control/grasp_controller_config.h)
   TaskConfig task;
   GridConfig grid;
   ClutterConfig clutter;

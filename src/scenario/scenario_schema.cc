@@ -389,7 +389,7 @@ void regrasp_keys(Keys& k) {
 }
 
 void pose_keys(Keys& k) {
-  using C = PoseConfig;
+  using C = NominalPoses;
   SectionKeys<C> s(k, "pose", RG_SECTION(pose));
   s.number("baseline_object_width", &C::baseline_object_width, "m", {0, 0.3},
            "object width the baseline is given");

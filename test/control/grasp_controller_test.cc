@@ -8,6 +8,7 @@
 
 #include "control/arm_ik.h"
 #include "control/grasp_controller_config.h"
+#include "core/error.h"
 #include "support/allocation_counter.h"
 
 namespace rg {
@@ -46,6 +47,14 @@ GraspControllerConfig config_of(ControllerKind kind) {
   c.arm.kp.fill(100);
   c.arm.kd.fill(5);
   return c;
+}
+
+TEST(ControllerKind, ParsesEveryNameItPrints) {
+  for (ControllerKind kind :
+       {ControllerKind::kBaseline, ControllerKind::kPartial, ControllerKind::kFull}) {
+    EXPECT_EQ(controller_kind(to_string(kind)), kind);
+  }
+  EXPECT_THROW(controller_kind("reflex"), ConfigError);
 }
 
 TEST(GraspController, UpdateNeverAllocates) {
