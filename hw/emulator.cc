@@ -7,7 +7,6 @@
 
 #include "control/home_pose.h"
 #include "core/error.h"
-#include "experiment/controller_factory.h"
 #include "hw/socket_io.h"
 
 namespace rg::hw {
@@ -33,7 +32,7 @@ Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport&
   sim_->place_object("object", s.task.target_xy[0] + s.object.offset[0],
                      s.task.target_xy[1] + s.object.offset[1], s.object.yaw, s.scene.surface_z);
   const PlatformGeometry geometry;
-  const TipTarget tip = make_controller_config(s, controller_kind(s.controller.kind)).nominal_tip;
+  const TipTarget tip = nominal_tip(geometry.finger, s.pose, controller_kind(s.controller.kind));
   sim_->reset(to_joint_array(home_arm_q(geometry.arm, s.arm.home_palm, s.task.approach_yaw)),
               open_hand_q(geometry.finger, tip));
   sim_->configure();
