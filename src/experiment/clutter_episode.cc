@@ -141,7 +141,9 @@ struct AttemptRun {
   double release_at = -1;                         // [s] the release began; -1: never
 };
 
-// One episode, stage by stage (run() lists them).
+// One episode, stage by stage (run() lists them). The stages share one simulation, camera and
+// detector (what an attempt knocks over stays for the next), so they are members; every random
+// stream is seeded from the episode's seed, as the studies' determinism needs.
 class EpisodeRunner {
  public:
   EpisodeRunner(const mjModel* model, const Scenario& s, ControllerKind kind, int episode,
@@ -183,6 +185,7 @@ class EpisodeRunner {
       int arm_pixels = 0;
       PlannedGrasp plan = capture_and_plan(arm_pixels);
       if (!plan.valid) {
+        // nothing to grasp in the image: wait and look again, clutter.max_empty_captures times
         if (++empty_images_ >= c_.max_empty_captures) {
           result_.end = nothing_detected();
           break;
@@ -196,6 +199,7 @@ class EpisodeRunner {
       remember_failure(at);
       result_.attempts.push_back(at.record);
       if (hooks_.done) hooks_.done(at.record);
+      // MuJoCo warned (or a move stopped): the scene ends there
       if (at.record.outcome == ClutterOutcome::kSimFault) return fault_end();
       if (!tidy_up()) return fault_end();
     }
