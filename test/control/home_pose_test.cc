@@ -53,13 +53,16 @@ TEST(NominalTip, HeadsAlongTheBaseToTipLine) {
   }
 }
 
+// Every kind's tip centre is reached inside the joint limits (open_hand_q's solver: the heading
+// is the preferred one, the nearest inside the limits is taken; the straight line's would ask
+// DIP for more extension than it has).
 TEST(NominalTip, LiesWithinTheFingersReach) {
   const FingerGeometry finger;
   for (ControllerKind kind : kKinds) {
     const TipTarget tip = nominal_tip(finger, NominalPoses{}, kind);
     for (Finger f : {kLeft, kRight}) {
       const FingerIkResult r =
-          solve_finger_ik(finger, f, tip.x, finger_side(f) * tip.y, tip.heading);
+          solve_finger_ik_within_limits(finger, f, tip.x, finger_side(f) * tip.y, tip.heading);
       EXPECT_TRUE(r.reachable) << to_string(kind);
       for (int j = 0; j < kFingerJointsPerFinger; ++j) {
         EXPECT_GE(r.q[j], finger.q_min[j]) << to_string(kind) << " joint " << j;
