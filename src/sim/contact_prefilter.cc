@@ -67,6 +67,20 @@ bool separated(const mjtNum* A, const double ea[3], const mjtNum* B, const doubl
   return false;
 }
 
+// A sphere of radius r at centre offset t (world, from the box's centre) against the box of half
+// extents e and rotation R: true when the sphere lies more than `pad` outside the box.
+bool sphere_outside_box(const mjtNum* R, const double e[3], const double t[3], double r,
+                        double pad) {
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double local = R[0 + i] * t[0] + R[3 + i] * t[1] + R[6 + i] * t[2];
+    const double out = std::abs(local) - e[i];
+    if (out > 0) d2 += out * out;
+  }
+  const double reach = r + pad;
+  return d2 > reach * reach;
+}
+
 }  // namespace
 
 int contact_prefilter(const mjModel* m, mjData* d, int g1, int g2) {
@@ -87,6 +101,15 @@ int contact_prefilter(const mjModel* m, mjData* d, int g1, int g2) {
   }
   double e1[3], e2[3];
   if (!local_half_extents(m, g1, e1) || !local_half_extents(m, g2, e2)) return 0;
+  // a sphere against the other's box: the exact distance is cheaper than 15 axes (the cup's
+  // foot spheres on the table are most of the pairs that reach this far)
+  if (m->geom_type[g1] == mjGEOM_SPHERE) {
+    const double from2[3] = {-t[0], -t[1], -t[2]};
+    return sphere_outside_box(d->geom_xmat + 9 * g2, e2, from2, e1[0], pad) ? 1 : 0;
+  }
+  if (m->geom_type[g2] == mjGEOM_SPHERE) {
+    return sphere_outside_box(d->geom_xmat + 9 * g1, e1, t, e2[0], pad) ? 1 : 0;
+  }
   return separated(d->geom_xmat + 9 * g1, e1, d->geom_xmat + 9 * g2, e2, t, pad) ? 1 : 0;
 }
 
