@@ -4,16 +4,12 @@
 
 #include <random>
 
+#include "support/random_joints.h"
+
 namespace rg {
 namespace {
 
-ArmVector random_q(std::mt19937& rng, const ArmGeometry& arm) {
-  ArmVector q;
-  for (int i = 0; i < kArmJoints; ++i) {
-    q[i] = std::uniform_real_distribution<double>(arm.q_min[i], arm.q_max[i])(rng);
-  }
-  return q;
-}
+using rg::testing::random_q;
 
 // the rotation vector of R_a^T R_b, expressed in the world frame (small-angle, exact enough).
 Eigen::Vector3d rotation_difference(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {

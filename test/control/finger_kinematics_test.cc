@@ -6,18 +6,14 @@
 #include <numbers>
 #include <random>
 
+#include "support/random_joints.h"
+
 namespace rg {
 namespace {
 
 constexpr Finger kFingers[] = {kLeft, kRight};
 
-FingerVector random_q(std::mt19937& rng, const FingerGeometry& g) {
-  FingerVector q;
-  for (int i = 0; i < kFingerJointsPerFinger; ++i) {
-    q[i] = std::uniform_real_distribution<double>(g.q_min[i], g.q_max[i])(rng);
-  }
-  return q;
-}
+using rg::testing::random_q;
 
 TEST(FingerKinematics, StraightFingerTipIsAheadOfTheBase) {
   const FingerGeometry g;

@@ -5,16 +5,12 @@
 #include <numbers>
 #include <random>
 
+#include "support/random_joints.h"
+
 namespace rg {
 namespace {
 
-ArmVector random_q(std::mt19937& rng, const ArmGeometry& arm) {
-  ArmVector q;
-  for (int i = 0; i < kArmJoints; ++i) {
-    q[i] = std::uniform_real_distribution<double>(arm.q_min[i], arm.q_max[i])(rng);
-  }
-  return q;
-}
+using rg::testing::random_q;
 
 // tau = dV/dq by central differences of the potential energy.
 ArmVector numeric_gravity(const ArmGeometry& arm, const ArmVector& q, const ArmPayload& payload) {

@@ -1,31 +1,22 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
+
+#include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("rg_atomic_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using rg::testing::empty_dir;
+using rg::testing::slurp;
 
 // the message of the runtime_error that `write` throws ("" when it throws none)
 template <typename F>
@@ -39,7 +30,7 @@ std::string error_of(F write) {
 }
 
 TEST(AtomicFile, WritesTheContentAndLeavesNoTemporaryFile) {
-  const fs::path dir = fresh_dir("write");
+  const fs::path dir = empty_dir("write");
   const std::string path = (dir / "a.txt").string();
   write_file_atomically(path, "first\n");
   EXPECT_EQ(slurp(path), "first\n");
@@ -50,7 +41,7 @@ TEST(AtomicFile, WritesTheContentAndLeavesNoTemporaryFile) {
 }
 
 TEST(AtomicFile, MissingDirectoryNamesTheFileAndTheFix) {
-  const fs::path dir = fresh_dir("missing");
+  const fs::path dir = empty_dir("missing");
   const std::string path = (dir / "no_such_dir" / "a.txt").string();
   const std::string error = error_of([&] { write_file_atomically(path, "x"); });
   EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
@@ -61,7 +52,7 @@ TEST(AtomicFile, MissingDirectoryNamesTheFileAndTheFix) {
 }
 
 TEST(AtomicFile, FailedRenameKeepsTheTargetAndRemovesTheTemporaryFile) {
-  const fs::path dir = fresh_dir("rename");
+  const fs::path dir = empty_dir("rename");
   // a non-empty directory where the file should go: the rename fails
   const fs::path target = dir / "taken";
   fs::create_directories(target / "inside");
@@ -73,7 +64,7 @@ TEST(AtomicFile, FailedRenameKeepsTheTargetAndRemovesTheTemporaryFile) {
 }
 
 TEST(AtomicFile, UncommittedFileLeavesTheOldOneAndNoTemporaryFile) {
-  const fs::path dir = fresh_dir("abandon");
+  const fs::path dir = empty_dir("abandon");
   const std::string path = (dir / "a.txt").string();
   write_file_atomically(path, "old");
   {
@@ -87,7 +78,7 @@ TEST(AtomicFile, UncommittedFileLeavesTheOldOneAndNoTemporaryFile) {
 }
 
 TEST(AtomicFile, CommitsAFileAnotherWriterFilledByName) {
-  const fs::path dir = fresh_dir("by_name");
+  const fs::path dir = empty_dir("by_name");
   const std::string path = (dir / "video.mp4").string();
   AtomicFile file(path);
   std::ofstream(file.temp_path(), std::ios::binary) << "frames";
@@ -100,7 +91,7 @@ TEST(AtomicFile, CommitsAFileAnotherWriterFilledByName) {
 }
 
 TEST(AtomicFile, CommitWithoutAnyWriteNamesTheFile) {
-  const fs::path dir = fresh_dir("nothing");
+  const fs::path dir = empty_dir("nothing");
   const std::string path = (dir / "a.txt").string();
   AtomicFile file(path);
   const std::string error = error_of([&] { file.commit(); });

@@ -1,14 +1,16 @@
 #pragma once
 // Runs the reflexgrasp CLI (RG_CLI_PATH) from a test and captures its exit code and output.
-// Each test gets its own capture files: ctest runs tests in parallel processes.
+// Each test gets its own capture files (support/temp_dir.h): ctest runs tests in parallel
+// processes.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace rg::testing {
 
@@ -16,20 +18,6 @@ struct CliResult {
   int code = -1;
   std::string out, err;
 };
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A path in the test temp dir unique to the running test.
-inline std::string test_temp_path(const std::string& suffix) {
-  return ::testing::TempDir() + "/" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
-}
 
 inline CliResult run_cli(const std::string& args) {
   const std::string out = test_temp_path(".out"), err = test_temp_path(".err");
