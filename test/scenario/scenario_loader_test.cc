@@ -4,18 +4,12 @@
 
 #include "core/error.h"
 #include "scenario/scenario_schema.h"
+#include "support/scenario_error.h"
 
 namespace rg {
 namespace {
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "x.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using rg::testing::scenario_error_of;
 
 TEST(ScenarioLoader, EmptyDocumentGivesDefaults) {
   const Scenario s = parse_scenario("", "empty.yaml");
@@ -35,28 +29,31 @@ TEST(ScenarioLoader, ParsesNestedKeys) {
 
 TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKey) {
   EXPECT_EQ(
-      error_of("rates:\n  controler_hz: 3\n"),
+      scenario_error_of("rates:\n  controler_hz: 3\n"),
       "x.yaml:2: rates.controler_hz: unknown key (see `reflexgrasp keys` for the valid ones)");
 }
 
 TEST(ScenarioLoader, WrongTypeAndRangeAreErrors) {
-  EXPECT_NE(error_of("rates:\n  controller_hz: fast\n")
+  EXPECT_NE(scenario_error_of("rates:\n  controller_hz: fast\n")
                 .find("x.yaml:2: rates.controller_hz: "
                       "expected a number"),
             std::string::npos);
-  EXPECT_NE(error_of("model:\n  timestep: 0.5\n").find("out of range"), std::string::npos);
-  EXPECT_NE(error_of("object:\n  kind: ful\n").find("unknown value 'ful' (expected cup|"),
+  EXPECT_NE(scenario_error_of("model:\n  timestep: 0.5\n").find("out of range"), std::string::npos);
+  EXPECT_NE(scenario_error_of("object:\n  kind: ful\n").find("unknown value 'ful' (expected cup|"),
             std::string::npos);
-  EXPECT_NE(error_of("object:\n  offset: [1]\n").find("expected a list of 2 numbers"),
+  EXPECT_NE(scenario_error_of("object:\n  offset: [1]\n").find("expected a list of 2 numbers"),
             std::string::npos);
-  EXPECT_NE(error_of("rates: 3\n").find("expected a map"), std::string::npos);
-  EXPECT_NE(error_of("seed: 1.5\n").find("expected an integer"), std::string::npos);
-  EXPECT_NE(error_of("sensors:\n  tof_noise_std: .nan\n").find("finite"), std::string::npos);
+  EXPECT_NE(scenario_error_of("rates: 3\n").find("expected a map"), std::string::npos);
+  EXPECT_NE(scenario_error_of("seed: 1.5\n").find("expected an integer"), std::string::npos);
+  EXPECT_NE(scenario_error_of("sensors:\n  tof_noise_std: .nan\n").find("finite"),
+            std::string::npos);
 }
 
 TEST(ScenarioLoader, MalformedYamlGivesLine) {
-  EXPECT_NE(error_of("rates:\n  controller_hz: [1, 2\n").find("x.yaml:"), std::string::npos);
-  EXPECT_NE(error_of("rates:\n  controller_hz: [1, 2\n").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(scenario_error_of("rates:\n  controller_hz: [1, 2\n").find("x.yaml:"),
+            std::string::npos);
+  EXPECT_NE(scenario_error_of("rates:\n  controller_hz: [1, 2\n").find("malformed YAML"),
+            std::string::npos);
 }
 
 TEST(ScenarioLoader, OverridesAnyKey) {

@@ -14,9 +14,12 @@
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_schema.h"
 #include "support/cli_runner.h"
+#include "support/scenario_error.h"
 
 namespace rg {
 namespace {
+
+using rg::testing::scenario_error_of;
 
 std::string value_text(const Scenario& s, const ScenarioKey& key) {
   YAML::Emitter e;
@@ -140,15 +143,6 @@ TEST(ScenarioRegistry, TheControllerRunsTheScenarioDefaultsAndOverrides) {
   EXPECT_EQ(c.reflex.d_near, 0.04);
 }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "x.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ScenarioRegistry, ListKeysAreTypedAndCheckedAtLoad) {
   const Scenario s = parse_scenario(
       "grid:\n  controllers: full, baseline\nclutter:\n  kinds: [cup, can]\n"
@@ -159,14 +153,14 @@ TEST(ScenarioRegistry, ListKeysAreTypedAndCheckedAtLoad) {
   EXPECT_EQ(s.clutter.top_down_classes, (std::vector<std::string>{"bowl", "coffee"}));
   EXPECT_NE(scenario_to_yaml(s).find("top_down_classes: bowl,coffee\n"), std::string::npos);
 
-  EXPECT_EQ(error_of("clutter:\n  top_down_classes: bowl,plate\n"),
+  EXPECT_EQ(scenario_error_of("clutter:\n  top_down_classes: bowl,plate\n"),
             "x.yaml:2: clutter.top_down_classes: unknown entry 'plate' (expected "
             "cup|apple|can|bowl|coffee)");
-  EXPECT_EQ(error_of("grid:\n  controllers: baseline,,full\n"),
+  EXPECT_EQ(scenario_error_of("grid:\n  controllers: baseline,,full\n"),
             "x.yaml:2: grid.controllers: entry 2 is empty; fix: remove the extra comma (e.g. a,b)");
-  EXPECT_NE(error_of("grid:\n  controllers: fully\n").find("unknown entry 'fully'"),
+  EXPECT_NE(scenario_error_of("grid:\n  controllers: fully\n").find("unknown entry 'fully'"),
             std::string::npos);
-  EXPECT_NE(error_of("clutter:\n  kinds: [cup, [can]]\n").find("x.yaml:2: clutter.kinds:"),
+  EXPECT_NE(scenario_error_of("clutter:\n  kinds: [cup, [can]]\n").find("x.yaml:2: clutter.kinds:"),
             std::string::npos);
   Scenario o;
   EXPECT_THROW(apply_override(o, "clutter.kinds=cup,banana"), ConfigError);

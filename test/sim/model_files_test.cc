@@ -16,6 +16,7 @@
 #include "sim/data_paths.h"
 #include "sim/scene_builder.h"
 #include "support/cli_runner.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -27,12 +28,7 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
 }
 
-fs::path fresh_dir(const std::string& suffix) {
-  const fs::path d = fs::path(rg::testing::test_temp_path(suffix)).lexically_normal();
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using rg::testing::empty_dir;
 
 std::string message_of(const std::function<void()>& f) {
   try {
@@ -52,7 +48,7 @@ std::string user_scene(const std::string& marker, const std::string& extra_inclu
 }
 
 TEST(ModelFiles, AUserSceneNamedLikeARepoFileIsTheUsersFile) {
-  const fs::path d = fresh_dir("_dir");
+  const fs::path d = empty_dir("dir");
   // cup.xml and platform.xml are repo files' names: before, the repo's copies were loaded
   write(d / "cup.xml", user_scene("users_cup_scene"));
   std::vector<ModelFileEntry> files;
@@ -67,7 +63,7 @@ TEST(ModelFiles, AUserSceneNamedLikeARepoFileIsTheUsersFile) {
 }
 
 TEST(ModelFiles, IncludesResolveAgainstTheIncludingFilesDirectory) {
-  const fs::path d = fresh_dir("_dir");
+  const fs::path d = empty_dir("dir");
   // scene.xml includes sub/part.xml, which includes more.xml: sub/more.xml, not d/more.xml
   write(d / "scene.xml", user_scene("marker", "  <include file=\"sub/part.xml\"/>\n"));
   write(d / "sub" / "part.xml", "<mujoco><include file=\"more.xml\"/></mujoco>\n");
@@ -85,7 +81,7 @@ TEST(ModelFiles, IncludesResolveAgainstTheIncludingFilesDirectory) {
 }
 
 TEST(ModelFiles, TheCurrentDirectoryNeverWinsNorIsSilentlyIgnored) {
-  const fs::path d = fresh_dir("_dir");
+  const fs::path d = empty_dir("dir");
   write(d / "models" / "scenes" / "table.xml", "<mujoco><worldbody/></mujoco>\n");  // a decoy
   write(d / "only_here.xml", user_scene("only_here"));
   const fs::path before = fs::current_path();
@@ -108,7 +104,7 @@ TEST(ModelFiles, TheCurrentDirectoryNeverWinsNorIsSilentlyIgnored) {
 }
 
 TEST(ModelFiles, BadIncludesAreOneLineConfigErrors) {
-  const fs::path d = fresh_dir("_dir");
+  const fs::path d = empty_dir("dir");
   write(d / "missing.xml", "<mujoco><include file=\"platform.xml\"/></mujoco>\n");
   write(d / "loop.xml", "<mujoco><include file=\"./loop.xml\"/></mujoco>\n");
   write(d / "twice.xml",

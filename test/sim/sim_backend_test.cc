@@ -5,19 +5,13 @@
 #include <cmath>
 #include <vector>
 
-#include "control/arm_ik.h"
 #include "control/gravity_compensation.h"
+#include "support/home_arm.h"
 
 namespace rg {
 namespace {
 
-std::array<double, kArmJoints> home_q() {
-  const ArmIkResult ik = solve_arm_ik_horizontal(PlatformGeometry{}.arm, {0.42, 0.0, 0.85}, 0.0);
-  EXPECT_TRUE(ik.success);
-  std::array<double, kArmJoints> q{};
-  for (int i = 0; i < kArmJoints; ++i) q[i] = ik.q[i];
-  return q;
-}
+using rg::testing::home_q;
 
 // The arm held at `arm_q` with gravity compensation, the fingers at `finger_q`.
 JointCommand hold(const Scenario& s, const std::array<double, kArmJoints>& arm_q,

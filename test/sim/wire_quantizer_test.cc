@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "control/arm_ik.h"
 #include "sim/sim_backend.h"
+#include "support/home_arm.h"
 #include "support/lab_drives.h"
 #include "wire/quantize.h"
 
@@ -21,13 +21,7 @@ void expect_on_grid(double x, hw::Range r, int bits, const char* what) {
   EXPECT_NEAR(u, std::round(u), 1e-6) << what << " = " << x;
 }
 
-std::array<double, kArmJoints> home_q() {
-  const ArmIkResult ik = solve_arm_ik_horizontal(PlatformGeometry{}.arm, {0.42, 0.0, 0.85}, 0.0);
-  EXPECT_TRUE(ik.success);
-  std::array<double, kArmJoints> q{};
-  for (int i = 0; i < kArmJoints; ++i) q[i] = ik.q[i];
-  return q;
-}
+using rg::testing::home_q;
 
 JointCommand odd_command(const std::array<double, kArmJoints>& arm_q) {
   JointCommand c;

@@ -13,7 +13,8 @@
 namespace rg::hw {
 namespace {
 
-std::vector<int> bytes(const CanFrame& f, int n = -1) {
+// the first `n` data bytes (all `len` by default), as ints
+std::vector<int> first_bytes(const CanFrame& f, int n = -1) {
   return std::vector<int>(f.data.begin(), f.data.begin() + (n < 0 ? f.len : n));
 }
 
@@ -50,7 +51,7 @@ TEST(FirmwareBytes, DriveCommandTable) {
   for (const Row& row : rows) {
     const CanFrame f = encode_motor_command(3, row.c, r);
     EXPECT_EQ(f.id, 3u);
-    EXPECT_EQ(bytes(f), row.want) << row.c.p << " " << row.c.t;
+    EXPECT_EQ(first_bytes(f), row.want) << row.c.p << " " << row.c.t;
   }
 }
 
@@ -111,7 +112,7 @@ TEST(FirmwareBytes, DriveReplyTable) {
   for (const Row& row : rows) {
     const MotorRanges r = motor_ranges(row.fw, {40.0, 0.091, 6.0, 5.0});
     const CanFrame f = encode_motor_reply(0, row.r, r);
-    EXPECT_EQ(bytes(f), row.want) << to_string(row.fw) << " p " << row.r.p;
+    EXPECT_EQ(first_bytes(f), row.want) << to_string(row.fw) << " p " << row.r.p;
     MotorReply got;
     DecodeStats stats;
     ASSERT_EQ(decode_motor_reply(f, 0, row.r.id, r, got, stats), DecodeResult::kOk);
@@ -178,7 +179,7 @@ TEST(FirmwareBytes, BoardCommandFrames) {
   EXPECT_EQ(frames[0].id, 3u);
   EXPECT_EQ(frames[1].id, 4u);
   EXPECT_EQ(frames[0].len, 48);
-  EXPECT_EQ(bytes(frames[0], 8),
+  EXPECT_EQ(first_bytes(frames[0], 8),
             (std::vector<int>{0x7F, 0xFF, 0x7F, 0xF3, 0xFF, 0x3F, 0xF7, 0xFF}));
   EXPECT_EQ(std::vector<int>(frames[0].data.begin() + 24, frames[0].data.begin() + 32),
             (std::vector<int>{0x7F, 0xFF, 0x7F, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
@@ -205,7 +206,7 @@ TEST(FirmwareBytes, BoardJointStateFrame) {
   const CanFrame f = encode_gripper_joints(BoardIds{}, s, r);
   EXPECT_EQ(f.id, 1u);
   EXPECT_EQ(f.len, 48);
-  EXPECT_EQ(bytes(f, 5), (std::vector<int>{0x7F, 0xFF, 0x7F, 0xFF, 0xFF}));
+  EXPECT_EQ(first_bytes(f, 5), (std::vector<int>{0x7F, 0xFF, 0x7F, 0xFF, 0xFF}));
   EXPECT_EQ(std::vector<int>(f.data.begin() + 35, f.data.begin() + 40),
             (std::vector<int>{0xFF, 0xFF, 0x7F, 0xF7, 0xFF}));
   GripperJoints got;
@@ -224,7 +225,7 @@ TEST(FirmwareBytes, BoardSensorFrameAndToFMapping) {
   s.palm_tof = 255;
   const CanFrame f = encode_gripper_sensors(BoardIds{}, s, r);
   EXPECT_EQ(f.id, 2u);
-  EXPECT_EQ(bytes(f, 8), (std::vector<int>{0x07, 0xFF, 0x7F, 0xF7, 0xFF, 0xBF, 0xFB, 0xFF}));
+  EXPECT_EQ(first_bytes(f, 8), (std::vector<int>{0x07, 0xFF, 0x7F, 0xF7, 0xFF, 0xBF, 0xFB, 0xFF}));
   EXPECT_EQ(std::vector<int>(f.data.begin() + 16, f.data.begin() + 21),
             (std::vector<int>{50, 0, 70, 255, 100}));
   EXPECT_EQ(f.data[26], 255);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/codec_steps.h"
 #include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
@@ -19,17 +20,8 @@ namespace {
 constexpr double kEps = 1e-9;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// Our encoder (commands) truncates in double: at most one step below, never above.
-void expect_within_step(double x, double back, Range r, int bits) {
-  EXPECT_LE(back, x + kEps) << x;
-  EXPECT_GT(back, x - quantum(r, bits) - kEps) << x;
-}
-// The board packs in float: one step below, or float rounding of the range's magnitude above.
-void expect_within_float_step(double x, double back, Range r, int bits, double unit = 1.0) {
-  const double eps = 1e-6 * std::max(std::abs(r.min), std::abs(r.max)) * unit;
-  EXPECT_LE(back, x + eps) << x;
-  EXPECT_GT(back, x - quantum(r, bits) * unit - eps) << x;
-}
+using rg::testing::expect_within_float_step;
+using rg::testing::expect_within_step;
 
 TEST(GripperCodec, CommandRoundTripWithinOneStepOverEachRange) {
   const GripperRanges r;
@@ -62,12 +54,12 @@ TEST(GripperCodec, CommandRoundTripWithinOneStepOverEachRange) {
     for (int j = 0; j < kFingerJoints; ++j) pairs.push_back({c[j], back[j]});
     pairs.push_back({wrist, back_wrist});
     for (const auto& [want, got] : pairs) {
-      expect_within_step(want.q_des, got.q_des, r.p, kPositionBits);
-      expect_within_step(want.qd_des, got.qd_des, r.v, kFieldBits);
+      expect_within_step(want.q_des, got.q_des, r.p, kPositionBits, kEps);
+      expect_within_step(want.qd_des, got.qd_des, r.v, kFieldBits, kEps);
       // gains and torque travel times the board's scale of 50: steps of 500/4095/50 etc.
-      expect_within_step(want.kp, got.kp, r.kp, kFieldBits);
-      expect_within_step(want.kd, got.kd, r.kd, kFieldBits);
-      expect_within_step(want.tau_ff, got.tau_ff, r.t, kFieldBits);
+      expect_within_step(want.kp, got.kp, r.kp, kFieldBits, kEps);
+      expect_within_step(want.kd, got.kd, r.kd, kFieldBits, kEps);
+      expect_within_step(want.tau_ff, got.tau_ff, r.t, kFieldBits, kEps);
     }
   }
   EXPECT_EQ(stats.accepted, 2u * 2001u);

@@ -9,19 +9,22 @@
 #include <cmath>
 #include <vector>
 
+#include "support/codec_steps.h"
+
 namespace rg::hw {
 namespace {
 
-std::vector<std::uint8_t> bytes(const CanFrame& f) {
+// the frame's `len` data bytes
+std::vector<std::uint8_t> payload(const CanFrame& f) {
   return std::vector<std::uint8_t>(f.data.begin(), f.data.begin() + f.len);
 }
 
-// x -> decode(encode(x)) truncates: the result is at most one step below x, never above.
-void expect_within_step(double x, double back, Range r, int bits) {
-  const double step = quantum(r, bits);
-  EXPECT_LE(back, x + 1e-9 * step) << x;
-  EXPECT_GT(back, x - step - 1e-9 * step) << x;
-}
+using rg::testing::expect_within_float_step;
+using rg::testing::expect_within_step;
+
+// x -> decode(encode(x)) truncates: the result is at most one step below x, never above, within
+// a billionth of the step.
+double step_slack(Range r, int bits) { return 1e-9 * quantum(r, bits); }
 
 TEST(MitMotorCodec, CommandRoundTripWithinOneStepOverEachRange) {
   const MotorRanges r;
@@ -37,24 +40,17 @@ TEST(MitMotorCodec, CommandRoundTripWithinOneStepOverEachRange) {
               DecodeResult::kOk);
     // the all-ones corner is the enter-motor-mode pattern's neighbour, never the pattern itself
     ASSERT_EQ(kind, MotorFrameKind::kCommand);
-    expect_within_step(c.p, back.p, r.p, kPositionBits);
-    expect_within_step(c.v, back.v, r.v, kFieldBits);
-    expect_within_step(c.kp, back.kp, r.kp, kFieldBits);
-    expect_within_step(c.kd, back.kd, r.kd, kFieldBits);
-    expect_within_step(c.t, back.t, r.t, kFieldBits);
+    expect_within_step(c.p, back.p, r.p, kPositionBits, step_slack(r.p, kPositionBits));
+    expect_within_step(c.v, back.v, r.v, kFieldBits, step_slack(r.v, kFieldBits));
+    expect_within_step(c.kp, back.kp, r.kp, kFieldBits, step_slack(r.kp, kFieldBits));
+    expect_within_step(c.kd, back.kd, r.kd, kFieldBits, step_slack(r.kd, kFieldBits));
+    expect_within_step(c.t, back.t, r.t, kFieldBits, step_slack(r.t, kFieldBits));
   }
   EXPECT_EQ(stats.accepted, static_cast<std::uint64_t>(n));
 }
 
 // The drive packs its reply in float (firmware_float_to_int): a value lands at most one step
 // below, never more than float rounding of the range's magnitude above.
-void expect_within_float_step(double x, double back, Range r, int bits) {
-  const double step = quantum(r, bits);
-  const double eps = 1e-6 * std::max(std::abs(r.min), std::abs(r.max));
-  EXPECT_LE(back, x + eps) << x;
-  EXPECT_GT(back, x - step - eps) << x;
-}
-
 TEST(MitMotorCodec, ReplyRoundTripWithinOneStepOverEachRange) {
   MotorRanges r;
   r.p = {-4.0, 7.0};  // per-motor ranges are honoured
@@ -89,23 +85,26 @@ TEST(MitMotorCodec, CommandBytesFollowTheLayout) {
   CanFrame f = encode_motor_command(3, {0, 0, 0, 0, 0}, r);
   EXPECT_EQ(f.id, 3u);
   EXPECT_FALSE(f.fd());
-  EXPECT_EQ(bytes(f), (std::vector<std::uint8_t>{0x7F, 0xFF, 0x7F, 0xF0, 0x00, 0x00, 0x07, 0xFF}));
+  EXPECT_EQ(payload(f),
+            (std::vector<std::uint8_t>{0x7F, 0xFF, 0x7F, 0xF0, 0x00, 0x00, 0x07, 0xFF}));
   // p at min, v at mid, kp and kd at half scale, t at max
   f = encode_motor_command(3, {-12.5, 0.0, 250.0, 2.5, 18.0}, r);
-  EXPECT_EQ(bytes(f), (std::vector<std::uint8_t>{0x00, 0x00, 0x7F, 0xF7, 0xFF, 0x7F, 0xFF, 0xFF}));
+  EXPECT_EQ(payload(f),
+            (std::vector<std::uint8_t>{0x00, 0x00, 0x7F, 0xF7, 0xFF, 0x7F, 0xFF, 0xFF}));
   // out of range saturates; NaN goes to the minimum
   f = encode_motor_command(3, {100.0, -1e9, 1e9, -1.0, std::nan("")}, r);
-  EXPECT_EQ(bytes(f), (std::vector<std::uint8_t>{0xFF, 0xFF, 0x00, 0x0F, 0xFF, 0x00, 0x00, 0x00}));
+  EXPECT_EQ(payload(f),
+            (std::vector<std::uint8_t>{0xFF, 0xFF, 0x00, 0x0F, 0xFF, 0x00, 0x00, 0x00}));
 }
 
 TEST(MitMotorCodec, ReplyBytesFollowTheLayout) {
   const MotorRanges r;
   const CanFrame f = encode_motor_reply(0, {3, 0.0, 0.0, 0.0}, r);
   EXPECT_EQ(f.id, 0u);
-  EXPECT_EQ(bytes(f), (std::vector<std::uint8_t>{0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF}));
+  EXPECT_EQ(payload(f), (std::vector<std::uint8_t>{0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF}));
   // default ranges: the reply torque over +-18 N m (36 * 4095 / 36 is exact in float)
   const CanFrame g = encode_motor_reply(0, {7, 12.5, -65.0, 18.0}, r);
-  EXPECT_EQ(bytes(g), (std::vector<std::uint8_t>{0x07, 0xFF, 0xFF, 0x00, 0x0F, 0xFF}));
+  EXPECT_EQ(payload(g), (std::vector<std::uint8_t>{0x07, 0xFF, 0xFF, 0x00, 0x0F, 0xFF}));
   // the drive does not clamp: 40 N m is 58 * 4095 / 36 = 6597.5 -> 6597 = 0x19C5; t >> 8 = 0x19
   // is added onto byte 4 (over the velocity nibble, here 0), so the reply reads garbage
   const CanFrame h = encode_motor_reply(0, {7, 0.0, -65.0, 40.0}, r);
@@ -120,9 +119,9 @@ TEST(MitMotorCodec, SpecialFrames) {
     v.push_back(code);
     return v;
   };
-  EXPECT_EQ(bytes(encode_motor_special(2, MotorFrameKind::kEnter)), with(0xFC));
-  EXPECT_EQ(bytes(encode_motor_special(2, MotorFrameKind::kExit)), with(0xFD));
-  EXPECT_EQ(bytes(encode_motor_special(2, MotorFrameKind::kZero)), with(0xFE));
+  EXPECT_EQ(payload(encode_motor_special(2, MotorFrameKind::kEnter)), with(0xFC));
+  EXPECT_EQ(payload(encode_motor_special(2, MotorFrameKind::kExit)), with(0xFD));
+  EXPECT_EQ(payload(encode_motor_special(2, MotorFrameKind::kZero)), with(0xFE));
   const MotorRanges r;
   DecodeStats stats;
   MotorCommand c;
