@@ -1,7 +1,8 @@
 #pragma once
 // What the fuzz targets share: a property check that reports and aborts (libFuzzer keeps the
-// input that aborted), and the entry-point macro. Each target's body is an ordinary function so
-// the gtest suite (built with g++) can replay the corpus through it without libFuzzer.
+// input that aborted), the entry-point macro, and the firmware codes' rounding rule. Each
+// target's body is an ordinary function so the gtest suite (built with g++) can replay the corpus
+// through it without libFuzzer.
 
 #include <cstddef>
 #include <cstdint>
@@ -34,5 +35,8 @@ int scenario_one_input(const std::uint8_t* data, std::size_t size);
 int mit_motor_one_input(const std::uint8_t* data, std::size_t size);
 int gripper_one_input(const std::uint8_t* data, std::size_t size);
 int udp_framing_one_input(const std::uint8_t* data, std::size_t size);
+
+// A code the firmware packed again in float: the same, or one below (its float rounding).
+inline bool same_or_one_below(int want, int got) { return got == want || got == want - 1; }
 
 }  // namespace rg::fuzz

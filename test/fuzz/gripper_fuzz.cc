@@ -24,7 +24,6 @@ bool same_bytes(const hw::CanFrame& a, const hw::CanFrame& b, int from, int to) 
   }
   return true;
 }
-bool same_or_one_below(int want, int got) { return got == want || got == want - 1; }
 // p16 v12 t12 at b (a joint-state slot)
 bool slot_close(const std::uint8_t* want, const std::uint8_t* got) {
   auto p = [](const std::uint8_t* b) { return (b[0] << 8) | b[1]; };

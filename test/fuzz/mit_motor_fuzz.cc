@@ -27,7 +27,6 @@ ReplyCodes reply_codes(const hw::CanFrame& f) {
   return {(f.data[1] << 8) | f.data[2], (f.data[3] << 4) | (f.data[4] >> 4),
           ((f.data[4] & 0xF) << 8) | f.data[5]};
 }
-bool same_or_one_below(int want, int got) { return got == want || got == want - 1; }
 
 void check_driver_side(const hw::CanFrame& f, const hw::MotorRanges& r) {
   hw::DecodeStats stats;

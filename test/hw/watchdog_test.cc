@@ -34,8 +34,9 @@ TEST(Watchdog, TripsOnlyAfterTheTimeoutAndNamesTheSilentDevice) {
 using testing::EmulatedRobot;
 using testing::HoldAndClose;
 
-// Runs the loop until read/write fail; returns the number of good cycles after `mute` was called.
-int run_until_stop(EmulatedRobot& robot, int mute_device, int cycles_before, Status& why) {
+// Runs the loop, muting `mute_device` after `cycles_before` cycles, until read/write fail; returns
+// the number of good cycles after the mute.
+int cycles_after_muting(EmulatedRobot& robot, int mute_device, int cycles_before, Status& why) {
   CanBackend& b = robot.backend();
   HoldAndClose controller(robot.scenario());
   RobotState state;
@@ -52,7 +53,8 @@ int run_until_stop(EmulatedRobot& robot, int mute_device, int cycles_before, Sta
   return after;
 }
 
-void expect_all_damped_then_off(const Emulator& e) {
+// Every drive off after exactly one exit, damped before it; the board disabled, damped before.
+void expect_each_exited_once_damped_then_off(const Emulator& e) {
   for (int i = 0; i < kArmJoints; ++i) {
     EXPECT_FALSE(e.drive(i).enabled) << i;
     EXPECT_EQ(e.drive(i).exits, 1) << i;
@@ -74,7 +76,7 @@ TEST_P(WatchdogTrip, WithinItsTimeAndLeavesEveryMotorInDamping) {
   EmulatedRobot robot(config, s);
   robot.backend().activate();
   Status why = Status::kOk;
-  const int after = run_until_stop(robot, device, 30, why);
+  const int after = cycles_after_muting(robot, device, 30, why);
   EXPECT_EQ(why, Status::kError);
   // every good cycle is at least a period long on average, and at each one the silence was
   // within the timeout: at most timeout / period (+ the cycle in flight and the mute's own)
@@ -83,7 +85,7 @@ TEST_P(WatchdogTrip, WithinItsTimeAndLeavesEveryMotorInDamping) {
   const std::string& fault = robot.backend().fault();
   EXPECT_NE(fault.find("watchdog: " + device_name(config, device)), std::string::npos) << fault;
   robot.stop();
-  expect_all_damped_then_off(robot.emulator());
+  expect_each_exited_once_damped_then_off(robot.emulator());
 }
 
 INSTANTIATE_TEST_SUITE_P(Devices, WatchdogTrip, ::testing::Values(3, kArmJoints));
@@ -102,7 +104,7 @@ TEST(CanBackendSafety, NonFiniteCommandStopsTheRobot) {
   EXPECT_NE(b.fault().find("non-finite command for arm j5"), std::string::npos) << b.fault();
   EXPECT_EQ(robot.read(state, sensors), Status::kError);  // stays stopped
   robot.stop();
-  expect_all_damped_then_off(robot.emulator());
+  expect_each_exited_once_damped_then_off(robot.emulator());
   // no command with the NaN reached any drive: they only saw damping after activation
   for (int i = 0; i < kArmJoints; ++i) EXPECT_EQ(robot.emulator().drive(i).command.kp, 0.0);
 }
@@ -121,7 +123,7 @@ TEST(CanBackendSafety, StopRequestIsAnOrderlyStop) {
   EXPECT_TRUE(b.fault().empty());
   EXPECT_NE(b.stop_reason().find("Ctrl-C"), std::string::npos);
   robot.stop();
-  expect_all_damped_then_off(robot.emulator());
+  expect_each_exited_once_damped_then_off(robot.emulator());
 }
 
 TEST(CanBackendSafety, LostPeerStopsTheRobot) {
