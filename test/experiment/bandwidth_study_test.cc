@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/cli_runner.h"
+#include "support/file_text.h"
 
 namespace {
 
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 using rg::testing::run_cli;
 using rg::testing::slurp;
 
-std::string tiny(const fs::path& out, int jobs) {
+std::string tiny_bandwidth_args(const fs::path& out, int jobs) {
   return std::string("bandwidth --scenario ") + RG_SOURCE_DIR +
          "/scenarios/grid_cup.yaml --set 'grid.x_range=[0,0]' --set 'grid.y_range=[0,0.025]'"
          " --controllers baseline,full --controller-rates 100,300 --sensor-rates 200"
@@ -30,9 +31,9 @@ TEST(BandwidthStudy, TinySweepIsTheSameForAnyJobsAndMatchesItsGridStudies) {
   const fs::path b = fs::path(::testing::TempDir()) / "bandwidth_j2";
   fs::remove_all(a);
   fs::remove_all(b);
-  const auto ra = run_cli(tiny(a, 1));
+  const auto ra = run_cli(tiny_bandwidth_args(a, 1));
   ASSERT_EQ(ra.code, 0) << ra.err;
-  const auto rb = run_cli(tiny(b, 2));
+  const auto rb = run_cli(tiny_bandwidth_args(b, 2));
   ASSERT_EQ(rb.code, 0) << rb.err;
 
   // the nominal point runs once and serves both axes; 300 Hz and 0 ms are it
@@ -73,7 +74,7 @@ TEST(BandwidthStudy, TinySweepIsTheSameForAnyJobsAndMatchesItsGridStudies) {
 
   // a second run resumes: nothing left to run, the same outputs
   const std::string before = slurp((a / "bandwidth.json").string());
-  const auto again = run_cli(tiny(a, 2));
+  const auto again = run_cli(tiny_bandwidth_args(a, 2));
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("speed: 0 trials"), std::string::npos) << again.out;
   EXPECT_EQ(slurp((a / "bandwidth.json").string()), before);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "support/cli_runner.h"
+#include "support/file_text.h"
 
 namespace rg {
 namespace {

@@ -19,7 +19,7 @@ constexpr int kHalf = 8;  // a 17 x 17 grid
 
 // baseline succeeds on the 3 x 3 block around the nominal location, partial adds (0, +-2) and
 // full adds (+3, 0); everything else fails.
-StudySummary small_study() {
+StudySummary small_summary() {
   StudyInfo info;
   info.scenario = "test";
   info.ix_min = info.iy_min = -kHalf;
@@ -83,7 +83,7 @@ std::uint32_t to_rgb(const Rgb& c) {
 TEST(GridFigure, WritesPngAndSvgWithTheLegendColours) {
   const fs::path dir = fs::temp_directory_path() / ("rg_grid_figure_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const StudySummary s = small_study();
+  const StudySummary s = small_summary();
   GridFigureOptions options;
   options.finger_bases_mm = {{-90.0, 56.5}, {-90.0, -56.5}};
   write_grid_figure(s, options, dir.string());

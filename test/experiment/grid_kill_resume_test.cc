@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "support/cli_runner.h"
+#include "support/file_text.h"
+#include "support/temp_dir.h"
 
 extern char** environ;
 
@@ -24,6 +26,7 @@ namespace rg {
 namespace {
 
 namespace fs = std::filesystem;
+using rg::testing::fresh_dir;
 using rg::testing::run_cli;
 using rg::testing::slurp;
 using rg::testing::test_temp_path;
@@ -46,12 +49,6 @@ std::string study_args(const fs::path& out) {
   std::string args;
   for (const auto& a : kStudy) args += "'" + a + "' ";
   return args + "--out " + out.string();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = test_temp_path("_" + name);
-  fs::remove_all(dir);
-  return dir;
 }
 
 long complete_rows(const fs::path& csv) {

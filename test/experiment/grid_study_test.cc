@@ -10,29 +10,20 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(dir);
-  return dir;
-}
+using rg::testing::fresh_dir;
+using rg::testing::slurp;
 
 Scenario coarse(double step, double half_extent, bool default_ranges = false) {
   Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml");
@@ -43,7 +34,7 @@ Scenario coarse(double step, double half_extent, bool default_ranges = false) {
   return s;
 }
 
-GridStudyReport run(const Scenario& s, const fs::path& dir, int jobs) {
+GridStudyReport run_study(const Scenario& s, const fs::path& dir, int jobs) {
   GridStudyOptions o;
   o.scenario_name = "grid_cup.yaml";
   o.jobs = jobs;
@@ -56,7 +47,7 @@ GridStudyReport run(const Scenario& s, const fs::path& dir, int jobs) {
 TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
   const fs::path dir = fresh_dir("grid25");
   const Scenario s = coarse(0.025, 0.0, true);  // the study's own ranges
-  const GridStudyReport report = run(s, dir, 2);
+  const GridStudyReport report = run_study(s, dir, 2);
 
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
   const double baseline = summary["controllers"]["baseline"]["area_mm2"];
@@ -89,8 +80,8 @@ TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
 TEST(GridStudy, ResultsAreIdenticalForAnyNumberOfJobs) {
   const Scenario s = coarse(0.0375, 0.075);
   const fs::path one = fresh_dir("jobs1"), two = fresh_dir("jobs2");
-  run(s, one, 1);
-  run(s, two, 2);
+  run_study(s, one, 1);
+  run_study(s, two, 2);
   EXPECT_EQ(slurp(one / "trials.csv"), slurp(two / "trials.csv"));
   EXPECT_EQ(slurp(one / "summary.json"), slurp(two / "summary.json"));
 }
@@ -98,7 +89,7 @@ TEST(GridStudy, ResultsAreIdenticalForAnyNumberOfJobs) {
 TEST(GridStudy, ResumeRunsOnlyTheMissingTrials) {
   const Scenario s = coarse(0.0375, 0.075);
   const fs::path whole = fresh_dir("whole"), resumed = fresh_dir("resumed");
-  run(s, whole, 2);
+  run_study(s, whole, 2);
   // a study killed part-way: the first rows and a torn one on disk
   fs::create_directories(resumed);
   const std::string csv = slurp(whole / "trials.csv");
@@ -106,7 +97,7 @@ TEST(GridStudy, ResumeRunsOnlyTheMissingTrials) {
   for (int line = 0; line < 1 + 20; ++line) cut = csv.find('\n', cut) + 1;
   std::ofstream(resumed / "trials.csv") << csv.substr(0, cut) << csv.substr(cut, 17);
   fs::copy_file(whole / "scenario.yaml", resumed / "scenario.yaml");
-  const GridStudyReport r = run(s, resumed, 2);
+  const GridStudyReport r = run_study(s, resumed, 2);
   EXPECT_EQ(r.trials_resumed, 20);
   EXPECT_EQ(r.trials_run, r.summary.controllers.size() * 25 - 20);
   EXPECT_EQ(slurp(whole / "trials.csv"), slurp(resumed / "trials.csv"));
@@ -117,9 +108,9 @@ TEST(GridStudy, ADirectoryOfAnotherScenarioIsRefused) {
   const fs::path dir = fresh_dir("other");
   Scenario s = coarse(0.05, 0.05);
   s.grid.controllers = {"baseline"};
-  run(s, dir, 1);
+  run_study(s, dir, 1);
   s.seed = 99;
-  EXPECT_THROW(run(s, dir, 1), ConfigError);
+  EXPECT_THROW(run_study(s, dir, 1), ConfigError);
 }
 
 }  // namespace
@@ -131,7 +122,7 @@ namespace {
 TEST(GridStudyShards, MergedShardsEqualASingleRunByteForByte) {
   const Scenario s = coarse(0.0375, 0.075);
   const fs::path whole = fresh_dir("shard_whole");
-  run(s, whole, 2);
+  run_study(s, whole, 2);
   std::vector<std::string> shards;
   for (int k = 0; k < 3; ++k) {
     const fs::path dir = fresh_dir("shard_" + std::to_string(k));

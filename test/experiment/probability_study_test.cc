@@ -15,6 +15,7 @@
 
 #include "experiment/trial_csv.h"
 #include "support/cli_runner.h"
+#include "support/file_text.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 using rg::testing::run_cli;
 using rg::testing::slurp;
 
-std::string tiny(const fs::path& out, int jobs) {
+std::string tiny_prob_args(const fs::path& out, int jobs) {
   return std::string("prob --scenario ") + RG_SOURCE_DIR +
          "/scenarios/grid_cup.yaml --set 'grid.x_range=[0,0]' --set 'grid.y_range=[0,0.025]'"
          " --controllers baseline,full --repeats 3 --quiet --jobs " +
@@ -48,9 +49,9 @@ TEST(ProbabilityStudy, SummaryAgreesWithItsRowsAndAnyJobsGiveTheSameBytes) {
   const fs::path b = fs::path(::testing::TempDir()) / "prob_j2";
   fs::remove_all(a);
   fs::remove_all(b);
-  const auto ra = run_cli(tiny(a, 1));
+  const auto ra = run_cli(tiny_prob_args(a, 1));
   ASSERT_EQ(ra.code, 0) << ra.err;
-  const auto rb = run_cli(tiny(b, 2));
+  const auto rb = run_cli(tiny_prob_args(b, 2));
   ASSERT_EQ(rb.code, 0) << rb.err;
   for (const char* f : {"prob_cells.csv", "prob_summary.json", "prob.svg", "repeat_00/trials.csv",
                         "repeat_02/trials.csv"}) {

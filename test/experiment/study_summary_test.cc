@@ -1,15 +1,14 @@
 #include "experiment/study_summary.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <random>
 
 #include "core/error.h"
+#include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -63,17 +62,8 @@ std::vector<TrialRecord> nested_rows(const StudyInfo& info, int n_base, int n_pa
   return rows;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("rg_summary_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+using rg::testing::fresh_dir;
+using rg::testing::slurp;
 
 TEST(StudySummary, AreasAndIncreasesMatchTheHandCount) {
   const StudyInfo info = grid_info();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/cli_runner.h"
+#include "support/file_text.h"
 
 namespace {
 
@@ -19,7 +20,7 @@ using rg::testing::slurp;
 
 const std::string kTiny = " --set 'grid.x_range=[0,0]' --set 'grid.y_range=[0,0.025]'";
 
-std::string tiny(const fs::path& out, int jobs) {
+std::string tiny_tune_args(const fs::path& out, int jobs) {
   return std::string("tune --scenario ") + RG_SOURCE_DIR + "/scenarios/grid_cup.yaml" + kTiny +
          " --budget 6 --quiet --jobs " + std::to_string(jobs) + " --out " + out.string();
 }
@@ -29,9 +30,9 @@ TEST(TuneStudy, FewTrialsWriteAScenarioGridAccepts) {
   const fs::path b = fs::path(::testing::TempDir()) / "tune_j2";
   fs::remove_all(a);
   fs::remove_all(b);
-  const auto ra = run_cli(tiny(a, 1));
+  const auto ra = run_cli(tiny_tune_args(a, 1));
   ASSERT_EQ(ra.code, 0) << ra.err;
-  const auto rb = run_cli(tiny(b, 2));
+  const auto rb = run_cli(tiny_tune_args(b, 2));
   ASSERT_EQ(rb.code, 0) << rb.err;
   for (const char* f : {"tuned.yaml", "tune.csv", "tune.json", "tune.svg"}) {
     ASSERT_TRUE(fs::exists(a / f)) << f;

@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "experiment/grasp_run.h"
@@ -16,6 +14,7 @@
 #include "render/video_recorder.h"
 #include "scenario/scenario_loader.h"
 #include "sim/sim_backend.h"
+#include "support/file_text.h"
 
 namespace rg {
 namespace {
@@ -25,19 +24,15 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rg::testing::slurp;
 
 std::string temp_path(const std::string& suffix) {
   return ::testing::TempDir() + "/video_" +
          ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
 }
 
-Result run(const std::string& command) {
+// `command` through the shell, its output captured
+Result run_shell(const std::string& command) {
   const std::string out = temp_path(".out"), err = temp_path(".err");
   const int status = std::system((command + " >" + out + " 2>" + err).c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
@@ -47,10 +42,10 @@ const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup
 
 // "width,height,frames" of the first video stream
 std::string probe(const std::string& mp4) {
-  const Result r =
-      run("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-          "stream=width,height,nb_read_frames,codec_name -of csv=p=0 " +
-          mp4);
+  const Result r = run_shell(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=width,height,nb_read_frames,codec_name -of csv=p=0 " +
+      mp4);
   EXPECT_EQ(r.code, 0) << r.err;
   return r.out.substr(0, r.out.find('\n'));
 }
@@ -62,8 +57,9 @@ int printed_frames(const std::string& out) {
 
 TEST(Video, RenderWritesAnMp4WithTheFramesAndSizeAsked) {
   const std::string mp4 = temp_path(".mp4");
-  const Result r = run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-                       " --set task.time_limit=0.3 --width 160 --height 120 --fps 20 --out " + mp4);
+  const Result r =
+      run_shell(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
+                " --set task.time_limit=0.3 --width 160 --height 120 --fps 20 --out " + mp4);
   ASSERT_EQ(r.code, 0) << r.err;
   const int frames = printed_frames(r.out);
   EXPECT_NEAR(frames, 0.3 * 20, 1) << r.out;  // one frame per 1/20 s of simulated time
@@ -73,11 +69,11 @@ TEST(Video, RenderWritesAnMp4WithTheFramesAndSizeAsked) {
 
 TEST(Video, SlowMotionTakesFramesMoreOften) {
   const std::string mp4 = temp_path(".mp4");
-  const Result r =
-      run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-          " --set task.time_limit=0.2 --width 96 --height 64 --fps 25 --slowmo 4 --camera front "
-          "--no-overlay --out " +
-          mp4);
+  const Result r = run_shell(
+      std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
+      " --set task.time_limit=0.2 --width 96 --height 64 --fps 25 --slowmo 4 --camera front "
+      "--no-overlay --out " +
+      mp4);
   ASSERT_EQ(r.code, 0) << r.err;
   const int frames = printed_frames(r.out);
   EXPECT_NEAR(frames, 0.2 * 25 * 4, 1) << r.out;
@@ -87,9 +83,10 @@ TEST(Video, SlowMotionTakesFramesMoreOften) {
 TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
   const std::string dir = temp_path("_frames");
   std::filesystem::remove_all(dir);
-  const Result r = run(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
-                       " --set task.time_limit=0.1 --width 64 --height 48 --fps 10 --frames " +
-                       dir + " --out " + temp_path(".mp4"));
+  const Result r =
+      run_shell(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
+                " --set task.time_limit=0.1 --width 64 --height 48 --fps 10 --frames " + dir +
+                " --out " + temp_path(".mp4"));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* kind : {"color", "depth", "seg"}) {
     const std::string png = dir + "/frame_000000_" + std::string(kind) + ".png";
@@ -104,8 +101,8 @@ TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
 
 TEST(Video, RunWithVideoOption) {
   const std::string mp4 = temp_path(".mp4");
-  const Result r = run(std::string(RG_CLI_PATH) + " run --scenario " + kScenario +
-                       " --set task.time_limit=0.1 --video " + mp4);
+  const Result r = run_shell(std::string(RG_CLI_PATH) + " run --scenario " + kScenario +
+                             " --set task.time_limit=0.1 --video " + mp4);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string p = probe(mp4);
   EXPECT_EQ(p.substr(0, 14), "h264,1280,720,") << p;
@@ -114,8 +111,8 @@ TEST(Video, RunWithVideoOption) {
 TEST(Video, NoGlContextIsOneLineAndExitCode2) {
   for (const std::string env : {"MUJOCO_GL=nonsense ", ""}) {
     const std::string flag = env.empty() ? " --gl vulkan" : "";
-    const Result r = run(env + RG_CLI_PATH + " render --scenario " + kScenario + flag +
-                         " --set task.time_limit=0.1 --out " + temp_path(".mp4"));
+    const Result r = run_shell(env + RG_CLI_PATH + " render --scenario " + kScenario + flag +
+                               " --set task.time_limit=0.1 --out " + temp_path(".mp4"));
     EXPECT_EQ(r.code, 2) << env << flag;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("osmesa|egl"), std::string::npos) << r.err;

@@ -25,7 +25,7 @@ using rg::testing::test_temp_path;
 const std::string kGridCup = std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml";
 
 // A two-cell study of the full controller, each trial cut to `limit` simulated seconds.
-std::string small_study(const std::string& limit) {
+std::string run_small_study(const std::string& limit) {
   const std::string dir = test_temp_path("_study");
   std::filesystem::remove_all(dir);
   const CliResult grid = run_cli("grid --scenario " + kGridCup +
@@ -64,7 +64,7 @@ TEST(Viewer, NoDisplayIsOneLineAndExitCode2) {
 TEST(Viewer, UnderXvfbShowsTheTrialAndEndsWithTheStudysRow) {
   rg::testing::Xvfb x(test_temp_path("_x"));
   if (!x.available()) GTEST_SKIP() << "viewer not tested: " << x.why_not();
-  const std::string dir = small_study("0.8");
+  const std::string dir = run_small_study("0.8");
   const std::string png = test_temp_path(".png");
   std::filesystem::remove(png);
   const CliResult r = rg::testing::run_cli_env(
@@ -87,7 +87,7 @@ TEST(Viewer, UnderXvfbShowsTheTrialAndEndsWithTheStudysRow) {
 TEST(Viewer, ScenarioCellIsTheTrialGridRuns) {
   rg::testing::Xvfb x(test_temp_path("_x"));
   if (!x.available()) GTEST_SKIP() << "viewer not tested: " << x.why_not();
-  const std::string dir = small_study("0.3");
+  const std::string dir = run_small_study("0.3");
   const CliResult r = rg::testing::run_cli_env(
       "DISPLAY=" + x.display(),
       "view --scenario " + dir +
