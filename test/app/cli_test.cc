@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "support/cli_runner.h"
+#include "support/file_text.h"
 
 namespace {
 
 using rg::testing::CliResult;
+using rg::testing::line_count;
 using rg::testing::run_cli;
 
 std::string write_scenario(const std::string& name, const std::string& text) {
@@ -24,15 +26,9 @@ std::string write_scenario(const std::string& name, const std::string& text) {
   return path;
 }
 
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
 void expect_one_line_error(const CliResult& r, const std::string& needle) {
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
 }
 

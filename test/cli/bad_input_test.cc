@@ -13,11 +13,13 @@
 #include <vector>
 
 #include "support/cli_runner.h"
+#include "support/file_text.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rg::testing::CliResult;
+using rg::testing::line_count;
 using rg::testing::run_cli;
 using rg::testing::slurp;
 
@@ -54,12 +56,6 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
     }
   }
   return out;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
 }
 
 struct Case {
@@ -397,11 +393,11 @@ TEST(BadInput, EveryCaseIsRefusedInOneLineAndTouchesNothing) {
     const std::string args = c.setup(dir, study);
     const auto before = snapshot(dir);
     const CliResult r = run_cli(args);
-    const bool ok = r.code == 2 && lines(r.err) == 1 && r.err.find(c.needle) != std::string::npos &&
-                    snapshot(dir) == before;
+    const bool ok = r.code == 2 && line_count(r.err) == 1 &&
+                    r.err.find(c.needle) != std::string::npos && snapshot(dir) == before;
     clean += ok;
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << args << "\n" << r.err;
     EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
     EXPECT_TRUE(snapshot(dir) == before) << args << ": the directory changed";
