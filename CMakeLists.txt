@@ -134,8 +134,6 @@ if(RG_BUILD_TESTS)
   function(rg_add_tests name)
     cmake_parse_arguments(T "NEEDS_CLI" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:rg_test_support>)
-    # test files keep their own helpers in anonymous namespaces, which a batch would merge
-    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
     target_include_directories(${name} PRIVATE test)
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
     if(T_NEEDS_CLI)
