@@ -15,8 +15,10 @@ option(RG_BUILD_BENCH "Build the benchmarks" ON)
 
 # A clean build in half the CPU time: each library compiles as a few large translation units, so
 # the heavy headers (CLI11 2.1 is header-only, Eigen, MuJoCo, nlohmann/json) are parsed and their
-# inline code generated once per batch rather than once per file. Developers who rebuild one file
-# at a time may prefer -DRG_UNITY_BUILD=OFF.
+# inline code generated once per batch rather than once per file. The test binaries too (gtest on
+# top): a batch merges its files' anonymous namespaces, so a helper several test files need lives
+# once in test/support/, and two helpers of one binary never share a name. Developers who rebuild
+# one file at a time may prefer -DRG_UNITY_BUILD=OFF.
 option(RG_UNITY_BUILD "Compile each target as a few large translation units" ON)
 if(RG_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
