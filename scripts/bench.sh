@@ -136,7 +136,7 @@ if [ -f "$work/fresh.time" ]; then
   fresh_cpu="$(tail -1 "$work/fresh.time" | awk '{print $2 + $3}')"
 fi
 # simulated seconds per wall second of one grasp trial on one core (full controller, nominal)
-trial_rate="$(jq -r '[.benchmarks[] | select(.run_name | startswith("BM_GraspTrial/2/0"))][0].sim_s_per_wall_s' \
+trial_rate="$(jq -r '[.benchmarks[] | select(.run_name | startswith("BM_GraspTrial/2/0/1"))][0].sim_s_per_wall_s' \
   "$work/grid_bench.json")"
 
 cu_b_med="$(counter BM_ControllerUpdate/0/manual_time median_ns controller_update_bench)"
@@ -278,7 +278,9 @@ profile_row() {  # label, symbol
   jq -r '.benchmarks[] | "| \(.run_name) | \(.real_time | floor) | \(.trials_per_s * 100 | floor / 100) | \(.sim_s_per_wall_s * 10 | floor / 10) |"' \
     "$work/grid_bench.json"
   echo
-  echo "(\`BM_GraspTrial/<controller 0 baseline, 1 partial, 2 full>/<x offset mm>\`.)"
+  echo "(\`BM_GraspTrial/<controller 0 baseline, 1 partial, 2 full>/<x offset mm>/<contact prefilter>\`;"
+  echo "\`/2/0/0\` is the full controller's nominal trial with MuJoCo's own pair filter only, the same"
+  echo "contacts through more narrowphase calls: the prefilter's saving in this run.)"
   echo
   echo "## The full study"
   echo
