@@ -413,6 +413,7 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
       SeenCircle circle{0.0, config_.grasp.default_radius};
       if (seen_between_) {
         circle = *seen_between_;
+        if (circle.radius_clamped || palm_ray_beside(circle)) ++status_.aim_circle_limited;
       } else {
         ++status_.aim_assumed;
       }

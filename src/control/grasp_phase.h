@@ -55,6 +55,9 @@ struct GraspStatus {
   // inward rays had seen no circle on the approach: the object was assumed on the palm's axis
   // with GraspParams::default_radius (counted: a fallback, never silent)
   int aim_assumed = 0;
+  // aimed closes whose seen circle was corrected: its radius clamped to 1-8 cm, or the palm ray
+  // passing beside it (the centre then taken at the palm ray's hit) (counted, never silent)
+  int aim_circle_limited = 0;
   // arm: controller ticks whose palm pose no swivel reached (the last joint target was held),
   // and swivel steps above its rate limit (arm_swivel.h)
   int arm_ik_held = 0;

@@ -69,8 +69,12 @@ SeenCircle circle_between_tips(const std::array<ContactGeometry, 2>& in_surface,
                                double max_radius) {
   // the rays run across the hand, so the two points are taken as the ends of a diameter
   const double yl = in_surface[kLeft].point.y(), yr = in_surface[kRight].point.y();
-  return {0.5 * (yl + yr), std::clamp(0.5 * (yl - yr), min_radius, max_radius)};
+  const double r = 0.5 * (yl - yr);
+  const double limited = std::clamp(r, min_radius, max_radius);
+  return {0.5 * (yl + yr), limited, limited != r};
 }
+
+bool palm_ray_beside(const SeenCircle& c) { return std::abs(c.y) >= c.radius; }
 
 double centre_beyond_palm_hit(const SeenCircle& c) {
   // |y| >= r: the palm ray passes beside the circle; its hit is then taken as the centre's depth

@@ -44,16 +44,19 @@ ObjectEstimate estimate_object(const std::array<ContactGeometry, 2>& contacts,
 // object off the palm's axis is nearer than d_palm + r: aimed at d_palm + r, the tips would close
 // on a chord ahead of its axis and squeeze it back into the palm.
 struct SeenCircle {
-  double y = 0.0;       // [m] centre's lateral offset, gripper frame
-  double radius = 0.0;  // [m]
+  double y = 0.0;               // [m] centre's lateral offset, gripper frame
+  double radius = 0.0;          // [m]
+  bool radius_clamped = false;  // the rays' radius lay outside [min_radius, max_radius]
 };
 
 // The circle through the inward rays' surface points (`point` of each; both must be valid),
-// its radius clamped to [min_radius, max_radius].
+// its radius clamped to [min_radius, max_radius] (and `radius_clamped` then set).
 SeenCircle circle_between_tips(const std::array<ContactGeometry, 2>& in_surface, double min_radius,
                                double max_radius);
 
-// [m] from the palm ray's surface point to the circle's centre along x.
+// [m] from the palm ray's surface point to the circle's centre along x; 0 when the palm ray
+// passes beside the circle (palm_ray_beside), whose hit is then taken as the centre's depth.
 double centre_beyond_palm_hit(const SeenCircle& c);
+bool palm_ray_beside(const SeenCircle& c);
 
 }  // namespace rg

@@ -127,6 +127,7 @@ void record_controller(const GraspStatus& g, double t0, double release_at, Clutt
   a.arm_plans_unreachable = g.plans_unreachable;
   a.arm_ik_held = g.arm_ik_held;
   a.aim_assumed = g.aim_assumed;
+  a.aim_circle_limited = g.aim_circle_limited;
   if (g.grasp_time >= 0) a.pick_time = g.grasp_time - t0;
   if (g.grasp_time >= 0 && release_at >= 0) a.place_time = release_at - g.grasp_time;
 }

@@ -51,8 +51,9 @@ struct ClutterAttempt {
   int arm_plans_unreachable = 0;   // paths no shortening made reachable (they ran, counted)
   int arm_ik_held = 0;             // controller ticks that held the last arm target
   int aim_assumed = 0;  // aimed closes at an object the inward rays had not seen (GraspStatus)
-  int return_held = 0;  // ticks the move back to the camera-clear pose held
-  int arm_pixels_in_boxes = 0;      // robot pixels inside the detection boxes of its picture
+  int aim_circle_limited = 0;   // aimed closes at a clamped or off-palm-ray circle (GraspStatus)
+  int return_held = 0;          // ticks the move back to the camera-clear pose held
+  int arm_pixels_in_boxes = 0;  // robot pixels inside the detection boxes of its picture
   bool return_joint_space = false;  // no Cartesian path home was reachable: moved in joint space
   // the target's end: bin | shelf | shelf_fallen | elsewhere (none for a false positive)
   std::string object_end = "none";

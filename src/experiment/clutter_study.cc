@@ -93,7 +93,8 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
                   {"retries", s.retries},
                   {"objects_given_up", s.gave_up},
                   {"arm_pixels_in_detection_boxes", s.arm_pixels_in_boxes},
-                  {"aims_at_an_unseen_object", s.aim_assumed}};
+                  {"aims_at_an_unseen_object", s.aim_assumed},
+                  {"aims_at_a_limited_circle", s.aim_circle_limited}};
   nlohmann::ordered_json paper;
   paper["attempts"] = 117;
   paper["successes"] = 106;
@@ -117,7 +118,8 @@ const char* const kClutterCsvHeader =
     "true_z,target_error_mm,outcome,success,pick_s,place_s,regrasps,trigger,fault,"
     "approach_yaw_deg,approach_distance_m,transit,retry,regrasp_kinds,trigger_hits,arm_plans_"
     "unreachable,"
-    "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up,aim_assumed";
+    "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up,aim_assumed,"
+    "aim_circle_limited";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
   std::ostringstream r;
@@ -133,7 +135,8 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << fmt(a.approach_distance, 3) << ',' << a.transit << ',' << a.retry << ',' << a.regrasp_kinds
     << ',' << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
     << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.arm_pixels_in_boxes << ','
-    << a.object_end << ',' << (a.gave_up ? 1 : 0) << ',' << a.aim_assumed;
+    << a.object_end << ',' << (a.gave_up ? 1 : 0) << ',' << a.aim_assumed << ','
+    << a.aim_circle_limited;
   return r.str();
 }
 
@@ -154,6 +157,7 @@ ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
     s.retries += a.retry > 0;
     s.gave_up += a.gave_up;
     s.aim_assumed += a.aim_assumed;
+    s.aim_circle_limited += a.aim_circle_limited;
     if (a.target_error >= 0) {
       error += a.target_error;
       ++located;
@@ -387,12 +391,14 @@ void print_clutter_table(std::FILE* out, const ClutterSummary& s) {
                s.mean_time, s.mean_pick, s.mean_place, kPaperTime, kPaperPick, kPaperPlace);
   std::fprintf(out, "  mean target error (horizontal, vs the true centre): %.1f mm\n",
                s.mean_target_error * 1e3);
-  std::fprintf(out,
-               "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d moves "
-               "home in joint space, %d retries with a turned approach, %d objects given up, %d "
-               "arm pixels in detection boxes, %d aims at an object the inward rays had not seen\n",
-               s.arm_plans_unreachable, s.arm_ik_held, s.home_joint_moves, s.retries, s.gave_up,
-               s.arm_pixels_in_boxes, s.aim_assumed);
+  std::fprintf(
+      out,
+      "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d moves "
+      "home in joint space, %d retries with a turned approach, %d objects given up, %d "
+      "arm pixels in detection boxes, %d aims at an object the inward rays had not seen, %d "
+      "aims at a seen circle that had to be limited\n",
+      s.arm_plans_unreachable, s.arm_ik_held, s.home_joint_moves, s.retries, s.gave_up,
+      s.arm_pixels_in_boxes, s.aim_assumed, s.aim_circle_limited);
   for (const std::string& e : s.scene_ends) std::fprintf(out, "  %s\n", e.c_str());
 }
 

@@ -48,6 +48,7 @@ struct ClutterSummary {
   int arm_plans_unreachable = 0;
   int arm_ik_held = 0;
   int aim_assumed = 0;
+  int aim_circle_limited = 0;
   int home_joint_moves = 0;  // moves home in joint space: no Cartesian path was reachable
   int retries = 0;
   int gave_up = 0;

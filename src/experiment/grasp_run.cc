@@ -112,6 +112,12 @@ void print_grasp_outcome(std::FILE* out, const TrialResult& r) {
                  "default radius): %d\n",
                  rec.aim_assumed);
   }
+  if (rec.aim_circle_limited > 0) {
+    std::fprintf(out,
+                 "aimed closes whose seen circle was limited (radius clamped to 1-8 cm, or the "
+                 "palm ray beside it): %d\n",
+                 rec.aim_circle_limited);
+  }
   if (rec.arm_ik_held > 0 || rec.arm_plans_unreachable > 0) {
     std::fprintf(out,
                  "arm: %d controller ticks held the last joint target (palm pose out of reach), "

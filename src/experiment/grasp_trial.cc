@@ -188,6 +188,7 @@ void record_controller(const GraspStatus& st, TrialRecord& rec) {
   rec.regrasp_reasons = joined(st.regrasp_reasons, st.regrasps);
   rec.ik_unreachable = st.ik_unreachable;
   rec.aim_assumed = st.aim_assumed;
+  rec.aim_circle_limited = st.aim_circle_limited;
   rec.arm_ik_held = st.arm_ik_held;
   rec.arm_swivel_jumps = st.arm_swivel_jumps;
   rec.arm_plans_unreachable = st.plans_unreachable;

@@ -77,6 +77,7 @@ ControllerSummary summarize_controller(const std::string& name,
     regrasp_sum += r->regrasps;
     s.command_violations += r->command_violations;
     s.aim_assumed += r->aim_assumed;
+    s.aim_circle_limited += r->aim_circle_limited;
     bool clamped = false;
     for (int k = 0; k < hw::kClampKinds; ++k) {
       s.wire_clamps.n[k] += static_cast<std::uint64_t>(r->wire_clamps[k]);
@@ -241,6 +242,7 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     e["peak_grip_force_max_n"] = rounded(c.peak_grip_force_max_n, 3);
     e["command_violations"] = c.command_violations;
     e["aim_assumed"] = c.aim_assumed;
+    e["aim_circle_limited"] = c.aim_circle_limited;
     Json& clamps = e["wire_clamps"];
     for (int k = 0; k < hw::kClampKinds; ++k) {
       clamps[hw::clamp_kind_name(static_cast<hw::ClampKind>(k))] = c.wire_clamps.n[k];
@@ -331,6 +333,12 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
                    "note: %s aimed %d closes at an object its inward rays had not seen (assumed on "
                    "the palm's axis; trials.csv aim_assumed)\n",
                    c.name.c_str(), c.aim_assumed);
+    }
+    if (c.aim_circle_limited > 0) {
+      std::fprintf(out,
+                   "note: %s aimed %d closes at a seen circle it had to limit (radius clamped to "
+                   "1-8 cm, or beside the palm ray; trials.csv aim_circle_limited)\n",
+                   c.name.c_str(), c.aim_circle_limited);
     }
     if (c.command_violations > 0) {
       std::fprintf(out,

@@ -54,6 +54,7 @@ struct ControllerSummary {
   double peak_grip_force_max_n = 0.0;
   int command_violations = 0;  // summed over all trials
   int aim_assumed = 0;         // aimed closes that assumed the object (trials.csv aim_assumed)
+  int aim_circle_limited = 0;  // aimed closes on a clamped or off-ray circle (trials.csv)
   // sim.wire_codecs: command fields saturated at the wire's range ends, summed over all trials
   // by hw::ClampKind, and the trials with any
   hw::ClampCounts wire_clamps;

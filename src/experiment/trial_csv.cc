@@ -230,6 +230,7 @@ std::vector<TrialCsvColumn> make_columns() {
   c.push_back(int_column("arm_swivel_jumps", &R::arm_swivel_jumps));
   c.push_back(int_column("arm_plans_unreachable", &R::arm_plans_unreachable));
   c.push_back(int_column("aim_assumed", &R::aim_assumed));
+  c.push_back(int_column("aim_circle_limited", &R::aim_circle_limited));
   for (int k = 0; k < hw::kClampKinds; ++k) c.push_back(wire_clamps_column(k));
   c.push_back(string_column("stop", &R::stop));
   return c;

@@ -59,6 +59,7 @@ struct TrialRecord {
   double first_contact_time = -1.0;  // [s] first finger-object contact (-1: none)
   int ik_unreachable = 0;            // finger IK targets replaced by the nearest reachable one
   int aim_assumed = 0;  // aimed closes with no circle seen: object assumed on the palm's axis
+  int aim_circle_limited = 0;  // aimed closes whose seen circle was clamped or beside the palm ray
   // the arm: controller ticks that held the last joint target (no swivel reached the palm pose),
   // swivel steps above its rate limit, and planned paths not all reachable (arm_reach.h)
   int arm_ik_held = 0;

@@ -166,6 +166,18 @@ TEST(GraspController, AnAimAtAnObjectTheInwardRaysNeverSawIsCounted) {
   EXPECT_EQ(after_palm_trigger(ControllerKind::kBaseline, 0.2).aim_assumed, 0);
 }
 
+TEST(GraspController, AnAimAtACircleThatHadToBeLimitedIsCounted) {
+  // a circle the rays saw as it is: nothing limited
+  EXPECT_EQ(after_palm_trigger(ControllerKind::kFull, 0.02).aim_circle_limited, 0);
+  // the inward rays' points past each other (each ray reads the tip's whole offset from the
+  // axis): the circle's radius comes out below 1 cm and is clamped, which the aim counts
+  const double d_in = config_of(ControllerKind::kFull).nominal_tip.y;
+  const GraspStatus crossed = after_palm_trigger(ControllerKind::kFull, d_in);
+  ASSERT_EQ(crossed.phase, GraspPhase::kAim);
+  EXPECT_EQ(crossed.aim_assumed, 0);
+  EXPECT_EQ(crossed.aim_circle_limited, 1);
+}
+
 TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
   GraspController c(PlatformGeometry{}, config_of(ControllerKind::kPartial));
   RobotState s = at_home();

@@ -83,6 +83,21 @@ TEST(SeenCircle, AnOffAxisObjectIsNearerThanThePalmReadingPlusItsRadius) {
   EXPECT_EQ(centre_beyond_palm_hit({0.04, 0.03}), 0.0);
 }
 
+TEST(SeenCircle, AClampAndAPalmRayBesideTheCircleAreFlagged) {
+  const Eigen::Vector3d c(0.1, 0.0, 0.0);
+  EXPECT_TRUE(
+      circle_between_tips({on_circle(c, 0.2, M_PI / 2), on_circle(c, 0.2, -M_PI / 2)}, 0.01, 0.08)
+          .radius_clamped);
+  EXPECT_FALSE(
+      circle_between_tips({on_circle(c, 0.03, M_PI / 2), on_circle(c, 0.03, -M_PI / 2)}, 0.01, 0.08)
+          .radius_clamped);
+  // a 2 cm circle 3 cm off the palm's axis: the palm ray passes beside it
+  const SeenCircle off{0.03, 0.02, false};
+  EXPECT_TRUE(palm_ray_beside(off));
+  EXPECT_EQ(centre_beyond_palm_hit(off), 0.0);
+  EXPECT_FALSE(palm_ray_beside(SeenCircle{0.01, 0.02, false}));
+}
+
 TEST(SeenCircle, TheRadiusIsClamped) {
   const Eigen::Vector3d c(0.1, 0.0, 0.0);
   EXPECT_EQ(

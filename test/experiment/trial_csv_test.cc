@@ -64,6 +64,7 @@ TrialRecord awkward(int cell) {
   r.arm_swivel_jumps = 1;
   r.arm_plans_unreachable = 2;
   r.aim_assumed = 1;
+  r.aim_circle_limited = 3;
   r.wire_clamps = {1, 2, 812 + cell, 0, 5};
   return r;
 }
@@ -110,6 +111,7 @@ void expect_same(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.arm_swivel_jumps, b.arm_swivel_jumps);
   EXPECT_EQ(a.arm_plans_unreachable, b.arm_plans_unreachable);
   EXPECT_EQ(a.aim_assumed, b.aim_assumed);
+  EXPECT_EQ(a.aim_circle_limited, b.aim_circle_limited);
   EXPECT_EQ(a.wire_clamps, b.wire_clamps);
 }
 
@@ -131,6 +133,7 @@ TEST(TrialCsv, HeaderIsTheColumnTable) {
             "obj_end_z_mm,obj_end_tilt_deg,obj_end_yaw_deg,place_error_mm,grasp_dx_mm,grasp_dy_mm,"
             "grasp_dz_mm,first_contact_time_s,ik_unreachable,regrasp_reasons,release_contacts,"
             "set_down_mm,arm_ik_held,arm_swivel_jumps,arm_plans_unreachable,aim_assumed,"
+            "aim_circle_limited,"
             "wire_clamps_arm_tau,wire_clamps_arm_gain,wire_clamps_finger_tau,"
             "wire_clamps_finger_gain,wire_clamps_pos_vel,stop");
   const std::vector<std::string> names = split_trial_row(trial_csv_header(), "header");
@@ -213,18 +216,19 @@ TEST(TrialCsv, RowUsesFixedFormats) {
   r.arm_ik_held = 7;
   r.arm_plans_unreachable = 1;
   r.aim_assumed = 5;
+  r.aim_circle_limited = 2;
   r.wire_clamps = {0, 3, 812, 0, 1};
   r.stop = "settled";
   EXPECT_EQ(format_trial_row(r),
             "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3,"
             "512.50,50.00,448.12,-251.00,755.00,1.50,0.00,2.20,120.00,3.46,-1.00,0.9500,2,,4,1.25,"
-            "7,0,1,5,0,3,812,0,1,settled");
+            "7,0,1,5,2,0,3,812,0,1,settled");
   // the sentinels: never lifted, never released, never touched
   TrialRecord none;
   none.controller = "partial";
   EXPECT_EQ(format_trial_row(none),
             "partial,0,0,0,0.00,0.00,0,missed,-1.0000,0.0000,0,,0.000,,,0.000,0,"
-            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0,0,");
+            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0,0,0,");
 }
 
 TEST(TrialCsv, RoundTripsAwkwardStrings) {
