@@ -2,7 +2,7 @@
 // A cheaper way to the same contacts. MuJoCo 2.2.2 sends every geom pair whose bounding spheres
 // overlap to its narrowphase. The table top's sphere (0.64 m) holds the whole hand and forearm,
 // so on every step each robot geom met the table in box-capsule, box-box or (cylinders) libccd's
-// MPR and came back without a contact: about 45 % of the collision time of a grid trial.
+// MPR and came back without a contact (bench/grid_bench.cc measures the trial with and without).
 //
 // The filter keeps MuJoCo's own rule (a pair is tested when contype of one meets conaffinity of
 // the other) and then discards a pair only when it cannot touch: the bounding spheres apart, or
