@@ -6,7 +6,8 @@
     arm_j4  y  at shoulder + 0.30 x (link3)
     arm_j5  y, arm_j6 z, arm_j7 x  at wrist = elbow + 0.30 x (link4)  ->  R_4_7 = Ry Rz Rx
   Inertials: ArmGeometry::link_mass / link_com of platform_geometry.h, except link7, which holds
-  only the wrist-roll actuator + palm (0.9 kg); the two fingers (2 x 0.15 kg) are child bodies.
+  only the wrist-roll actuator, the palm and the finger drives (1.07716 kg); the two fingers
+  (2 x 0.0614 kg, the public hand model's links) are child bodies.
   link7's COM is placed so that the whole gripper (link7 subtree, fingers straight) has its
   1.2 kg at link_com[6] = (0.085, 0, 0), as the controller's lumped model assumes.
 -->
@@ -50,8 +51,8 @@
                 <geom name="wrist_yaw" class="arm_housing" type="cylinder" size="0.026 0.02"/>
 
                 <body name="link7">
-                  <!-- wrist-roll actuator (XM540) + palm only; fingers are child bodies -->
-                  <inertial pos="0.05898 0 0" mass="0.9" diaginertia="0.0017 0.0010 0.0022"/>
+                  <!-- wrist-roll actuator (XM540), palm and finger drives; fingers are child bodies -->
+                  <inertial pos="0.0742745 0 0" mass="1.07716" diaginertia="0.0017 0.0010 0.0022"/>
                   <joint name="arm_j7" class="arm_roll" type="hinge" axis="1 0 0" range="-2.9 2.9"/>
                   <include file="gripper.xml"/>
                 </body>

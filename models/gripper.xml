@@ -8,7 +8,11 @@
   Finger base (abduction axis, y) at palm + (0, +-0.0565, 0); then MCP at +0.0185 x, PIP at
   +0.050, DIP at +0.040, fingertip sphere centre at +0.0325 (distal body frame).
   Flexion axes: left (0,0,-1), right (0,0,1): positive flexion closes both fingers.
-  Masses per finger: base 0.03 + proximal 0.05 + middle 0.04 + distal 0.03 = 0.15 kg.
+  Masses and inertias per link are the group's public hand model's (saloutos/brl_gripper,
+  hand.xml: mcr, mcp, pip, dip + dip_tip): base 0.0107 + proximal 0.0118 + middle 0.0106 +
+  distal 0.0283 = 0.0614 kg per finger (the distal centre of mass on the link's axis, so both
+  fingers stay mirror images). Joint ranges are hand.xml's too: abduction +-1, MCP, PIP and
+  DIP +-pi/2 rad.
 -->
 <mujoco>
   <site name="palm" pos="0.097 0 0" size="0.005" rgba="1 1 0 0.8"/>
@@ -32,20 +36,20 @@
 
   <!-- ============================ LEFT finger (+y) ============================ -->
   <body name="l_base" pos="0.097 0.0565 0" childclass="finger">
-    <inertial pos="0.00925 0 0" mass="0.03" diaginertia="2e-6 3e-6 3e-6"/>
-    <joint name="l_abd" axis="0 1 0" range="-0.5 0.5"/>
+    <inertial pos="0.0074427 0 0" quat="0.707107 -0.000458825 0.000458825 0.707107" mass="0.010716" diaginertia="6.50791e-07 4.9487e-07 3.46479e-07"/>
+    <joint name="l_abd" axis="0 1 0" range="-1.0 1.0"/>
     <geom name="l_base_link" fromto="0 0 0 0.0185 0 0"/>
     <body name="l_proximal" pos="0.0185 0 0">
-      <inertial pos="0.025 0 0" mass="0.05" diaginertia="2e-6 1.1e-5 1.1e-5"/>
-      <joint name="l_mcp" axis="0 0 -1" range="-1.0 1.6"/>
+      <inertial pos="0.015541 0 0" quat="0 0.707107 0 0.707107" mass="0.011831" diaginertia="1.0186e-06 8.576e-07 2.7094e-07"/>
+      <joint name="l_mcp" axis="0 0 -1" range="-1.5708 1.5708"/>
       <geom name="l_proximal_link" fromto="0 0 0 0.050 0 0"/>
       <body name="l_middle" pos="0.050 0 0">
-        <inertial pos="0.02 0 0" mass="0.04" diaginertia="1.5e-6 6e-6 6e-6"/>
-        <joint name="l_pip" axis="0 0 -1" range="-0.3 1.6"/>
+        <inertial pos="0.012348 0 0" quat="0 0.707107 0 0.707107" mass="0.010593" diaginertia="6.35e-07 4.7964e-07 2.2485e-07"/>
+        <joint name="l_pip" axis="0 0 -1" range="-1.5708 1.5708"/>
         <geom name="l_middle_link" fromto="0 0 0 0.040 0 0"/>
         <body name="l_distal" pos="0.040 0 0">
-          <inertial pos="0.022 0 0" mass="0.03" diaginertia="1.5e-6 4e-6 4e-6"/>
-          <joint name="l_dip" axis="0 0 -1" range="-0.3 1.6"/>
+          <inertial pos="0.02239 0 0" quat="0.559785 0.00180072 -0.00151435 0.828635" mass="0.028278" diaginertia="1.18481e-06 1.169e-06 9.71445e-07"/>
+          <joint name="l_dip" axis="0 0 -1" range="-1.5708 1.5708"/>
           <geom name="l_distal_link" fromto="0 0 0 0.0225 0 0"/>
           <geom name="l_tip" class="fingertip" pos="0.0325 0 0"/>
           <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = -y_link, y_f = +z_link -->
@@ -60,20 +64,20 @@
 
   <!-- ============================ RIGHT finger (-y) =========================== -->
   <body name="r_base" pos="0.097 -0.0565 0" childclass="finger">
-    <inertial pos="0.00925 0 0" mass="0.03" diaginertia="2e-6 3e-6 3e-6"/>
-    <joint name="r_abd" axis="0 1 0" range="-0.5 0.5"/>
+    <inertial pos="0.0074427 0 0" quat="0.707107 -0.000458825 0.000458825 0.707107" mass="0.010716" diaginertia="6.50791e-07 4.9487e-07 3.46479e-07"/>
+    <joint name="r_abd" axis="0 1 0" range="-1.0 1.0"/>
     <geom name="r_base_link" fromto="0 0 0 0.0185 0 0"/>
     <body name="r_proximal" pos="0.0185 0 0">
-      <inertial pos="0.025 0 0" mass="0.05" diaginertia="2e-6 1.1e-5 1.1e-5"/>
-      <joint name="r_mcp" axis="0 0 1" range="-1.0 1.6"/>
+      <inertial pos="0.015541 0 0" quat="0 0.707107 0 0.707107" mass="0.011831" diaginertia="1.0186e-06 8.576e-07 2.7094e-07"/>
+      <joint name="r_mcp" axis="0 0 1" range="-1.5708 1.5708"/>
       <geom name="r_proximal_link" fromto="0 0 0 0.050 0 0"/>
       <body name="r_middle" pos="0.050 0 0">
-        <inertial pos="0.02 0 0" mass="0.04" diaginertia="1.5e-6 6e-6 6e-6"/>
-        <joint name="r_pip" axis="0 0 1" range="-0.3 1.6"/>
+        <inertial pos="0.012348 0 0" quat="0 0.707107 0 0.707107" mass="0.010593" diaginertia="6.35e-07 4.7964e-07 2.2485e-07"/>
+        <joint name="r_pip" axis="0 0 1" range="-1.5708 1.5708"/>
         <geom name="r_middle_link" fromto="0 0 0 0.040 0 0"/>
         <body name="r_distal" pos="0.040 0 0">
-          <inertial pos="0.022 0 0" mass="0.03" diaginertia="1.5e-6 4e-6 4e-6"/>
-          <joint name="r_dip" axis="0 0 1" range="-0.3 1.6"/>
+          <inertial pos="0.02239 0 0" quat="0.559785 0.00180072 -0.00151435 0.828635" mass="0.028278" diaginertia="1.18481e-06 1.169e-06 9.71445e-07"/>
+          <joint name="r_dip" axis="0 0 1" range="-1.5708 1.5708"/>
           <geom name="r_distal_link" fromto="0 0 0 0.0225 0 0"/>
           <geom name="r_tip" class="fingertip" pos="0.0325 0 0"/>
           <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = +y_link, y_f = -z_link -->

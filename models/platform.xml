@@ -40,8 +40,10 @@
       <default class="finger">
         <joint limited="true" armature="0.0022" damping="0.1" frictionloss="0.04"/>
         <!-- 7075 aluminium; masses are set by explicit <inertial>s, density only matters
-             if someone deletes them. -->
-        <geom type="capsule" size="0.006" density="2810" rgba="0.78 0.80 0.83 1"/>
+             if someone deletes them. Links are capsules of radius 10 mm: the group's own
+             primitive stand-ins for its link meshes (hand.xml's commented capsules, 20 mm thick;
+             the meshes are 20-24 mm tall). -->
+        <geom type="capsule" size="0.010" density="2810" rgba="0.78 0.80 0.83 1"/>
       </default>
       <default class="fingertip">
         <geom type="sphere" size="0.010" condim="4" friction="1.0 0.005 0.0001"

@@ -10,7 +10,7 @@ model:
 object:
   kind: cup
   mass: 0.12
-  friction: 0.8
+  friction: 1.0
 task:
   target_xy: [0.55, 0.0]
   place_xy: [0.45, -0.25]

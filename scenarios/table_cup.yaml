@@ -20,4 +20,4 @@ object:
   kind: cup
   offset: [0.0, 0.0]
   mass: 0.12
-  friction: 0.8
+  friction: 1.0

@@ -25,11 +25,17 @@ rows=(
   "surface_mu_lo|object-table friction 0.3|scene.surface_friction=0.3"
   "surface_mu_hi|object-table friction 0.5|scene.surface_friction=0.5"
   "finger_mu_lo|cup-finger friction 0.6|object.friction=0.6"
-  "finger_mu_hi|cup-finger friction 1.0|object.friction=1.0"
+  "finger_mu_mid|cup-finger friction 0.8|object.friction=0.8"
   "depth_lo|nominal grasp depth 95 mm|task.grasp_depth=0.095"
   "depth_hi|nominal grasp depth 112 mm|task.grasp_depth=0.112"
-  "set_down_lo|set-down tolerance 3 cm|task.set_down_tolerance=0.03"
-  "set_down_hi|set-down tolerance 8 cm|task.set_down_tolerance=0.08"
+  "approach_0.15|approach 0.15 m|task.approach_distance=0.15"
+  "approach_0.20|approach 0.20 m|task.approach_distance=0.20"
+  "approach_0.35|approach 0.35 m|task.approach_distance=0.35"
+  "gap_0.135|reflex opening 0.135 m|pose.reflex_gap=0.135"
+  "gap_0.16|reflex opening 0.16 m|pose.reflex_gap=0.16"
+  "heading_demo|reflex distal links 0.5 rad outward (the demo's)|pose.reflex_heading=-0.5"
+  "mass_0.03|cup mass 0.03 kg|object.mass=0.03"
+  "tof_noise_0|no ToF noise|sensors.tof_noise_std=0"
   "squeeze_lo|squeeze force 5 N|grasp.squeeze_force=5"
   "squeeze_hi|squeeze force 10 N|grasp.squeeze_force=10"
   "table1_k10|field stiffnesses 10x Table I|reflex.k_out=200 reflex.k_fwd=300 reflex.k_in=120"
@@ -46,8 +52,8 @@ rows=(
 table="$out/sensitivity.md"
 mkdir -p "$out"
 {
-  echo "| varied | baseline [mm²] | partial [mm²] | full [mm²] | partial/baseline | full/baseline | order |"
-  echo "|---|---|---|---|---|---|---|"
+  echo "| varied | baseline [mm²] | partial [mm²] | full [mm²] | partial/baseline | full/baseline | full/partial | order |"
+  echo "|---|---|---|---|---|---|---|---|"
 } >"$table.tmp"
 for entry in "${rows[@]}"; do
   IFS='|' read -r name what sets <<<"$entry"
@@ -59,7 +65,7 @@ for entry in "${rows[@]}"; do
     [(if $f > $p then "full > partial" elif $f == $p then "full = partial" else "full < partial" end),
      (if $p > $b then "partial > baseline" elif $p == $b then "partial = baseline" else "partial < baseline" end)]
     | join(", ")')
-  echo "| $what | $b | $p | $f | $(rel "$p" "$b") | $(rel "$f" "$b") | $order |" >>"$table.tmp"
+  echo "| $what | $b | $p | $f | $(rel "$p" "$b") | $(rel "$f" "$b") | $(rel "$f" "$p") | $order |" >>"$table.tmp"
 done
 mv "$table.tmp" "$table"
 cat "$table"

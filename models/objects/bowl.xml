@@ -6,54 +6,54 @@
      mm; cylinder-box is single-point in MuJoCo 2.2.2, see cup.xml); disc and walls are raised
      1 mm / 2.4 mm so they do not touch the table as well. -->
 <mujoco>
-  <geom type="cylinder" size="0.050 0.004" pos="0 0 -0.025" mass="0.06" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="cylinder" size="0.050 0.004" pos="0 0 -0.025" mass="0.06" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="0.04800 0.00000 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.04800 0.00000 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="0.03394 0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.03394 0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="0.00000 0.04800 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.00000 0.04800 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="-0.03394 0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="-0.03394 0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="-0.04800 0.00000 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="-0.04800 0.00000 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="-0.03394 -0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="-0.03394 -0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="0.00000 -0.04800 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.00000 -0.04800 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
-  <geom type="sphere" size="0.002" pos="0.03394 -0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.03394 -0.03394 -0.028" mass="0.00125" friction="0.7 0.02 0.0001" condim="6" priority="1"
         rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.06250 0.00000 0.00240" xyaxes="0.92308 0.00000 -0.38462 0.00000 1.00000 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.05774 0.02392 0.00240" xyaxes="0.85281 0.35325 -0.38462 -0.38268 0.92388 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.04419 0.04419 0.00240" xyaxes="0.65271 0.65271 -0.38462 -0.70711 0.70711 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.02392 0.05774 0.00240" xyaxes="0.35325 0.85281 -0.38462 -0.92388 0.38268 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.00000 0.06250 0.00240" xyaxes="0.00000 0.92308 -0.38462 -1.00000 0.00000 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.02392 0.05774 0.00240" xyaxes="-0.35325 0.85281 -0.38462 -0.92388 -0.38268 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.04419 0.04419 0.00240" xyaxes="-0.65271 0.65271 -0.38462 -0.70711 -0.70711 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.05774 0.02392 0.00240" xyaxes="-0.85281 0.35325 -0.38462 -0.38268 -0.92388 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.06250 0.00000 0.00240" xyaxes="-0.92308 0.00000 -0.38462 0.00000 -1.00000 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.05774 -0.02392 0.00240" xyaxes="-0.85281 -0.35325 -0.38462 0.38268 -0.92388 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.04419 -0.04419 0.00240" xyaxes="-0.65271 -0.65271 -0.38462 0.70711 -0.70711 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="-0.02392 -0.05774 0.00240" xyaxes="-0.35325 -0.85281 -0.38462 0.92388 -0.38268 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.00000 -0.06250 0.00240" xyaxes="0.00000 -0.92308 -0.38462 1.00000 0.00000 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.02392 -0.05774 0.00240" xyaxes="0.35325 -0.85281 -0.38462 0.92388 0.38268 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.04419 -0.04419 0.00240" xyaxes="0.65271 -0.65271 -0.38462 0.70711 0.70711 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
   <geom type="box" size="0.003 0.0135 0.0325" pos="0.05774 -0.02392 0.00240" xyaxes="0.85281 -0.35325 -0.38462 0.38268 0.92388 0.00000" mass="0.01125"
-        friction="0.7 0.02 0.0001" condim="4" priority="1" rgba="0.95 0.85 0.45 1"/>
+        friction="0.7 0.02 0.0001" condim="6" priority="1" rgba="0.95 0.85 0.45 1"/>
 </mujoco>

@@ -9,23 +9,23 @@
      bottom. priority="1": the object's friction is its friction against the hand; the support
      surfaces (priority 2, scene.surface_friction) set theirs against every object. -->
 <mujoco>
-  <geom type="cylinder" size="0.0325 0.0545" pos="0 0 0.0005" mass="0.11" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="cylinder" size="0.0325 0.0545" pos="0 0 0.0005" mass="0.11" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="0.03050 0.00000 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.03050 0.00000 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="0.02157 0.02157 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.02157 0.02157 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="0.00000 0.03050 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.00000 0.03050 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="-0.02157 0.02157 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="-0.02157 0.02157 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="-0.03050 0.00000 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="-0.03050 0.00000 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="-0.02157 -0.02157 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="-0.02157 -0.02157 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="0.00000 -0.03050 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.00000 -0.03050 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
-  <geom type="sphere" size="0.002" pos="0.02157 -0.02157 -0.053" mass="0.00125" friction="0.8 0.02 0.0001" condim="4" priority="1"
+  <geom type="sphere" size="0.002" pos="0.02157 -0.02157 -0.053" mass="0.00125" friction="1.0 0.02 0.0001" condim="6" priority="1"
         rgba="0.85 0.25 0.20 1"/>
   <!-- rim band, visual only -->
   <geom type="cylinder" size="0.0330 0.004" pos="0 0 0.051" contype="0" conaffinity="0"

@@ -42,7 +42,8 @@ FingerIkResult nearest_within_limits(const FingerGeometry& g, Finger finger, dou
                                      double tip_y, double preferred) {
   constexpr double kHeadingWeight = 1e-4;  // [m/rad]: 1 rad of heading weighs like 0.1 mm
   constexpr double kDamping = 1e-8;
-  constexpr int kGrid = 4;  // starts per joint
+  constexpr int kGrid =
+      5;  // starts per joint (hand.xml's +-pi/2 ranges: 4 missed the best by 3 mm)
   auto clamp_to_limits = [&](FingerVector& q) {
     for (int j = 0; j < kFingerJointsPerFinger; ++j)
       q[j] = std::clamp(q[j], g.q_min[j], g.q_max[j]);

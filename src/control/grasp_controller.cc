@@ -106,6 +106,11 @@ GraspController::GraspController(const PlatformGeometry& geometry,
     const FingerIkResult r = solve_finger_ik_within_limits(geometry_.finger, f, t.x, y, t.heading);
     nominal_q_[f] = r.q;
     if (!r.reachable) ++nominal_unreachable_;
+    const TipTarget& w = config_.release_tip;
+    const FingerIkResult open =
+        solve_finger_ik_within_limits(geometry_.finger, f, w.x, finger_side(f) * w.y, w.heading);
+    release_q_[f] = open.q;
+    if (!open.reachable) ++nominal_unreachable_;
   }
   open_q_ = nominal_q_;
 }
@@ -509,9 +514,18 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
     case GraspPhase::kPlace:
       step_carry(t);
       break;
-    case GraspPhase::kRelease:
-      if (t - phase_start_ >= config_.task.release_time) begin_retract(t, false);
+    case GraspPhase::kRelease: {
+      // the hand withdraws once it has opened and neither tip still presses on the object (at
+      // most twice the opening time: a tip that reads a force it cannot shed is not waited on)
+      const double open_for = t - phase_start_;
+      const bool pressed = std::abs(sensors.tip[kLeft].force[2]) > config_.reflex.gamma_f ||
+                           std::abs(sensors.tip[kRight].force[2]) > config_.reflex.gamma_f;
+      if (open_for >= config_.task.release_time &&
+          (!pressed || open_for >= 2.0 * config_.task.release_time)) {
+        begin_retract(t, false);
+      }
       break;
+    }
     case GraspPhase::kRetract:
       if (t - trajectory_t0_ >= trajectory_.duration()) {
         status_.phase = retract_failed_ ? GraspPhase::kFailed : GraspPhase::kDone;
@@ -618,6 +632,7 @@ void GraspController::step_carry(double t) {
   const double tt = t - trajectory_t0_;
   if (tt >= trajectory_.duration()) {
     finger_mode_ = FingerMode::kOpen;
+    open_q_ = release_q_;
     enter(GraspPhase::kRelease, t);
   } else if (tt >= trajectory_.segment_start_time(trajectory_.size() - 1)) {
     status_.phase = GraspPhase::kPlace;

@@ -130,7 +130,8 @@ class GraspController final : public Controller {
 
   FingerMode finger_mode_ = FingerMode::kOpenWithFields;
   std::array<FingerVector, 2> nominal_q_{};
-  int nominal_unreachable_ = 0;  // nominal tips out of reach (counted into every trial)
+  std::array<FingerVector, 2> release_q_{};  // the hand opened at the place (config.release_tip)
+  int nominal_unreachable_ = 0;              // nominal tips out of reach (counted into every trial)
   // re-grasp execution
   RegraspPlan plan_{};
   int plan_waypoint_ = 0;

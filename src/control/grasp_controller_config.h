@@ -71,13 +71,22 @@ struct GraspParams {
 };
 
 // The two nominal hand poses of Fig. 3 (scenario keys pose.*): the baseline's gap is the
-// object's width plus a clearance; the reflex controllers open wider. nominal_tip() (home_pose.h)
-// makes GraspControllerConfig::nominal_tip of them.
+// object's width plus a clearance; the reflex controllers open wider, their fingertips where the
+// group's public potential-field demo opens them (saloutos/brl_gripper,
+// finger_demos/potential_fields.py: MCR, MCP, PIP, DIP = 0, 0.4, -1.1, 1.2 rad in hand.xml's
+// convention puts the tip centres 123.7 mm ahead of the finger bases at +-65.8 mm, a 111.6 mm
+// surface gap). The demo also turns its distal links 0.5 rad outward; the wide pose keeps them
+// on the base-to-tip line instead (README, "The open pose": turned outward, the forward rays
+// splay 29 deg and beta_occlude fires on cups beside the hand). nominal_tip() (home_pose.h) makes
+// GraspControllerConfig::nominal_tip of them.
 struct NominalPoses {
   double baseline_object_width = 0.065;  // [m] the width the planner hands the baseline
   double baseline_clearance = 0.010;     // [m] added to it
-  double reflex_gap = 0.16;              // [m] fingertip surface gap of the wide pose
-  double tip_x = 0.12;                   // [m] fingertip centres ahead of the palm
+  double reflex_gap = 0.1116;            // [m] fingertip surface gap of the wide pose (the demo's)
+  // [rad] the wide pose's distal heading (positive towards the other finger): the base-to-tip
+  // direction of the demo's tip, atan2(56.5 - 65.8, 123.7) mm; the demo's own is -0.5
+  double reflex_heading = -0.075;
+  double tip_x = 0.1237;  // [m] fingertip centres ahead of the palm (the demo's)
 };
 
 struct GraspControllerConfig {
@@ -91,8 +100,11 @@ struct GraspControllerConfig {
   ArmGains arm;
   FingerGains finger;
   TipTarget nominal_tip{0.13, 0.08, 0.0};  // left tip; the right one is mirrored in y
-  double control_period = 1.0 / 300.0;     // [s] between update() calls: plans are checked at it
-  SwivelPolicy swivel;                     // the arm's redundancy (arm_swivel.h)
+  // the left tip at the place: every controller opens to the wide pose there, clear of the object
+  // it set down, before the hand retracts (the baseline's own pose leaves 5 mm beside a cup)
+  TipTarget release_tip{0.1237, 0.0658, -0.075};
+  double control_period = 1.0 / 300.0;  // [s] between update() calls: plans are checked at it
+  SwivelPolicy swivel;                  // the arm's redundancy (arm_swivel.h)
   // planned paths are slowed until every joint stays under this fraction of its speed limit
   // (arm_reach.h fit_joint_speeds): a transit past the shoulder axis otherwise asks q1 for more
   // than the PD tracks, the palm sags and lags (measured: 9 mm low, j1 2 rad behind)

@@ -1,9 +1,11 @@
 #include "control/home_pose.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "control/arm_ik.h"
+#include "control/arm_swivel.h"
 #include "control/finger_ik.h"
 #include "core/error.h"
 
@@ -24,6 +26,26 @@ std::array<double, kArmJoints> to_joint_array(const ArmVector& q) {
   return out;
 }
 
+Eigen::Vector3d pregrasp_palm(const TaskMotion& task, const std::array<double, 3>& target,
+                              double yaw) {
+  const Eigen::Vector3d axis(std::cos(yaw), std::sin(yaw), 0.0);
+  return Eigen::Vector3d(target.data()) - (task.grasp_depth + task.approach_distance) * axis;
+}
+
+ArmVector pregrasp_arm_q(const ArmGeometry& arm, const SwivelPolicy& swivel,
+                         const Eigen::Vector3d& palm, double yaw) {
+  SwivelSelector selector(swivel);
+  const ArmIkResult r = selector.solve(arm, palm, yaw, 0.0);
+  if (!r.success) {
+    char at[64];
+    std::snprintf(at, sizeof(at), "(%.3f, %.3f, %.3f) m", palm.x(), palm.y(), palm.z());
+    throw ConfigError(std::string("task.approach_distance: the pre-grasp ") + at +
+                      " has no IK solution (" + to_string(r.status) +
+                      "); fix: a shorter approach or a nearer target");
+  }
+  return r.q;
+}
+
 double nominal_gap(const NominalPoses& poses, ControllerKind kind) {
   return kind == ControllerKind::kBaseline ? poses.baseline_object_width + poses.baseline_clearance
                                            : poses.reflex_gap;
@@ -32,8 +54,12 @@ double nominal_gap(const NominalPoses& poses, ControllerKind kind) {
 TipTarget nominal_tip(const FingerGeometry& finger, const NominalPoses& poses,
                       ControllerKind kind) {
   const double tip_y = 0.5 * nominal_gap(poses, kind) + finger.tip_radius;
-  // the fingertip's heading is the base-to-tip direction, so the finger is nearly straight
-  const double heading = std::atan2(finger.base_half_spacing - tip_y, poses.tip_x - finger.base_x);
+  // the wide pose is the demo's, its distal links turned outward; the baseline's fingertip
+  // heads along the base-to-tip direction, so that finger is nearly straight
+  const double heading =
+      kind == ControllerKind::kBaseline
+          ? std::atan2(finger.base_half_spacing - tip_y, poses.tip_x - finger.base_x)
+          : poses.reflex_heading;
   return {poses.tip_x, tip_y, heading};
 }
 

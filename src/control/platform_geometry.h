@@ -48,9 +48,11 @@ struct FingerGeometry {
   double distal = 0.0325;   // DIP -> fingertip sphere centre
   double tip_radius = 0.010;
 
-  // joint limits [rad] in the closing-positive convention (both fingers alike).
-  std::array<double, kFingerJointsPerFinger> q_min = {-0.5, -1.0, -0.3, -0.3};
-  std::array<double, kFingerJointsPerFinger> q_max = {0.5, 1.6, 1.6, 1.6};
+  // joint limits [rad] in the closing-positive convention (both fingers alike): the group's
+  // public hand model (saloutos/brl_gripper, hand.xml): abduction (mcr) +-1, MCP, PIP and DIP
+  // +-pi/2
+  std::array<double, kFingerJointsPerFinger> q_min = {-1.0, -1.5708, -1.5708, -1.5708};
+  std::array<double, kFingerJointsPerFinger> q_max = {1.0, 1.5708, 1.5708, 1.5708};
   // XM430-W350 stall torque at 12 V [N m], per motor.
   double motor_tau_max = 4.1;
   double qd_max = 8.0;

@@ -25,6 +25,7 @@ GraspControllerConfig make_controller_config(const Scenario& s, ControllerKind k
   // Fig. 3: (a) the baseline's gap is the object's width plus a clearance, (b) the reflex
   // controllers' wide pose (control/home_pose.h, so the emulator starts in the same pose)
   c.nominal_tip = nominal_tip(PlatformGeometry{}.finger, s.pose, kind);
+  c.release_tip = nominal_tip(PlatformGeometry{}.finger, s.pose, ControllerKind::kFull);
   return c;
 }
 

@@ -68,7 +68,13 @@ GraspTrialRunner::GraspTrialRunner(const mjModel* model, const Scenario& s)
   goal_.place = {s.task.place_xy[0], s.task.place_xy[1], centre_z};
   goal_.approach_yaw = s.task.approach_yaw;
   goal_.id = 1;
-  home_q_ = to_joint_array(home_arm_q(PlatformGeometry{}.arm, s.arm.home_palm, s.arm.home_yaw));
+  const PlatformGeometry geometry;
+  start_q_ =
+      to_joint_array(s.task.start_at_pregrasp
+                         ? pregrasp_arm_q(geometry.arm, GraspControllerConfig{}.swivel,
+                                          pregrasp_palm(s.task, goal_.target, goal_.approach_yaw),
+                                          goal_.approach_yaw)
+                         : home_arm_q(geometry.arm, s.arm.home_palm, s.arm.home_yaw));
 }
 
 namespace {
@@ -231,7 +237,9 @@ void record_end(const Scenario& s, const Goal& goal, const SimBackend& backend, 
   e.resting = std::abs(end.pos[2] - watch.start().pos[2]) < 0.01;
   e.upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
   e.set_down = watch.release_seen() && rec.set_down_mm <= s.task.set_down_tolerance * 1e3;
+  e.released = watch.release_seen();
   rec.outcome = classify_trial(e);
+  rec.set_down = set_down_after(e) ? 1 : 0;
   if (e.sim_fault) rec.fault = backend.fault();
   rec.success = rec.outcome == TrialOutcome::kSuccess;
 }
@@ -250,7 +258,7 @@ TrialResult GraspTrialRunner::run(ControllerKind kind, const std::array<double, 
   // controller's nominal pose
   SimBackend backend(model_, s, seed);
   place_trial_object(backend, s, goal_, offset, seed);
-  backend.reset(home_q_, open_hand_q(geometry.finger, config.nominal_tip));
+  backend.reset(start_q_, open_hand_q(geometry.finger, config.nominal_tip));
   backend.configure();
   backend.activate();
   if (on_backend) on_backend(backend);

@@ -44,12 +44,14 @@ class GraspTrialRunner {
 
   // The goal every trial is commanded: the nominal location at the object's centre height.
   const Goal& goal() const { return goal_; }
+  // The arm at the trial's start: at the pre-grasp (task.start_at_pregrasp) or at arm.home_palm.
+  const std::array<double, kArmJoints>& start_q() const { return start_q_; }
 
  private:
   const mjModel* model_;
   Scenario scenario_;
   Goal goal_;
-  std::array<double, kArmJoints> home_q_{};
+  std::array<double, kArmJoints> start_q_{};
 };
 
 // Seed of one trial, from the study seed, the controller and the cell (independent of --jobs

@@ -29,22 +29,41 @@ const AreaIncrease* find_increase(const StudySummary& s, const std::string& num,
 }
 
 struct PanelSets {
-  std::set<GridCell> success, tried;
+  std::set<GridCell> success, tried, inside;
 };
+
+// a cell that is not a trial (the object started inside the hand): pale, cross-hatched
+void hatch_inside(cairo_t* cr, double x0, double y0, double x1, double y1) {
+  cairo_set_source_rgb(cr, 0.95, 0.95, 0.95);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+  cairo_set_line_width(cr, 0.7);
+  for (const double f : {0.0, 0.5}) {
+    cairo_move_to(cr, x0 + f * (x1 - x0), y1);
+    cairo_line_to(cr, x1, y0 + f * (y1 - y0));
+    cairo_move_to(cr, x0, y1 - f * (y1 - y0));
+    cairo_line_to(cr, x1 - f * (x1 - x0), y0);
+  }
+  cairo_stroke(cr);
+}
 
 // the area and its increase over the baseline, as in the paper's caption, and the counts under it
 void draw_panel_title(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay, int p) {
   const std::string& name = lay.panels()[p];
   const ControllerSummary* c = s.find(name);
   const double cx = lay.panel_left(p) + 0.5 * lay.panel_width();
-  std::string title = name + ": " + format_number("%.0f", c->area_mm2) + " mm\u00b2";
+  std::string title =
+      lay.title_prefix() + name + ": " + format_number("%.0f", c->area_mm2) + " mm\u00b2";
   if (const AreaIncrease* a = find_increase(s, name, "baseline")) {
     title += " (" + format_number("%+.1f%%", a->pct) + ")";
   }
   set_colour(cr, {0, 0, 0});
   figure_font(cr, 18, true);
   text_at(cr, cx, 26, title, 0.5);
-  std::string sub = std::to_string(c->successes) + " of " + std::to_string(c->trials) + " trials";
+  const int inside = static_cast<int>(c->inside_hand_cells.size());
+  std::string sub =
+      std::to_string(c->successes) + " of " + std::to_string(c->trials - inside) + " trials";
   for (const AreaIncrease& a : s.increases) {
     if (a.valid && a.num == name && a.den != "baseline") {
       sub += ", " + format_number("%+.1f%%", a.pct) + " vs " + a.den;
@@ -78,7 +97,9 @@ void draw_cells(cairo_t* cr, const StudyInfo& info, const GridFigureLayout& lay,
       set_colour(cr, cell_colour(lay, p, sets, cell));
       cairo_rectangle(cr, tl[0], tl[1], br[0] - tl[0], br[1] - tl[1]);
       cairo_fill(cr);
-      if (sets[p].tried.count(cell) == 0) {
+      if (sets[p].inside.count(cell) > 0) {
+        hatch_inside(cr, tl[0], tl[1], br[0], br[1]);
+      } else if (sets[p].tried.count(cell) == 0) {
         // not run (an interrupted study): a diagonal hatch, so it is not read as a failure.
         cairo_set_source_rgb(cr, 0.65, 0.65, 0.65);
         cairo_set_line_width(cr, 0.8);
@@ -182,11 +203,11 @@ void draw_panel(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
 }
 
 void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay,
-                 const GridFigureOptions& options, bool any_not_run) {
+                 const GridFigureOptions& options, bool any_not_run, bool any_inside) {
   struct Item {
     Rgb colour;
     std::string label;
-    int kind;  // 0 swatch, 1 dot, 2 hatched
+    int kind;  // 0 swatch, 1 dot, 2 hatched, 3 cross-hatched
   };
   std::vector<Item> items;
   for (std::size_t j = 0; j < lay.panels().size(); ++j) {
@@ -196,9 +217,11 @@ void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay
   items.push_back({kNominalColour, "nominal location", 0});
   items.push_back({kFailureColour, "failure", 0});
   if (any_not_run) items.push_back({kFailureColour, "not run", 2});
+  if (any_inside) items.push_back({{0.95, 0.95, 0.95}, "inside the hand at the start", 3});
   if (!options.finger_bases_mm.empty()) items.push_back({kFingerBaseColour, "finger base", 1});
-  const std::string note =
-      format_number("%.1f mm grid", s.info.step_mm) + " \u00b7 " + s.info.scenario;
+  const std::string note = format_number("%.1f mm grid", s.info.step_mm) + " \u00b7 " +
+                           s.info.scenario +
+                           (options.caption.empty() ? "" : " \u00b7 " + options.caption);
 
   figure_font(cr, 13, false);
   constexpr double kBox = 14.0, kGap = 8.0, kSpace = 26.0;
@@ -219,7 +242,9 @@ void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay
       cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
       cairo_set_line_width(cr, 0.8);
       cairo_stroke(cr);
-      if (it.kind == 2) {
+      if (it.kind == 3) {
+        hatch_inside(cr, x, y - kBox + 4, x + kBox, y + 4);
+      } else if (it.kind == 2) {
         cairo_move_to(cr, x, y + 4);
         cairo_line_to(cr, x + kBox, y - kBox + 4);
         cairo_stroke(cr);
@@ -233,23 +258,41 @@ void draw_legend(cairo_t* cr, const StudySummary& s, const GridFigureLayout& lay
   text_at(cr, x, y + 2, note, 0.0);
 }
 
-void draw_figure(cairo_t* cr, const StudySummary& s, const GridFigureOptions& options) {
-  // on the white page of write_figure_files
+// one row of panels, a controller each (GridFigureOptions::title_prefix before each title)
+void draw_row(cairo_t* cr, const StudySummary& s, const GridFigureOptions& options, bool legend) {
   const GridFigureLayout lay(s, options);
   std::vector<PanelSets> sets;
-  bool any_not_run = false;
+  bool any_not_run = false, any_inside = false;
   for (const std::string& n : lay.panels()) {
     const ControllerSummary* c = s.find(n);
     PanelSets ps;
     ps.success.insert(c->success_cells.begin(), c->success_cells.end());
     ps.tried.insert(c->tried_cells.begin(), c->tried_cells.end());
+    ps.inside.insert(c->inside_hand_cells.begin(), c->inside_hand_cells.end());
+    any_inside = any_inside || !c->inside_hand_cells.empty();
     any_not_run = any_not_run || !c->complete;
     sets.push_back(std::move(ps));
   }
   for (int p = 0; p < static_cast<int>(lay.panels().size()); ++p) {
     draw_panel(cr, s, lay, p, sets, options);
   }
-  draw_legend(cr, s, lay, options, any_not_run);
+  if (legend) draw_legend(cr, s, lay, options, any_not_run, any_inside);
+}
+
+// on the white page of write_figure_files: the paper's success (grasped and carried to the place)
+// above, the same trials judged by their set-down below (GridFigureOptions::set_down_row)
+void draw_figure(cairo_t* cr, const StudySummary& s, const GridFigureOptions& options) {
+  if (!options.set_down_row) {
+    draw_row(cr, s, options, true);
+    return;
+  }
+  draw_row(cr, s, options, false);
+  cairo_save(cr);
+  cairo_translate(cr, 0, options.height_px);
+  GridFigureOptions below = options;
+  below.title_prefix = "set down, ";
+  draw_row(cr, set_down_view(s), below, true);
+  cairo_restore(cr);
 }
 
 }  // namespace
@@ -262,7 +305,7 @@ Rgb controller_colour(const std::string& controller) {
 }
 
 GridFigureLayout::GridFigureLayout(const StudySummary& s, const GridFigureOptions& options)
-    : step_mm_(s.info.step_mm) {
+    : title_prefix_(options.title_prefix), step_mm_(s.info.step_mm) {
   for (const ControllerSummary& c : s.controllers) panels_.push_back(c.name);
   std::stable_sort(panels_.begin(), panels_.end(), controller_order_less);
   const StudyInfo& info = s.info;
@@ -297,7 +340,8 @@ std::array<double, 2> GridFigureLayout::cell_center(int panel, int ix, int iy) c
 
 void write_grid_figure(const StudySummary& summary, const GridFigureOptions& options,
                        const std::string& dir) {
-  write_figure_files(dir, "grid", options.width_px, options.height_px,
+  write_figure_files(dir, "grid", options.width_px,
+                     options.height_px * (options.set_down_row ? 2 : 1),
                      [&](cairo_t* cr) { draw_figure(cr, summary, options); });
 }
 

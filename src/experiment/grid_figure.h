@@ -37,6 +37,11 @@ struct GridFigureOptions {
   // sits grasp_depth behind the nominal location and the bases at +-56.5 mm beside it, e.g.
   // {{-grasp_depth, 56.5}, {-grasp_depth, -56.5}}
   std::vector<std::array<double, 2>> finger_bases_mm;
+  // after the grid size and the scenario under the legend, e.g. the approach the study ran
+  std::string caption;
+  // a second row of panels below (height_px more): the successes that were also set down
+  bool set_down_row = false;
+  std::string title_prefix;  // before each panel's title
   int width_px = 1500;
   int height_px = 600;
 };
@@ -55,9 +60,11 @@ class GridFigureLayout {
   double mm_to_page() const { return scale_; }
   double panel_left(int panel) const { return panel * panel_width_; }
   double panel_width() const { return panel_width_; }
+  const std::string& title_prefix() const { return title_prefix_; }
 
  private:
   std::vector<std::string> panels_;
+  std::string title_prefix_;
   double step_mm_ = 12.5;
   double panel_width_ = 0.0;
   double scale_ = 1.0;                      // page units per mm

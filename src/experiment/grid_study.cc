@@ -20,11 +20,13 @@
 #include "core/error.h"
 #include "core/output_path.h"
 #include "experiment/adaptive_sweep.h"
+#include "experiment/figure_text.h"
 #include "experiment/grasp_trial.h"
 #include "experiment/grid_figure.h"
 #include "experiment/model_files_json.h"
 #include "experiment/peak_memory.h"
 #include "experiment/progress_bar.h"
+#include "experiment/start_clearance.h"
 #include "experiment/study_directory.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
@@ -77,12 +79,35 @@ bool same_model_files(const std::vector<ModelFileEntry>& a, const std::vector<Mo
   });
 }
 
+// The row of a cell that is not a trial (experiment/start_clearance.h): nothing ran, the object
+// stayed where it was put.
+TrialResult inside_hand_result(ControllerKind kind, const GridCellSpec& cell,
+                               const GraspTrialRunner& runner) {
+  TrialResult r;
+  TrialRecord& rec = r.record;
+  rec.controller = to_string(kind);
+  rec.dx_mm = cell.dx * 1e3;
+  rec.dy_mm = cell.dy * 1e3;
+  rec.outcome = TrialOutcome::kInsideHand;
+  rec.trigger = "none";
+  rec.obj_start_x_mm = rec.obj_end_x_mm = (runner.goal().target[0] + cell.dx) * 1e3;
+  rec.obj_start_y_mm = rec.obj_end_y_mm = (runner.goal().target[1] + cell.dy) * 1e3;
+  rec.obj_end_z_mm = runner.goal().target[2] * 1e3;
+  rec.place_error_mm = std::hypot(rec.obj_end_x_mm - runner.goal().place[0] * 1e3,
+                                  rec.obj_end_y_mm - runner.goal().place[1] * 1e3);
+  rec.stop = "not_run";
+  return r;
+}
+
 void write_study_outputs(const StudySummary& summary, const Scenario& s, const std::string& dir) {
   write_summary_json(summary, dir);
   GridFigureOptions figure;
   const double depth_mm = s.task.grasp_depth * 1e3;
   const double base_mm = PlatformGeometry{}.finger.base_half_spacing * 1e3;
   figure.finger_bases_mm = {{-depth_mm, base_mm}, {-depth_mm, -base_mm}};
+  figure.set_down_row = true;
+  figure.caption = format_number("%.0f mm approach", s.task.approach_distance * 1e3) +
+                   (s.task.start_at_pregrasp ? ", from rest at its start" : " after the transit");
   write_grid_figure(summary, figure, dir);
 }
 
@@ -204,6 +229,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
     std::size_t next_to_write = 0;
     std::exception_ptr failure;
     auto worker = [&] {
+      StartClearance clearance(model.get(), s, runner.start_q());
       for (std::size_t m = next++; m < n_batch; m = next++) {
         const std::size_t index = index_of(m);
         const std::size_t k = index / n_cells;
@@ -212,8 +238,11 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
         double trial_simulated = 0.0;
         if (!finished.count({ordered[k], cell.cell})) {
           try {
-            TrialResult result =
-                runner.run(kinds[k], {cell.dx, cell.dy}, trial_seed(s.seed, kinds[k], cell.cell));
+            // a cell whose object starts inside the hand is not a trial: a row, not run
+            TrialResult result = clearance.inside_hand(kinds[k], {cell.dx, cell.dy})
+                                     ? inside_hand_result(kinds[k], cell, runner)
+                                     : runner.run(kinds[k], {cell.dx, cell.dy},
+                                                  trial_seed(s.seed, kinds[k], cell.cell));
             result.record.cell = cell.cell;
             result.record.ix = cell.ix;
             result.record.iy = cell.iy;

@@ -99,8 +99,11 @@ ControllerSummary summarize_controller(const std::string& name,
       }
     }
     s.tried_cells.emplace_back(r->ix, r->iy);
+    if (r->outcome == TrialOutcome::kInsideHand) s.inside_hand_cells.emplace_back(r->ix, r->iy);
     if (!r->success) continue;
     ++s.successes;
+    s.set_down += r->set_down;
+    if (r->set_down) s.set_down_cells.emplace_back(r->ix, r->iy);
     if (r->time_to_grasp >= 0.0) {
       ttg_sum += r->time_to_grasp;
       ++ttg_n;
@@ -113,6 +116,8 @@ ControllerSummary summarize_controller(const std::string& name,
   }
   std::sort(s.success_cells.begin(), s.success_cells.end());
   std::sort(s.tried_cells.begin(), s.tried_cells.end());
+  std::sort(s.inside_hand_cells.begin(), s.inside_hand_cells.end());
+  std::sort(s.set_down_cells.begin(), s.set_down_cells.end());
   s.area_mm2 = s.successes * cell_area;
   s.mean_time_to_grasp_s = ttg_n > 0 ? ttg_sum / ttg_n : kNaN;
   s.mean_regrasps = s.trials > 0 ? regrasp_sum / s.trials : kNaN;
@@ -186,6 +191,23 @@ StudySummary summarize_study(std::vector<TrialRecord> rows, const StudyInfo& inf
     out.controllers.push_back(summarize_controller(name, rows, info, out.cell_area_mm2));
   }
 
+  compute_increases(out);
+  return out;
+}
+
+StudySummary set_down_view(const StudySummary& s) {
+  StudySummary out = s;
+  for (ControllerSummary& c : out.controllers) {
+    c.successes = c.set_down;
+    c.success_cells = c.set_down_cells;
+    c.area_mm2 = c.set_down * out.cell_area_mm2;
+  }
+  compute_increases(out);
+  return out;
+}
+
+void compute_increases(StudySummary& out) {
+  out.increases.clear();
   for (const PaperIncrease& p : kPaperIncreases) {
     AreaIncrease inc;
     inc.key = p.key;
@@ -201,7 +223,6 @@ StudySummary summarize_study(std::vector<TrialRecord> rows, const StudyInfo& inf
     }
     out.increases.push_back(inc);
   }
-  return out;
 }
 
 nlohmann::ordered_json summary_to_json(const StudySummary& s) {
@@ -226,11 +247,14 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     Json& e = controllers[c.name];
     e["area_mm2"] = rounded(c.area_mm2, 4);
     e["successes"] = c.successes;
+    e["set_down"] = c.set_down;
+    e["set_down_area_mm2"] = rounded(c.set_down * s.cell_area_mm2, 4);
     e["trials"] = c.trials;
     e["cells_expected"] = c.cells_expected;
     e["complete"] = c.complete;
     e["bounded"] = c.bounded;
     e["border_successes"] = c.border_successes;
+    e["inside_hand_cells"] = c.inside_hand_cells.size();
     Json& outcomes = e["outcomes"];
     for (int i = 0; i < kNumOutcomes; ++i) {
       outcomes[to_string(static_cast<TrialOutcome>(i))] = c.outcome_counts[i];
@@ -280,8 +304,8 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
   std::fprintf(out, "grid study: %s, %.2f mm grid (%g mm^2 per cell), %d x %d cells\n",
                s.info.scenario.c_str(), s.info.step_mm, s.cell_area_mm2,
                s.info.ix_max - s.info.ix_min + 1, s.info.iy_max - s.info.iy_min + 1);
-  std::fprintf(out, "%-10s %7s %9s %12s %12s %9s %8s  %s\n", "controller", "trials", "successes",
-               "area [mm^2]", "paper [mm^2]", "vs paper", "bounded", "failures");
+  std::fprintf(out, "%-10s %7s %7s %9s %12s %12s %9s %8s  %s\n", "controller", "trials", "inside",
+               "successes", "area [mm^2]", "paper [mm^2]", "vs paper", "bounded", "failures");
   for (const ControllerSummary& c : s.controllers) {
     const double paper = paper_area_mm2(c.name);
     char paper_col[32] = "-", vs_col[32] = "-";
@@ -293,13 +317,14 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
     }
     std::string failures;
     for (int i = 1; i < kNumOutcomes; ++i) {
-      if (c.outcome_counts[i] == 0) continue;
+      if (c.outcome_counts[i] == 0 || i == static_cast<int>(TrialOutcome::kInsideHand)) continue;
       if (!failures.empty()) failures += ", ";
       failures += std::string(to_string(static_cast<TrialOutcome>(i))) + " " +
                   std::to_string(c.outcome_counts[i]);
     }
-    std::fprintf(out, "%-10s %7d %9d %12.2f %12s %9s %8s  %s\n", c.name.c_str(), c.trials,
-                 c.successes, c.area_mm2, paper_col, vs_col,
+    const int inside = static_cast<int>(c.inside_hand_cells.size());
+    std::fprintf(out, "%-10s %7d %7d %9d %12.2f %12s %9s %8s  %s\n", c.name.c_str(),
+                 c.trials - inside, inside, c.successes, c.area_mm2, paper_col, vs_col,
                  c.bounded ? (c.complete ? "yes" : "yes*") : "NO", failures.c_str());
   }
   std::fprintf(out, "%-24s %9s %9s\n", "increase", "ours", "paper");
@@ -313,6 +338,17 @@ void print_summary_table(std::FILE* out, const StudySummary& s) {
     if (!c.bounded) {
       std::fprintf(out, "note: %s has %d successes on the grid border: widen the grid\n",
                    c.name.c_str(), c.border_successes);
+    }
+    if (c.successes > 0) {
+      std::fprintf(out,
+                   "note: %s set %d of its %d successes down standing at the place (%.0f mm^2)\n",
+                   c.name.c_str(), c.set_down, c.successes, c.set_down * s.cell_area_mm2);
+    }
+    if (!c.inside_hand_cells.empty()) {
+      std::fprintf(out,
+                   "note: %s: %zu cells start with the object inside the open hand or in its way "
+                   "in: not trials, in no area (outcome inside_hand, hatched)\n",
+                   c.name.c_str(), c.inside_hand_cells.size());
     }
     if (!c.complete) {
       std::fprintf(out, "note: %s ran %d of %d cells (* bounded only among the cells run)\n",

@@ -19,7 +19,7 @@
 
 namespace rg {
 
-inline constexpr int kNumOutcomes = 6;  // TrialOutcome's values
+inline constexpr int kNumOutcomes = 7;  // TrialOutcome's values
 
 // What the rows do not say about the study.
 struct StudyInfo {
@@ -43,7 +43,8 @@ struct ControllerSummary {
   std::string name;
   int trials = 0;
   int successes = 0;
-  double area_mm2 = 0.0;                           // successes * step_mm^2
+  int set_down = 0;       // successes also set down standing at the place (trials.csv set_down)
+  double area_mm2 = 0.0;  // successes * step_mm^2
   std::array<int, kNumOutcomes> outcome_counts{};  // indexed by TrialOutcome
   double mean_time_to_grasp_s = 0.0;  // over successes with a grasp time; NaN when none
   double mean_regrasps = 0.0;         // over all trials; NaN when none
@@ -70,6 +71,9 @@ struct ControllerSummary {
   bool bounded = true;
   std::vector<GridCell> success_cells;  // sorted
   std::vector<GridCell> tried_cells;    // sorted
+  // cells whose object started inside the hand (outcome inside_hand): not trials, in no area
+  std::vector<GridCell> inside_hand_cells;  // sorted
+  std::vector<GridCell> set_down_cells;     // sorted: the successes also set down standing
 };
 
 // num/den area increase in percent; valid only when both controllers ran and den's area > 0.
@@ -100,6 +104,11 @@ double paper_area_mm2(const std::string& controller);
 // finished in. Throws ConfigError for a repeated (controller, cell) or a cell outside the grid
 // (a trials.csv left from another study).
 StudySummary summarize_study(std::vector<TrialRecord> rows, const StudyInfo& info);
+// The same study with "success" read as "set down": each controller's successes, cells and area
+// those it also set down standing at the place (trials.csv set_down), and the increases of those.
+StudySummary set_down_view(const StudySummary& summary);
+// (Re)computes `summary.increases` from its controllers' areas.
+void compute_increases(StudySummary& summary);
 
 // Key order fixed (ordered_json); numbers rounded to fixed decimals; NaN and invalid increases
 // are null. Same rows and info, in any order -> the same bytes.

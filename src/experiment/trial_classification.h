@@ -17,14 +17,19 @@ struct TrialEvidence {
   bool resting = false;             // back at its start height at the end
   bool upright = false;             // within task.upright_tolerance_deg of upright at the end
   bool set_down = false;            // released, and no further than set_down_tolerance from there
+  bool released = false;            // the controller reached the place and began the release
 };
 
-// The paper's success: grasped, then transported to the place position. Here: carried (lifted),
-// still in the hand when the release began, and set down there: resting, standing, and no
-// further than set_down_tolerance from where the release began (not dropped from height, not
-// knocked away by the retracting hand). The first rule that holds decides, in this order: fault,
-// knocked over before a lift, success, dropped (carried or held, then lost), timeout, then missed
+// The paper's success (Sec. V-A): "the gripper must grasp the object and then transport it to a
+// predetermined place position", judged there, before the release: carried (lifted) and still in
+// the hand when the release began at the place. How it was then set down is its own judgement
+// (set_down_after). The first rule that holds decides, in this order: fault, knocked over before
+// a lift, success, dropped (carried or held, then lost before the place), timeout, then missed
 // (standing) or knocked over.
 TrialOutcome classify_trial(const TrialEvidence& e);
+
+// After a success: set down at the place, resting, standing, and no further than
+// set_down_tolerance from where the release began.
+bool set_down_after(const TrialEvidence& e);
 
 }  // namespace rg

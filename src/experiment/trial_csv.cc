@@ -19,8 +19,8 @@ namespace rg {
 
 namespace {
 
-constexpr const char* kOutcomeNames[] = {"success", "missed",  "knocked_over",
-                                         "dropped", "timeout", "sim_fault"};
+constexpr const char* kOutcomeNames[] = {"success", "missed",    "knocked_over", "dropped",
+                                         "timeout", "sim_fault", "inside_hand"};
 constexpr const char* kFix =
     "fix: delete this line (the trial reruns on resume) or use a fresh --out directory";
 
@@ -233,6 +233,7 @@ std::vector<TrialCsvColumn> make_columns() {
   c.push_back(int_column("aim_circle_limited", &R::aim_circle_limited));
   for (int k = 0; k < hw::kClampKinds; ++k) c.push_back(wire_clamps_column(k));
   c.push_back(string_column("stop", &R::stop));
+  c.push_back(int_column("set_down", &R::set_down));
   return c;
 }
 

@@ -20,6 +20,9 @@ enum class TrialOutcome {
   kDropped,      // lifted (or held), then lost, or not set down standing where it was released
   kTimeout,      // the controller did not finish within the trial's time limit
   kSimFault,     // MuJoCo raised a warning (the trial's physics is not trustworthy)
+  // not a trial: the object stood inside the open hand, or in the way it came in, at the start
+  // (experiment/start_clearance.h); not run, and in no area
+  kInsideHand,
 };
 
 const char* to_string(TrialOutcome outcome);
@@ -77,6 +80,10 @@ struct TrialRecord {
   // why the trial ended when it did (experiment/trial_stop.h): its outcome could no longer
   // change, or the time limit
   std::string stop;
+  // after a success: 1 when the object was also set down at the place, resting and standing within
+  // task.upright_tolerance_deg, no further than task.set_down_tolerance from where the release
+  // began (not dropped from height, not dragged by the retracting hand); 0 otherwise
+  int set_down = 0;
 };
 
 }  // namespace rg

@@ -397,6 +397,8 @@ void pose_keys(Keys& k) {
            "added to the baseline's fingertip gap");
   s.number("reflex_gap", &C::reflex_gap, "m", {0, 0.3},
            "fingertip surface gap of the reflex controllers' wide pose");
+  s.number("reflex_heading", &C::reflex_heading, "rad", {-1.5, 1.5},
+           "distal links' heading in the wide pose (positive towards the other finger)");
   s.number("tip_x", &C::tip_x, "m", {0.05, 0.2},
            "fingertip centres ahead of the palm in the nominal poses");
 }
@@ -427,6 +429,9 @@ void task_keys(Keys& k) {
   s.number("release_time", &C::release_time, "s", {0, 10},
            "hand opening time at the place location");
   s.number("retract_distance", &C::retract_distance, "m", {0, 1}, "withdrawal after release");
+  s.flag("start_at_pregrasp", &C::start_at_pregrasp,
+         "a trial starts at rest at the pre-grasp (approach_distance behind the grasp pose), as "
+         "if the arm had come from behind along the approach; else at arm.home_palm");
   s.number("set_down_tolerance", &C::set_down_tolerance, "m", {0, 1},
            "success: object rests within this (xy) of where the release began");
   s.number("upright_tolerance_deg", &C::upright_tolerance_deg, "deg", {0, 90},

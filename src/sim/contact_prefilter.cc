@@ -2,35 +2,10 @@
 
 #include <cmath>
 
+#include "sim/geom_extents.h"
+
 namespace rg {
 namespace {
-
-// Half extents of a box in the geom's frame that encloses it; false when none is known (planes,
-// height fields and meshes, whose frames MuJoCo does not describe in size[]).
-bool local_half_extents(const mjModel* m, int g, double e[3]) {
-  const mjtNum* s = m->geom_size + 3 * g;
-  switch (m->geom_type[g]) {
-    case mjGEOM_SPHERE:
-      e[0] = e[1] = e[2] = s[0];
-      return true;
-    case mjGEOM_CAPSULE:  // radius s[0], half-length s[1] along the frame's z
-      e[0] = e[1] = s[0];
-      e[2] = s[1] + s[0];
-      return true;
-    case mjGEOM_CYLINDER:
-      e[0] = e[1] = s[0];
-      e[2] = s[1];
-      return true;
-    case mjGEOM_ELLIPSOID:
-    case mjGEOM_BOX:
-      e[0] = s[0];
-      e[1] = s[1];
-      e[2] = s[2];
-      return true;
-    default:
-      return false;
-  }
-}
 
 // The separating-axis test of two oriented boxes (Gottschalk, Lin, Manocha 1996): true when an
 // axis separates them by more than `pad`. A and B are the boxes' rotations (MuJoCo's row-major
@@ -100,7 +75,7 @@ int contact_prefilter(const mjModel* m, mjData* d, int g1, int g2) {
     if (t[0] * t[0] + t[1] * t[1] + t[2] * t[2] > reach * reach) return 1;
   }
   double e1[3], e2[3];
-  if (!local_half_extents(m, g1, e1) || !local_half_extents(m, g2, e2)) return 0;
+  if (!geom_local_half_extents(m, g1, e1) || !geom_local_half_extents(m, g2, e2)) return 0;
   // a sphere against the other's box: the exact distance is cheaper than 15 axes (the cup's
   // foot spheres on the table are most of the pairs that reach this far)
   if (m->geom_type[g1] == mjGEOM_SPHERE) {

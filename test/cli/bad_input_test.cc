@@ -93,10 +93,17 @@ std::vector<Case> cases() {
        "--controllers"},
       {"5", "set-up failure (unreachable home) claims nothing",
        [](const fs::path& d, const fs::path&) {
-         return "grid --scenario " + kGrid + kTiny + " --set 'arm.home_palm=[3,3,3]' --out " +
+         return "grid --scenario " + kGrid + kTiny +
+                " --set task.start_at_pregrasp=false --set 'arm.home_palm=[3,3,3]' --out " +
                 (d / "results").string();
        },
        "arm.home_palm"},
+      {"5", "set-up failure (unreachable pre-grasp) claims nothing",
+       [](const fs::path& d, const fs::path&) {
+         return "grid --scenario " + kGrid + kTiny + " --set 'task.target_xy=[1.5,0]' --out " +
+                (d / "results").string();
+       },
+       "pre-grasp"},
       {"5", "broken model claims nothing",
        [](const fs::path& d, const fs::path&) {
          write(d / "broken.xml", "<mujoco><worldbody><geom type=\"nope\"/></worldbody></mujoco>\n");

@@ -40,16 +40,39 @@ TEST(NominalTip, TheReflexControllersOpenToTheWidePose) {
   }
 }
 
-// The heading is the base-to-tip direction: the finger nearly straight, its tip on the line
-// from the base at that heading.
-TEST(NominalTip, HeadsAlongTheBaseToTipLine) {
+// The baseline's heading is the base-to-tip direction: the finger nearly straight, its tip on
+// the line from the base at that heading.
+TEST(NominalTip, TheBaselineHeadsAlongTheBaseToTipLine) {
   const FingerGeometry finger;
-  for (ControllerKind kind : kKinds) {
+  for (ControllerKind kind : {ControllerKind::kBaseline}) {
     const TipTarget tip = nominal_tip(finger, NominalPoses{}, kind);
     const double along = std::hypot(tip.x - finger.base_x, tip.y - finger.base_half_spacing);
     EXPECT_NEAR(finger.base_x + along * std::cos(tip.heading), tip.x, 1e-12) << to_string(kind);
     EXPECT_NEAR(finger.base_half_spacing - along * std::sin(tip.heading), tip.y, 1e-12)
         << to_string(kind);
+  }
+}
+
+// The wide pose puts the fingertips where the group's public potential-field demo opens them
+// (saloutos/brl_gripper, finger_demos/potential_fields.py: MCR, MCP, PIP, DIP = 0, 0.4, -1.1,
+// 1.2 rad in hand.xml's convention, 0, -0.4, 1.1, -1.2 closing-positive), within hand.xml's
+// joint ranges, with the distal link on the base-to-tip line.
+TEST(NominalTip, TheWidePosesTipsAreThePublicDemos) {
+  const FingerGeometry finger;
+  FingerVector demo;
+  demo << 0.0, -0.4, 1.1, -1.2;
+  const TipTarget tip = nominal_tip(finger, NominalPoses{}, ControllerKind::kFull);
+  const std::array<double, kFingerJoints> q = open_hand_q(finger, tip);
+  for (Finger f : {kLeft, kRight}) {
+    const FingerFrames want = finger_forward_kinematics(finger, f, demo);
+    FingerVector got;
+    for (int j = 0; j < kFingerJointsPerFinger; ++j) got[j] = q[f * kFingerJointsPerFinger + j];
+    const FingerFrames have = finger_forward_kinematics(finger, f, got);
+    // the pose keys hold the demo's tip to 0.1 mm
+    EXPECT_NEAR(have.tip.x(), want.tip.x(), 1e-4) << "finger " << f;
+    EXPECT_NEAR(have.tip.y(), want.tip.y(), 1e-4) << "finger " << f;
+    EXPECT_NEAR(finger_heading(got),
+                std::atan2(finger.base_half_spacing - tip.y, tip.x - finger.base_x), 2e-3);
   }
 }
 

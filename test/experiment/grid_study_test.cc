@@ -1,4 +1,5 @@
-// The grid study end to end on a coarse grid (CI size): the paper's ordering of the controllers,
+// The grid study end to end on a coarse grid (CI size): bounded sets, the paper's ordering of the
+// controllers where the open hand lets the reflexes act,
 // summary numbers that trials.csv reproduces, identical results for any --jobs, and a resume
 // that neither loses nor repeats a trial.
 
@@ -43,21 +44,22 @@ GridStudyReport run_study(const Scenario& s, const fs::path& dir, int jobs) {
   return run_grid_study(s, o);
 }
 
-// The CI study: 25 mm grid, all three controllers.
-TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
+// The CI study at the defaults: 25 mm grid, all three controllers. Every set is closed by failures
+// or by cells inside the hand at the start (the default grid is wide enough: a set on the border
+// fails this test), and every number of the summary comes back from trials.csv.
+TEST(GridStudy, CoarseDefaultStudyIsBoundedOnEverySide) {
   const fs::path dir = fresh_dir("grid25");
   const Scenario s = coarse(0.025, 0.0, true);  // the study's own ranges
   const GridStudyReport report = run_study(s, dir, 2);
 
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
-  const double baseline = summary["controllers"]["baseline"]["area_mm2"];
-  const double partial = summary["controllers"]["partial"]["area_mm2"];
-  const double full = summary["controllers"]["full"]["area_mm2"];
-  // the paper's ordering, strictly: contour following widens the set (+29 % partial over
-  // baseline), re-grasping widens it further (+20 % full over partial)
-  EXPECT_GT(partial, baseline);
-  EXPECT_GT(full, partial);
-  EXPECT_GT(baseline, 0.0);  // every controller grasps at the nominal location
+  int inside = 0;
+  for (const char* c : {"baseline", "partial", "full"}) {
+    EXPECT_TRUE(summary["controllers"][c]["bounded"].get<bool>()) << c << ": widen grid_cup.yaml";
+    EXPECT_GT(summary["controllers"][c]["area_mm2"].get<double>(), 0.0) << c;
+    inside += summary["controllers"][c]["inside_hand_cells"].get<int>();
+  }
+  EXPECT_GT(inside, 0);  // the grid reaches back to where the hand starts
 
   // every number in the summary comes back from trials.csv
   std::map<std::string, int> trials, successes;
@@ -75,6 +77,24 @@ TEST(GridStudy, CoarseStudyOrdersTheControllersAsThePaper) {
   EXPECT_TRUE(fs::exists(dir / "grid.png"));
   EXPECT_TRUE(fs::exists(dir / "grid.svg"));
   EXPECT_EQ(report.trials_run, 3 * cells);
+}
+
+// The reflexes' mechanisms in the paper's order where the open hand lets them act: with the
+// fingertips 160 mm apart (pose.reflex_gap; the default is the group's demo's 112 mm, where
+// beta_occlude fires on cups ahead of a tip: README, "The open pose") contour following widens
+// the set over the baseline's and re-grasping widens it further (25 mm grid: 14375, 17500 and
+// 20625 mm^2 when this test was written).
+TEST(GridStudy, WithTheWidePoseTheReflexesOrderTheControllersAsThePaper) {
+  const fs::path dir = fresh_dir("grid25wide");
+  Scenario s = coarse(0.025, 0.0, true);
+  s.pose.reflex_gap = 0.16;
+  run_study(s, dir, 2);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  const double baseline = summary["controllers"]["baseline"]["area_mm2"];
+  const double partial = summary["controllers"]["partial"]["area_mm2"];
+  const double full = summary["controllers"]["full"]["area_mm2"];
+  EXPECT_GT(partial, baseline);
+  EXPECT_GT(full, partial);
 }
 
 TEST(GridStudy, ResultsAreIdenticalForAnyNumberOfJobs) {

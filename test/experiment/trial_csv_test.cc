@@ -58,6 +58,7 @@ TrialRecord awkward(int cell) {
   r.ik_unreachable = cell + 1;
   r.regrasp_reasons = "beyond_tips+straddle";
   r.stop = "settled";
+  r.set_down = 1;
   r.release_contacts = 3;
   r.set_down_mm = 4.5;
   r.arm_ik_held = 12;
@@ -135,7 +136,7 @@ TEST(TrialCsv, HeaderIsTheColumnTable) {
             "set_down_mm,arm_ik_held,arm_swivel_jumps,arm_plans_unreachable,aim_assumed,"
             "aim_circle_limited,"
             "wire_clamps_arm_tau,wire_clamps_arm_gain,wire_clamps_finger_tau,"
-            "wire_clamps_finger_gain,wire_clamps_pos_vel,stop");
+            "wire_clamps_finger_gain,wire_clamps_pos_vel,stop,set_down");
   const std::vector<std::string> names = split_trial_row(trial_csv_header(), "header");
   const std::vector<TrialCsvColumn>& columns = trial_csv_columns();
   ASSERT_EQ(names.size(), columns.size());
@@ -151,6 +152,7 @@ TEST(TrialCsv, EachColumnRoundTripsItsField) {
   full.outcome = TrialOutcome::kSuccess;
   full.time_to_grasp = 2.5;
   full.wire_clamps[3] = 4;
+  full.set_down = 1;
   int changed = 0;
   for (const TrialCsvColumn& c : trial_csv_columns()) {
     std::string field;
@@ -219,16 +221,17 @@ TEST(TrialCsv, RowUsesFixedFormats) {
   r.aim_circle_limited = 2;
   r.wire_clamps = {0, 3, 812, 0, 1};
   r.stop = "settled";
+  r.set_down = 1;
   EXPECT_EQ(format_trial_row(r),
             "baseline,7,-3,4,-37.50,50.00,1,success,1.2346,6.0000,0,,4.500,near,,12.346,3,"
             "512.50,50.00,448.12,-251.00,755.00,1.50,0.00,2.20,120.00,3.46,-1.00,0.9500,2,,4,1.25,"
-            "7,0,1,5,2,0,3,812,0,1,settled");
+            "7,0,1,5,2,0,3,812,0,1,settled,1");
   // the sentinels: never lifted, never released, never touched
   TrialRecord none;
   none.controller = "partial";
   EXPECT_EQ(format_trial_row(none),
             "partial,0,0,0,0.00,0.00,0,missed,-1.0000,0.0000,0,,0.000,,,0.000,0,"
-            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0,0,0,");
+            "0.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,,,,-1.0000,0,,-1,,0,0,0,0,0,0,0,0,0,0,,0");
 }
 
 TEST(TrialCsv, RoundTripsAwkwardStrings) {

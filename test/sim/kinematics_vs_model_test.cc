@@ -72,7 +72,8 @@ TEST(KinematicsVsModel, GravityCompensationMatchesMujocoBias) {
     mj_forward(m.get(), d.get());
     const ArmVector tau = gravity_torques(g.arm, q);
     for (int i = 0; i < kArmJoints; ++i) {
-      // 1e-4 N m: the MJCF rounds link 7's own COM (0.05898 m) so its subtree lands on 0.085
+      // 1e-4 N m: the MJCF rounds link 7's mass and COM (1.07716 kg at 0.0742745 m) so its subtree
+      // lands on 0.085
       EXPECT_NEAR(tau[i], d->qfrc_bias[map.arm_dof[i]], 1e-4) << "joint " << i;
     }
   }
