@@ -76,7 +76,7 @@ struct GraspParams {
 // finger_demos/potential_fields.py: MCR, MCP, PIP, DIP = 0, 0.4, -1.1, 1.2 rad in hand.xml's
 // convention puts the tip centres 123.7 mm ahead of the finger bases at +-65.8 mm, a 111.6 mm
 // surface gap). The demo also turns its distal links 0.5 rad outward; the wide pose keeps them
-// on the base-to-tip line instead (README, "The open pose": turned outward, the forward rays
+// on the base-to-tip line instead (README, "What was changed": turned outward, the forward rays
 // splay 29 deg and beta_occlude fires on cups beside the hand). nominal_tip() (home_pose.h) makes
 // GraspControllerConfig::nominal_tip of them.
 struct NominalPoses {

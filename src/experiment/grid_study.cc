@@ -106,8 +106,8 @@ void write_study_outputs(const StudySummary& summary, const Scenario& s, const s
   const double base_mm = PlatformGeometry{}.finger.base_half_spacing * 1e3;
   figure.finger_bases_mm = {{-depth_mm, base_mm}, {-depth_mm, -base_mm}};
   figure.set_down_row = true;
-  figure.caption = format_number("%.0f mm approach", s.task.approach_distance * 1e3) +
-                   (s.task.start_at_pregrasp ? ", from rest at its start" : " after the transit");
+  figure.caption = format_number("approach %.0f mm", s.task.approach_distance * 1e3) +
+                   (s.task.start_at_pregrasp ? " from rest" : " after the transit");
   write_grid_figure(summary, figure, dir);
 }
 

@@ -81,8 +81,8 @@ TEST(GridStudy, CoarseDefaultStudyIsBoundedOnEverySide) {
 
 // The reflexes' mechanisms in the paper's order where the open hand lets them act: with the
 // fingertips 160 mm apart (pose.reflex_gap; the default is the group's demo's 112 mm, where
-// beta_occlude fires on cups ahead of a tip: README, "The open pose") contour following widens
-// the set over the baseline's and re-grasping widens it further (25 mm grid: 14375, 17500 and
+// beta_occlude fires on cups ahead of a tip: README, "What was changed") contour following widens
+// the set over the baseline's and re-grasping widens it further (25 mm grid: 14375, 19375 and
 // 20625 mm^2 when this test was written).
 TEST(GridStudy, WithTheWidePoseTheReflexesOrderTheControllersAsThePaper) {
   const fs::path dir = fresh_dir("grid25wide");
