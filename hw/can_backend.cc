@@ -130,8 +130,8 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
 
 void CanBackend::match_replies() { replies_.match(use_reply()); }
 
-bool CanBackend::await_reply(int device, double since) {
-  const double deadline = since + config_.answer_timeout;
+bool CanBackend::await_reply(int device, double since, double timeout) {
+  const double deadline = since + timeout;
   for (;;) {
     if (const Transport* failed = drain()) {
       throw ConfigError(failed->error() + "; check the bus (hw/README.md)");
@@ -162,27 +162,78 @@ void CanBackend::configure() {
     bus.set_filter({config_.master_id, ids.joint_state, ids.sensors});
   });
   have_p_.fill(false);
+  // the board first: eb563df is silent until a mode frame, then sets up its Dynamixels for
+  // seconds (hw/README.md "Power-up"), so it starts up while the drives are pinged. The limp
+  // command goes before the mode frame: its wait loop takes commands, and its joint PD starts
+  // with the last one. A board already streaming ignores both (it is limp already).
+  const double board_since = monotonic_now();
+  for (const CanFrame& f :
+       encode_gripper_command(ids, GripperCommand{}, JointTarget{}, config_.gripper.ranges)) {
+    send_config(f, kArmJoints);
+  }
+  send_config(encode_board_mode(ids, BoardMode::kCurrentControl), kArmJoints);
   const std::string fix =
-      "; check its power, wiring and CAN id (hw/README.md), or that `reflexgrasp emulate` "
-      "serves this bus";
-  for (int i = 0; i <= kArmJoints; ++i) {
+      "; fix: check its power, wiring and CAN id (hw/README.md \"Bring-up\"), or that "
+      "`reflexgrasp emulate` serves this bus";
+  for (int i = 0; i < kArmJoints; ++i) {
     const double since = monotonic_now();
-    if (i < kArmJoints) {
-      send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit), i);
-    } else {
-      // the board streams its state on its timer, so listening is its ping; a limp command
-      // moves nothing (the safe stop's last word) and over UDP tells the emulator where to send
-      for (const CanFrame& f : encode_gripper_command(config_.gripper.ids, GripperCommand{},
-                                                      JointTarget{}, config_.gripper.ranges)) {
-        send_config(f, i);
-      }
-    }
-    if (!await_reply(i, since)) {
+    // exit-motor-mode is the ping: a drive in its menu stays there and replies
+    send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit), i);
+    if (!await_reply(i, since, config_.answer_timeout)) {
       throw ConfigError(buses_.of(i).name() + ": " + device_name(config_, i) +
-                        " did not answer within " + ms(config_.answer_timeout) + fix);
+                        " did not answer within " + ms(config_.answer_timeout) +
+                        (wrong_bus_ > 0 ? wrong_bus_text() : fix));
     }
   }
+  if (!await_board(board_since)) {
+    const bool joints = last_reply_[kArmJoints] >= board_since,
+               sensors = sensors_stamp_ >= board_since;
+    char heard[160];
+    std::snprintf(
+        heard, sizeof(heard), "sent %s joint state (id %u) %s sensor frame (id %u)",
+        joints ? "its" : "no", static_cast<unsigned>(ids.joint_state),
+        joints == sensors ? (joints ? "and its" : "and no") : (joints ? "but no" : "but its"),
+        static_cast<unsigned>(ids.sensors));
+    throw ConfigError(buses_.of(kArmJoints).name() + ": " + device_name(config_, kArmJoints) + " " +
+                      heard + " within " + ms(board_startup_timeout(config_)) +
+                      " of its mode frame (id " + std::to_string(ids.mode) + ")" +
+                      (wrong_bus_ > 0
+                           ? wrong_bus_text()
+                           : "; fix: check its power, wiring and FD bit rates (1 and 5 Mbit/s), "
+                             "and that it runs eb563df, which streams only after the mode frame "
+                             "and its Dynamixel start-up (hw.board_startup; hw/README.md "
+                             "\"Bring-up\")"));
+  }
   phase_ = Phase::kConfigured;
+}
+
+bool CanBackend::await_board(double since) {
+  if (await_reply(kArmJoints, since, config_.answer_timeout)) return true;
+  const double timeout = board_startup_timeout(config_);
+  if (progress_) {
+    char buf[240];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: waiting up to %.1f s for the gripper board's start-up (mode frame sent; "
+                  "eb563df sets up its Dynamixels for about %.1f s before it streams)",
+                  buses_.of(kArmJoints).name().c_str(), timeout, config_.gripper.startup);
+    progress_(buf);
+  }
+  const bool heard = await_reply(kArmJoints, since, timeout);
+  if (heard && progress_) {
+    char buf[120];
+    std::snprintf(buf, sizeof(buf), "%s streams, %.2f s after its mode frame",
+                  device_name(config_, kArmJoints).c_str(), last_reply_[kArmJoints] - since);
+    progress_(buf);
+  }
+  return heard;
+}
+
+std::string CanBackend::wrong_bus_text() const {
+  return "; " + std::to_string(wrong_bus_) + " frame(s) of a device of the other bus were heard " +
+         "(last: " + last_wrong_bus_ +
+         "): the buses are joined or swapped; fix: wire the drives and the board to separate "
+         "interfaces and give the board's to --board-iface/--board-transport (hw/README.md "
+         "\"Buses and ids\")";
 }
 
 void CanBackend::fail_activation(int device, const std::string& why) {
@@ -203,7 +254,7 @@ void CanBackend::activate() {
   for (int i = 0; i < kArmJoints; ++i) {
     const double since = monotonic_now();
     send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kEnter), i);
-    if (!await_reply(i, since)) {
+    if (!await_reply(i, since, config_.answer_timeout)) {
       fail_activation(i, device_name(config_, i) + " did not confirm motor mode within " +
                              ms(config_.answer_timeout) + "; every drive was sent exit-motor-mode");
     }
@@ -222,7 +273,7 @@ void CanBackend::activate() {
   // state frame afterwards is the check that it is still there
   const double since = monotonic_now();
   send_config(encode_board_mode(config_.gripper.ids, BoardMode::kCurrentControl), kArmJoints);
-  if (!await_reply(kArmJoints, since)) {
+  if (!await_reply(kArmJoints, since, config_.answer_timeout)) {
     fail_activation(kArmJoints, device_name(config_, kArmJoints) + " sent no state within " +
                                     ms(config_.answer_timeout) + " of the mode frame");
   }
@@ -370,7 +421,7 @@ void CanBackend::safe_stop(const std::string& reason, bool fault) {
   for (int i = 0; i < kDevices; ++i) {
     bool ok = false;
     try {
-      ok = await_reply(i, since);
+      ok = await_reply(i, since, config_.answer_timeout);
     } catch (const ConfigError&) {
       ok = false;  // the bus is gone; the drives' own timeouts take over
     }

@@ -5,9 +5,10 @@
 // bus's devices arriving on the other is counted and never used.
 //
 //   configure()  refuses a drive whose configuration is missing (check_can_config), sets the
-//                filters and checks that every device answers on its bus (an exit-motor-mode
-//                frame is a harmless ping: the drive stays off and replies; the board streams
-//                its state, and a limp command moves nothing).
+//                filters and checks that every device answers on its bus, in the firmware's
+//                order: the board's limp command and mode frame first (eb563df streams only
+//                after it and its Dynamixel start-up, waited for with a progress line), then
+//                an exit-motor-mode ping per drive (a drive in its menu stays there, replies).
 //   activate()   enters motor mode on j1..j7 in order, each verified by its reply and by a
 //                position inside the joint's limits, then selects the board's current control.
 //   read()       drains the replies, runs the watchdog and builds RobotState / SensorFrame; the
@@ -19,6 +20,7 @@
 // non-finite command (kError, fault() says which device or joint). Loop calls never throw.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -72,6 +74,10 @@ class CanBackend final : public Backend {
   std::uint64_t wrong_motor_replies() const { return replies_.wrong_motor(); }
   // The end-of-run report: loop period and jitter, bus and frame counts, why the robot stopped.
   std::string report() const;
+  // Where configure() says what it waits for (the board's start-up); none by default.
+  void set_progress(std::function<void(const std::string&)> progress) {
+    progress_ = std::move(progress);
+  }
 
  private:
   enum class Phase { kIdle, kConfigured, kActive, kStopped };
@@ -91,7 +97,12 @@ class CanBackend final : public Backend {
   }
   std::string fault_context(int silent) const;
   // Drains until `device` has replied after `since` (the board: a joint-state and a sensor frame).
-  bool await_reply(int device, double since);
+  bool await_reply(int device, double since, double timeout);
+  // The board after its mode frame (sent at `since`): a progress line when it is not streaming
+  // at once, then up to board_startup_timeout() for its start-up.
+  bool await_board(double since);
+  // "; N frame(s) of a device of the other bus were heard ...: the buses are joined or swapped"
+  std::string wrong_bus_text() const;
   void send_gripper(const GripperCommand& g, const JointTarget& wrist);
   void send_config(const CanFrame& f, int device);
   void send_damping();
@@ -100,6 +111,7 @@ class CanBackend final : public Backend {
   Status stopped() const { return fault_.empty() ? Status::kStop : Status::kError; }
   [[noreturn]] void fail_activation(int device, const std::string& why);
 
+  std::function<void(const std::string&)> progress_;
   std::unique_ptr<Transport> arm_bus_, board_bus_;  // board_bus_ null: the arm's carries both
   BusPair buses_;
   CanConfig config_;

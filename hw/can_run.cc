@@ -76,6 +76,10 @@ int run_on_can(const Scenario& scenario, const ReflexRunPlan& plan, const CanRun
       open_buses({options.transport, options.iface, options.board_transport, options.board_iface},
                  BusSide::kController);
   CanBackend backend(std::move(buses.arm), std::move(buses.board), config);
+  backend.set_progress([log](const std::string& line) {
+    std::fprintf(log, "%s\n", line.c_str());
+    std::fflush(log);
+  });
   // before the loop: locking and priority must not happen between two cycles
   const RealtimeResult rt = apply_realtime(mode);
   std::fprintf(log, "%s\n", rt.summary.c_str());

@@ -45,7 +45,20 @@ Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport&
   // each bus lets the other's ids through, so a frame on the wrong bus is seen and counted
   arm_bus.set_filter(ids);
   board_bus.set_filter(ids);
-  next_state_ = monotonic_now();
+  boot_time_ = monotonic_now();
+  next_state_ = boot_time_;
+}
+
+double Emulator::next_board_event() const {
+  switch (board_.boot) {
+    case BoardBoot::kStreaming:
+      return next_state_;
+    case BoardBoot::kStartingUp:
+      return startup_done_;
+    case BoardBoot::kWaitingForMode:
+      break;
+  }
+  return kServeForever;
 }
 
 bool Emulator::any_enabled() const {
@@ -104,6 +117,9 @@ void Emulator::handle_drive(int i, const CanFrame& f) {
       d.enabled = false;
       break;
     case MotorFrameKind::kZero: {
+      // only the menu takes it (fsm.c update_fsm: ZERO_CMD under MENU_MODE); in motor mode it is
+      // answered and ignored
+      if (d.enabled) break;
       const double n = m.direction * m.transmission;
       zero_offset_[i] = n * (state_.arm_q[i] - m.offset);
       break;
@@ -119,6 +135,12 @@ void Emulator::handle_drive(int i, const CanFrame& f) {
 }
 
 void Emulator::handle_board(const CanFrame& f) {
+  // during the Dynamixel start-up its receive interrupt is off (dxl_control.cpp: deactivated
+  // after "Mode Selected", reactivated before the timers start): what arrives is lost
+  if (board_.boot == BoardBoot::kStartingUp) {
+    ++board_.ignored_in_startup;
+    return;
+  }
   BoardFrameKind kind;
   BoardMode mode;
   GripperCommand c = board_.command;
@@ -129,6 +151,15 @@ void Emulator::handle_board(const CanFrame& f) {
   }
   if (kind == BoardFrameKind::kMode) {
     const bool current = mode == BoardMode::kCurrentControl;
+    if (board_.boot == BoardBoot::kWaitingForMode) {
+      // the wait loop sees MODE_SELECTED at its next tick (HAL_Delay(100) after the CAN start,
+      // then HAL_Delay(500) per turn), then runs the Dynamixel start-up
+      const double first = boot_time_ + 0.1, poll = config_.gripper.mode_poll;
+      const double turns =
+          poll > 0 ? std::max(1.0, std::ceil((monotonic_now() - first) / poll)) : 0;
+      startup_done_ = first + turns * poll + config_.gripper.startup;
+      board_.boot = BoardBoot::kStartingUp;
+    }
     if (current && !board_.enabled) ++board_.enables;
     board_.enabled = current;
     return;
@@ -218,7 +249,8 @@ bool Emulator::step() {
     c.p += zero_offset_[i];
     cmd.arm[i] = motor_to_joint(c, config_.motors[i]);
   }
-  if (board_.enabled) {
+  // its joint PD runs on TIM2, started with the state timer after the start-up
+  if (board_.enabled && board_.boot == BoardBoot::kStreaming) {
     for (int i = 0; i < kFingerJoints; ++i) cmd.finger[i] = board_.command[i];
   }
   if (sim_->write(cmd) != Status::kOk || sim_->read(state_, sensors_) != Status::kOk) {
@@ -242,7 +274,12 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
   // the board's state timer runs whether or not physics does
   const double state_period = 1.0 / config_.gripper.state_hz;
   auto board_timer = [&](double now) {
-    if (now < next_state_) return;
+    if (board_.boot == BoardBoot::kStartingUp && now >= startup_done_) {
+      board_.boot = BoardBoot::kStreaming;
+      board_.streaming_since = now;
+      next_state_ = now;
+    }
+    if (board_.boot != BoardBoot::kStreaming || now < next_state_) return;
     send_board_state();
     next_state_ += state_period;
     if (next_state_ < now) next_state_ = now + state_period;  // a stall: no burst of catch-up
@@ -255,7 +292,7 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
       // paused: keep the time base fresh so that power-on does not replay the pause
       wall0 = now;
       sim0 = sim_->now();
-      buses_.wait(std::min(0.005, next_state_ - now));
+      buses_.wait(std::min(0.005, next_board_event() - now));
       continue;
     }
     const double target = sim0 + (now - wall0);
@@ -270,7 +307,7 @@ Status Emulator::serve(const std::function<bool()>& should_stop, double duration
         break;
       }
     }
-    const double next = std::min(wall0 + (sim_->now() + dt - sim0), next_state_);
+    const double next = std::min(wall0 + (sim_->now() + dt - sim0), next_board_event());
     buses_.wait(next - monotonic_now());
   }
   drain();
@@ -291,7 +328,11 @@ std::string Emulator::summary() const {
                 static_cast<unsigned long long>(send_errors_),
                 static_cast<unsigned long long>(decode_.accepted),
                 static_cast<unsigned long long>(decode_.rejected()), enabled,
-                board_.enabled ? "on" : "off", fault_.empty() ? "" : "; ", fault_.c_str());
+                board_.boot == BoardBoot::kWaitingForMode ? "silent, no mode frame yet"
+                : board_.boot == BoardBoot::kStartingUp   ? "in its start-up"
+                : board_.enabled                          ? "on"
+                                                          : "off",
+                fault_.empty() ? "" : "; ", fault_.c_str());
   std::string out = buf;
   if (wrong_bus_ > 0) {
     out += "; ";

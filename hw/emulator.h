@@ -45,8 +45,15 @@ struct EmulatedDrive {
   JointReading replied;  // the exact joint state behind the last reply
 };
 
+// eb563df from power-up (dxl_control.cpp dxl_main): silent until a mode frame, then deaf during
+// its Dynamixel start-up, then streaming on its state timer.
+enum class BoardBoot { kWaitingForMode, kStartingUp, kStreaming };
+
 struct EmulatedBoard {
-  bool enabled = false;  // current control selected (mode frame FC)
+  BoardBoot boot = BoardBoot::kWaitingForMode;
+  double streaming_since = std::numeric_limits<double>::quiet_NaN();  // [s] monotonic
+  int ignored_in_startup = 0;  // frames that arrived while it set up its Dynamixels
+  bool enabled = false;        // current control selected (mode frame FC)
   GripperCommand command{};
   JointTarget wrist;
   // eb563df has no disable: the controller's stop is an all-zero (limp) command
@@ -133,7 +140,11 @@ class Emulator {
   GripperCommand last_pair_{};  // the last complete left + right command
   std::array<std::atomic<bool>, kDevices> muted_{};
   DecodeStats decode_;
-  double next_state_ = 0.0;  // [s] monotonic: the board's next timer tick
+  double next_state_ = 0.0;    // [s] monotonic: the board's next timer tick
+  double boot_time_ = 0.0;     // [s] monotonic: the board's power-up (construction)
+  double startup_done_ = 0.0;  // [s] monotonic: its start-up ends, its state timer starts
+  // [s] monotonic: when the board next needs serving (a state tick, the end of its start-up)
+  double next_board_event() const;
   std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0, wrong_bus_ = 0;
   EmulatorFaults faults_;
   std::mt19937_64 fault_rng_;

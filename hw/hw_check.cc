@@ -52,6 +52,17 @@ int await_frame(const BusPair& buses, const Transport& on, double timeout, Pred 
   }
 }
 
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f s", s);
+  return buf;
+}
+
+// what a drive's reply says, for the report
+std::string reply_text(const CanFrame& f, const MotorConfig&) {
+  return std::to_string(f.len) + "-byte reply";
+}
+
 std::string range_text(Range r) {
   char buf[48];
   std::snprintf(buf, sizeof(buf), "%g..%g", r.min, r.max);
@@ -60,14 +71,15 @@ std::string range_text(Range r) {
 
 }  // namespace
 
-HwCheckResult hw_check(Transport& transport, const CanConfig& config) {
-  return hw_check(BusPair{&transport, &transport}, config);
+HwCheckResult hw_check(Transport& transport, const CanConfig& config, const Progress& progress) {
+  return hw_check(BusPair{&transport, &transport}, config, progress);
 }
 
-HwCheckResult hw_check(const BusPair& buses, const CanConfig& config) {
+HwCheckResult hw_check(const BusPair& buses, const CanConfig& config, const Progress& progress) {
   check_can_config(config);
   HwCheckResult r;
   const BoardIds& ids = config.gripper.ids;
+  const GripperRanges& g = config.gripper.ranges;
   // both buses let the other's ids through, so a device on the wrong bus is heard
   buses.for_each([&](Transport& bus) {
     bus.set_filter({config.master_id, ids.joint_state, ids.sensors});
@@ -82,10 +94,18 @@ HwCheckResult hw_check(const BusPair& buses, const CanConfig& config) {
     r.report += "buses: the drives on ";
     r.report += buses.arm->name() + ", the gripper board on " + buses.board->name() + "\n";
   }
+  // the board first, as the backend's configure(): eb563df is silent until a mode frame and then
+  // sets up its Dynamixels for seconds (hw/README.md "Power-up"); the limp command before it is
+  // what its joint PD starts with
+  const double board_since = monotonic_now();
+  for (const CanFrame& c : encode_gripper_command(ids, GripperCommand{}, JointTarget{}, g)) {
+    buses.board->send(c);
+  }
+  buses.board->send(encode_board_mode(ids, BoardMode::kCurrentControl));
   Misrouted wrong;
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config.motors[i];
-    // exit-motor-mode: a harmless ping, the drive stays off and replies
+    // exit-motor-mode: a harmless ping, a drive in its menu stays there and replies
     buses.arm->send(encode_motor_special(m.id, MotorFrameKind::kExit));
     CanFrame f;
     const int len = await_frame(
@@ -104,12 +124,12 @@ HwCheckResult hw_check(const BusPair& buses, const CanConfig& config) {
                   range_text(m.ranges.kp).c_str(), range_text(m.ranges.kd).c_str(),
                   range_text(m.ranges.t).c_str(), range_text(m.ranges.t_reply).c_str(),
                   m.flash.i_max, m.flash.kt, m.flash.gr,
-                  len < 0 ? "no reply" : (std::to_string(len) + "-byte reply").c_str());
+                  len < 0 ? "no reply" : reply_text(f, m).c_str());
     r.report += line;
     if (len < 0) {
       note(device_name(config, i) + " did not answer within " +
            std::to_string(static_cast<int>(config.answer_timeout * 1e3)) +
-           " ms; fix: check its power, wiring and CAN id (hw/README.md)");
+           " ms; fix: check its power, wiring and CAN id (hw/README.md \"Bring-up\")");
     } else if (len != want) {
       note(device_name(config, i) + " replies with " + std::to_string(len) +
            " bytes but hw.drive_firmware names " + to_string(m.firmware) + " (" +
@@ -117,39 +137,69 @@ HwCheckResult hw_check(const BusPair& buses, const CanConfig& config) {
            "'s version to the firmware it runs (6 bytes: 90061ee or 63b3d11, 7: 08bfade)");
     }
   }
-  const GripperRanges& g = config.gripper.ranges;
   CanFrame f;
-  // the board is heard on its timer; a limp command moves nothing (in eb563df the Dynamixels wait
-  // for a mode frame) and over UDP tells the emulator where to send
-  for (const CanFrame& c : encode_gripper_command(ids, GripperCommand{}, JointTarget{}, g)) {
-    buses.board->send(c);
+  const double startup_wait = board_startup_timeout(config);
+  auto is_joints = [&](const CanFrame& c) { return c.id == ids.joint_state; };
+  int joints =
+      await_frame(buses, *buses.board, board_since + config.answer_timeout - monotonic_now(),
+                  is_joints, f, config, wrong);
+  if (joints < 0) {
+    if (progress) {
+      char buf[240];
+      std::snprintf(buf, sizeof(buf),
+                    "%s: waiting up to %.1f s for the gripper board's start-up (mode frame sent; "
+                    "eb563df sets up its Dynamixels for about %.1f s before it streams)",
+                    buses.board->name().c_str(), startup_wait, config.gripper.startup);
+      progress(buf);
+    }
+    joints = await_frame(buses, *buses.board, board_since + startup_wait - monotonic_now(),
+                         is_joints, f, config, wrong);
   }
-  const double board_wait = config.answer_timeout + 2.0 / config.gripper.state_hz;
-  const int joints = await_frame(
-      buses, *buses.board, board_wait, [&](const CanFrame& c) { return c.id == ids.joint_state; },
-      f, config, wrong);
+  const double joints_after = monotonic_now() - board_since;
   const bool joints_fd = joints >= 0 && f.fd();
+  // the sensor frame follows the joint state on the same timer tick
   const int sensors = await_frame(
-      buses, *buses.board, board_wait, [&](const CanFrame& c) { return c.id == ids.sensors; }, f,
-      config, wrong);
+      buses, *buses.board, config.answer_timeout + 2.0 / config.gripper.state_hz,
+      [&](const CanFrame& c) { return c.id == ids.sensors; }, f, config, wrong);
   const bool sensors_fd = sensors >= 0 && f.fd();
-  char line[400];
+  char line[600];
   std::snprintf(
       line, sizeof(line),
       "gripper board: firmware eb563df, commands on %u/%u, mode on %u, state on %u and "
       "%u (FD, 48 bytes), p %s rad, v %s rad/s, kp %s, kd %s, t %s N m, wrist bus %s; "
-      "seen: joints %s, sensors %s\n",
+      "seen: joints %s, sensors %s%s\n",
       unsigned(ids.left_command), unsigned(ids.right_command), unsigned(ids.mode),
       unsigned(ids.joint_state), unsigned(ids.sensors), range_text(g.p).c_str(),
       range_text(g.v).c_str(), range_text(g.kp).c_str(), range_text(g.kd).c_str(),
       range_text(g.t).c_str(), config.gripper.wrist_bus ? "on" : "off",
       joints < 0 ? "none" : (std::to_string(joints) + (joints_fd ? " FD" : "")).c_str(),
-      sensors < 0 ? "none" : (std::to_string(sensors) + (sensors_fd ? " FD" : "")).c_str());
+      sensors < 0 ? "none" : (std::to_string(sensors) + (sensors_fd ? " FD" : "")).c_str(),
+      joints < 0
+          ? ""
+          : (" (streaming " + seconds_text(joints_after) + " after the mode frame)").c_str());
   r.report += line;
-  if (joints != kBoardFrameBytes || !joints_fd || sensors != kBoardFrameBytes || !sensors_fd) {
-    note("gripper board: expected its FD 48-byte state frames on ids " +
-         std::to_string(ids.joint_state) + " and " + std::to_string(ids.sensors) +
-         " (eb563df); fix: flash that version, check the FD bit rates and wiring (hw/README.md)");
+  if (joints < 0 && sensors < 0) {
+    note("gripper board (CAN id " + std::to_string(ids.joint_state) +
+         ") sent no state frame (ids " + std::to_string(ids.joint_state) + ", " +
+         std::to_string(ids.sensors) + ") within " + seconds_text(startup_wait) +
+         " of its mode frame (id " + std::to_string(ids.mode) +
+         "); fix: check its power, wiring and FD bit rates (1 and 5 Mbit/s), and that it runs "
+         "eb563df, which streams only after the mode frame and its Dynamixel start-up "
+         "(hw.board_startup; hw/README.md \"Bring-up\")");
+  } else if (joints < 0 || sensors < 0) {
+    note(std::string("gripper board sent ") +
+         (joints < 0 ? "sensor frames (id " + std::to_string(ids.sensors) +
+                           ") but no joint state (id " + std::to_string(ids.joint_state) + ")"
+                     : "its joint state (id " + std::to_string(ids.joint_state) +
+                           ") but no sensor frame (id " + std::to_string(ids.sensors) + ")") +
+         "; fix: eb563df sends both on every tick of its state timer: check that it runs that "
+         "version (hw/README.md \"Bring-up\")");
+  } else if (joints != kBoardFrameBytes || !joints_fd || sensors != kBoardFrameBytes ||
+             !sensors_fd) {
+    note("gripper board: its state frames on ids " + std::to_string(ids.joint_state) + " and " +
+         std::to_string(ids.sensors) +
+         " are not the FD 48-byte frames eb563df sends; fix: flash "
+         "that version, or check that the board's interface is up with fd on (hw/README.md)");
   }
   // what is still pending: a board joined to the arm's bus has sent its state there by now
   await_frame(
@@ -161,12 +211,14 @@ HwCheckResult hw_check(const BusPair& buses, const CanConfig& config) {
                   wrong.board_on_arm, buses.arm->name().c_str(), wrong.drives_on_board,
                   buses.board->name().c_str());
     r.report += line;
-    note(std::string(wrong.board_on_arm > 0 ? "gripper board heard on the arm bus "
-                                            : "drive replies heard on the board bus ") +
-         (wrong.board_on_arm > 0 ? buses.arm->name() : buses.board->name()) +
-         ": the buses are joined or swapped; fix: wire the drives and the board to separate "
-         "interfaces and give the board's to --board-iface/--board-transport (hw/README.md "
-         "\"Buses and ids\")");
+    // it explains every silence above, so it is the line to act on
+    r.mismatch =
+        std::string(wrong.board_on_arm > 0 ? "gripper board heard on the arm bus "
+                                           : "drive replies heard on the board bus ") +
+        (wrong.board_on_arm > 0 ? buses.arm->name() : buses.board->name()) +
+        ": the buses are joined or swapped; fix: wire the drives and the board to separate "
+        "interfaces and give the board's to --board-iface/--board-transport (hw/README.md "
+        "\"Buses and ids\")";
   }
   return r;
 }

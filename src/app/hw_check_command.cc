@@ -32,7 +32,11 @@ int run_hw_check(const HwCheckArgs& args) {
       hw::open_buses({args.transport, args.iface, args.board_transport, args.board_iface},
                      hw::BusSide::kController);
   hw::Transport& board_bus = buses.board ? *buses.board : *buses.arm;
-  const hw::HwCheckResult r = hw::hw_check(hw::BusPair{buses.arm.get(), &board_bus}, config);
+  const hw::HwCheckResult r =
+      hw::hw_check(hw::BusPair{buses.arm.get(), &board_bus}, config, [](const std::string& line) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+      });
   std::printf("%s", r.report.c_str());
   std::fflush(stdout);
   if (!r.mismatch.empty()) throw ConfigError("hw-check: " + r.mismatch);

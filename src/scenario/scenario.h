@@ -151,6 +151,7 @@ struct HwConfig {
   std::string board_firmware = "eb563df";                      // the gripper board's layout
   bool board_wrist_bus = false;   // Dynamixel bus 4 (the board's wrist roll) in use
   double board_state_hz = 199.1;  // [Hz] the board's state timer (TIM3, hw/README.md)
+  double board_startup = 4.5;     // [s] its Dynamixel start-up after the mode frame (eb563df)
 };
 
 struct Scenario {

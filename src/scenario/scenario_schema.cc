@@ -514,6 +514,9 @@ void hw_keys(Keys& k) {
          "gripper board: Dynamixel bus 4 (wrist roll) in use");
   s.number("board_state_hz", &C::board_state_hz, "Hz", {1, 5000},
            "gripper board: rate of its state timer");
+  s.number("board_startup", &C::board_startup, "s", {0, 60},
+           "gripper board: its start-up after the mode frame before it streams (eb563df: the "
+           "Dynamixel set-up, 4.5 s of HAL_Delay)");
 }
 
 #undef RG_SECTION

@@ -47,6 +47,7 @@ CanConfig default_can_config(const HwConfig& hw, double loop_hz, double contact_
   c.loop_hz = loop_hz;
   c.gripper.wrist_bus = hw.board_wrist_bus;
   c.gripper.state_hz = hw.board_state_hz;
+  c.gripper.startup = hw.board_startup;
   c.gripper.contact_force = contact_force_floor;
   return c;
 }
@@ -76,6 +77,11 @@ void check_can_config(const CanConfig& config) {
                         "value in the drive's flash (serial setup menu, hw/README.md)");
     }
   }
+}
+
+double board_startup_timeout(const CanConfig& config) {
+  const GripperConfig& g = config.gripper;
+  return config.answer_timeout + 1.5 * (g.mode_poll + g.startup);
 }
 
 std::string device_name(const CanConfig& config, int device) {

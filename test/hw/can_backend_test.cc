@@ -225,7 +225,8 @@ TEST(CanBackend, WithTwoBusesTheEmulatorObeysEachDeviceOnItsOwnBusOnly) {
   // each on its own bus: obeyed, and answered there
   to_arm.send(encode_motor_special(1, MotorFrameKind::kEnter));
   to_board.send(encode_board_mode(ids, BoardMode::kCurrentControl));
-  ASSERT_EQ(e.serve([] { return false; }, 0.05), Status::kOk) << e.fault();
+  // until the board has started up and sent its state (eb563df: after the mode frame)
+  ASSERT_EQ(e.serve([&] { return e.board().state_frames > 0; }, 10.0), Status::kOk) << e.fault();
   EXPECT_EQ(e.wrong_bus_frames(), 2u) << e.summary();
   EXPECT_TRUE(e.drive(0).enabled);
   EXPECT_TRUE(e.board().enabled);

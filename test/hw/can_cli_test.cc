@@ -23,10 +23,15 @@ using Result = rg::testing::CliResult;
 const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup.yaml";
 // the drives as test/support/lab_drives.h flashes them (08bfade, I_MAX 40 A, KT 0.091, GR 6;
 // KD_MAX widened to the scenario's arm.kd where that is above 5)
+// The board boots as eb563df (silent until its mode frame), with a start-up of 50 ms instead of
+// 4.5 s unless a test asks for the firmware's (kFirmwareBoot).
+const std::string kFastBoot = " --set hw.board_startup=0.05", kFirmwareBoot;
+const std::string kLab = "08bfade,08bfade,08bfade,08bfade,08bfade,08bfade,08bfade";
 std::string lab_drives(const std::string& firmware =
                            "08bfade,08bfade,08bfade,08bfade,08bfade,"
-                           "08bfade,08bfade") {
-  return " --set hw.drive_firmware=" + firmware +
+                           "08bfade,08bfade",
+                       const std::string& boot = kFastBoot) {
+  return boot + " --set hw.drive_firmware=" + firmware +
          " --set hw.drive_i_max=[40,40,40,40,40,40,40]"
          " --set hw.drive_kt=[0.091,0.091,0.091,0.091,0.091,0.091,0.091]"
          " --set hw.drive_gr=[6,6,6,6,6,6,6] --set hw.drive_kd_max=[12,12,6,6,5,5,5]";
@@ -41,12 +46,12 @@ int free_port() {
 // returns the bus ("udp:127.0.0.1:PORT") and leaves its pid in `pid_file`. With `board_bus`, the
 // gripper board is served there instead.
 std::string start_emulator(const std::string& out_file, const std::string& pid_file,
-                           const std::string& board_bus = "") {
+                           const std::string& board_bus = "", const std::string& boot = kFastBoot) {
   const int port = free_port();
   const std::string bus = "udp:127.0.0.1:" + std::to_string(port);
   // the emulator serves for a bounded time, so a failed run cannot leave it behind
   const std::string emulate = std::string(RG_CLI_PATH) + " emulate --scenario " + kScenario +
-                              lab_drives() + " --transport " + bus +
+                              lab_drives(kLab, boot) + " --transport " + bus +
                               (board_bus.empty() ? "" : " --board-transport " + board_bus) +
                               " --duration 20 >" + out_file + " 2>&1 & echo $! >" + pid_file;
   if (std::system(emulate.c_str()) != 0) return "";
@@ -103,28 +108,34 @@ TEST(CanCli, NoEmulatorListeningIsOneLineAndExitCode2) {
 TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
   const std::string emu_out = rg::testing::test_temp_path(".emu"),
                     emu_pid = rg::testing::test_temp_path(".pid");
-  const std::string bus = start_emulator(emu_out, emu_pid);
+  // a board freshly powered, booting as eb563df does with its 4.5 s start-up: the first run
+  // after power-up
+  const std::string bus = start_emulator(emu_out, emu_pid, "", kFirmwareBoot);
   ASSERT_FALSE(bus.empty()) << rg::testing::slurp(emu_out);
   // the emulator is not a real-time process: on a loaded test machine its replies can be late
-  const Result r =
-      run_cli("run --scenario " + kScenario + lab_drives() + " --backend=can --transport " + bus +
-              " --realtime=ignore --watchdog-ms 500 --set task.time_limit=0.6");
+  const Result r = run_cli("run --scenario " + kScenario + lab_drives(kLab, kFirmwareBoot) +
+                           " --backend=can --transport " + bus +
+                           " --realtime=ignore --watchdog-ms 500 --set task.time_limit=0.6");
   stop_emulator(emu_pid);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("loop: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("jitter p99"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 rejected"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("waiting up to 7.8 s for the gripper board's start-up"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("gripper board (CAN id 1) streams, "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stop: deactivated"), std::string::npos) << r.out;
 }
 
 TEST(CanCli, HwCheckAgreesWithTheEmulatorAndRefusesAWrongFirmwareVersion) {
   const std::string emu_out = rg::testing::test_temp_path(".emu"),
                     emu_pid = rg::testing::test_temp_path(".pid");
-  const std::string bus = start_emulator(emu_out, emu_pid);
+  // freshly powered: hw-check is the first thing it hears, and waits out its 4.5 s start-up
+  const std::string bus = start_emulator(emu_out, emu_pid, "", kFirmwareBoot);
   ASSERT_FALSE(bus.empty()) << rg::testing::slurp(emu_out);
   const std::string check =
       "hw-check --scenario " + kScenario + " --backend=can --transport " + bus;
-  const Result ok = run_cli(check + lab_drives());
+  const Result ok = run_cli(check + lab_drives(kLab, kFirmwareBoot));
   // j3 configured as 63b3d11 (6-byte replies) while the drive sends 08bfade's 7 bytes
   const Result wrong = run_cli(check + lab_drives("08bfade,08bfade,63b3d11,08bfade,08bfade,"
                                                   "08bfade,08bfade"));
@@ -136,6 +147,9 @@ TEST(CanCli, HwCheckAgreesWithTheEmulatorAndRefusesAWrongFirmwareVersion) {
       << ok.out;
   EXPECT_NE(ok.out.find("t -21.84..21.84 N m"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("gripper board: firmware eb563df"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("waiting up to 7.8 s for the gripper board's start-up"), std::string::npos)
+      << ok.out;
+  EXPECT_NE(ok.out.find("(streaming "), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("every device agrees"), std::string::npos) << ok.out;
   EXPECT_EQ(wrong.code, 2) << wrong.out << wrong.err;
   EXPECT_EQ(wrong.err.find('\n'), wrong.err.size() - 1) << wrong.err;  // exactly one line
@@ -166,12 +180,17 @@ TEST(CanCli, HwCheckPingsEachDeviceOnItsOwnBus) {
   EXPECT_NE(ok.out.find("every device agrees"), std::string::npos) << ok.out;
   EXPECT_EQ(swapped.code, 2) << swapped.out << swapped.err;
   EXPECT_EQ(swapped.err.find('\n'), swapped.err.size() - 1) << swapped.err;  // one line
-  EXPECT_NE(swapped.err.find("motor j1 (CAN id 1) did not answer"), std::string::npos)
+  // the wrong-bus finding explains the silent drives, so it is the line (hw/README.md)
+  EXPECT_NE(swapped.err.find("the buses are joined or swapped; fix: "), std::string::npos)
       << swapped.err;
   EXPECT_EQ(one_bus.code, 2) << one_bus.out << one_bus.err;
-  EXPECT_NE(one_bus.err.find("gripper board: expected its FD 48-byte state frames"),
+  // no board on that bus hears the mode frame: silent, and the fix says why it may be
+  EXPECT_NE(one_bus.err.find("gripper board (CAN id 1) sent no state frame (ids 1, 2) within "),
             std::string::npos)
       << one_bus.err;
+  EXPECT_NE(one_bus.err.find("streams only after the mode frame"), std::string::npos)
+      << one_bus.err;
+  EXPECT_EQ(one_bus.err.find("flash"), std::string::npos) << one_bus.err;
   // what the emulator saw of the checks that talked to the wrong bus: its summary, printed once
   // Ctrl-C has reached it
   std::string summary;

@@ -63,6 +63,10 @@ inline CanConfig test_config(const Scenario& s) {
   c.watchdog_timeout = 0.25;
   c.answer_timeout = 0.5;
   c.damping_time = 0.03;
+  // the board boots as eb563df does (silent until its mode frame, then its start-up), only
+  // faster: the order is what every test exercises, not the 5 s
+  c.gripper.mode_poll = 0.02;
+  c.gripper.startup = 0.05;
   return c;
 }
 

@@ -15,6 +15,14 @@ TEST(HwCheck, ABoardHeardOnTheArmsBusIsReportedAndRefused) {
   const CanConfig config = testing::test_config(s);
   // the emulator serves the drives and the board on one port: the board is on the arm's bus
   testing::EmulatedRobot robot(config, s);
+  // as one bus first: all agree, and the board has had its mode frame (a board that never had
+  // one is silent wherever it is wired)
+  UdpTransport one("127.0.0.1", robot.robot_arm_bus().local_port(), UdpTransport::Role::kConnect);
+  const HwCheckResult shared = hw_check(one, config);
+  robot.stop();
+  EXPECT_TRUE(shared.mismatch.empty()) << shared.mismatch << "\n" << shared.report;
+  EXPECT_EQ(shared.report.find("wrong bus"), std::string::npos) << shared.report;
+  robot.start();
   UdpTransport arm("127.0.0.1", robot.robot_arm_bus().local_port(), UdpTransport::Role::kConnect);
   UdpTransport nobody("127.0.0.1", 0, UdpTransport::Role::kBind);  // the board's bus: silent
   UdpTransport board("127.0.0.1", nobody.local_port(), UdpTransport::Role::kConnect);
@@ -26,14 +34,8 @@ TEST(HwCheck, ABoardHeardOnTheArmsBusIsReportedAndRefused) {
   EXPECT_NE(r.report.find(" gripper board frames on the arm bus " + arm.name()), std::string::npos)
       << r.report;
   EXPECT_EQ(r.report.find("wrong bus: 0 gripper board"), std::string::npos) << r.report;
-  EXPECT_FALSE(r.mismatch.empty());
-  // the same emulator as one bus: all agree
-  robot.start();
-  UdpTransport one("127.0.0.1", robot.robot_arm_bus().local_port(), UdpTransport::Role::kConnect);
-  const HwCheckResult shared = hw_check(one, config);
-  robot.stop();
-  EXPECT_TRUE(shared.mismatch.empty()) << shared.mismatch << "\n" << shared.report;
-  EXPECT_EQ(shared.report.find("wrong bus"), std::string::npos) << shared.report;
+  // the line is the wiring, not the silence it causes on the board's bus
+  EXPECT_NE(r.mismatch.find("the buses are joined or swapped"), std::string::npos) << r.mismatch;
 }
 
 }  // namespace
