@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/error.h"
 #include "hw/socket_io.h"
@@ -43,6 +44,7 @@ CanBackend::CanBackend(std::unique_ptr<Transport> arm_bus, std::unique_ptr<Trans
   RG_CHECK(arm_bus_ != nullptr, "CanBackend needs a transport");
   buses_ = {arm_bus_.get(), board_bus_ ? board_bus_.get() : arm_bus_.get()};
   last_reply_.fill(-1.0);
+  last_t_.fill(std::numeric_limits<double>::quiet_NaN());
   epoch_ = monotonic_now();
 }
 
@@ -94,7 +96,9 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
     // the drive does not clamp: past +-P_MAX its position wraps to the other end (13 rad reads
     // as -12.0); consecutive replies differ by far less than half the range unless it wrapped
     const double half = 0.5 * (m.ranges.p.max - m.ranges.p.min);
-    if (have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half && pending_fault_.empty()) {
+    const bool p_wrapped = have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half;
+    wraps_.position += p_wrapped;
+    if (p_wrapped && pending_fault_.empty()) {
       char buf[200];
       std::snprintf(buf, sizeof(buf),
                     "%s: position wrapped (%.3f -> %.3f rad at the shaft): it is past the "
@@ -104,6 +108,22 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
     }
     last_p_[motor] = reply.p;
     have_p_[motor] = true;
+    // the torque field wraps the same way (no clamp in pack_reply): +22 N m on a +-21.84 drive
+    // reads -21.69; a wrapped value is no measurement, so it is a fault like a wrapped position
+    const double t = reply.torque_field();
+    const double t_half = 0.5 * (m.ranges.t_reply.max - m.ranges.t_reply.min);
+    if (have_p_[motor] && std::isfinite(last_t_[motor]) && std::abs(t - last_t_[motor]) > t_half) {
+      ++wraps_.drive_torque;
+      char buf[220];
+      std::snprintf(buf, sizeof(buf),
+                    "%s: reply torque wrapped (%.2f -> %.2f N m at the shaft): past the drive's "
+                    "%.2f..%.2f N m field",
+                    device_name(config_, motor).c_str(), last_t_[motor], t, m.ranges.t_reply.min,
+                    m.ranges.t_reply.max);
+      if (pending_fault_.empty()) pending_fault_ = buf;
+    }
+    last_t_[motor] = t;
+    drive_replies_[motor] = reply;
     if (phase_ == Phase::kActive) {
       // matched against the requests once the drain is done (match_replies)
       replies_.receive(motor, reply, rx.stamp, use_reply());
@@ -115,6 +135,7 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   } else if (f.id == gc.ids.joint_state) {
     GripperJoints s;
     if (decode_gripper_joints(f, gc.ids, gc.ranges, s, decode_) != DecodeResult::kOk) return;
+    count_board_torque_wraps(s);
     gripper_ = s;
     last_reply_[kArmJoints] = rx.stamp;
     watchdog_.feed(kArmJoints, rx.stamp);
@@ -126,6 +147,23 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   } else {
     decode_.record(DecodeResult::kWrongId);
   }
+}
+
+void CanBackend::count_board_torque_wraps(const GripperJoints& s) {
+  // pack_reply48_joints does not clamp: a joint torque past +-1.44 N m (T_MAX / T_SCALE) wraps to
+  // the other end (1.5 reads -1.381), seen as a jump of more than half the field between two
+  // frames. The board measures past its field in a firm grasp (its Dynamixels' current limit is
+  // far above it) and its torques step faster than its 5 ms frames, so neither unwrapping nor a
+  // stop is safe: each is counted and reported (the report's "wrapped fields").
+  const Range& r = config_.gripper.ranges.t;
+  const double half = 0.5 * (r.max - r.min);
+  if (have_board_) {
+    for (int j = 0; j < kFingerJoints; ++j) {
+      wraps_.board_torque += std::abs(s.tau[j] - gripper_.tau[j]) > half;
+    }
+    wraps_.board_torque += std::abs(s.wrist_tau - gripper_.wrist_tau) > half;
+  }
+  have_board_ = true;
 }
 
 void CanBackend::match_replies() { replies_.match(use_reply()); }
@@ -162,6 +200,8 @@ void CanBackend::configure() {
     bus.set_filter({config_.master_id, ids.joint_state, ids.sensors});
   });
   have_p_.fill(false);
+  last_t_.fill(std::numeric_limits<double>::quiet_NaN());
+  have_board_ = false;
   // the board first: eb563df is silent until a mode frame, then sets up its Dynamixels for
   // seconds (hw/README.md "Power-up"), so it starts up while the drives are pinged. The limp
   // command goes before the mode frame: its wait loop takes commands, and its joint PD starts
@@ -352,8 +392,11 @@ Status CanBackend::write(const JointCommand& command) {
   clamped_by_kind_ += limited.by_kind;
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config_.motors[i];
-    if (buses_.arm->send(encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges)) !=
-        Status::kOk) {
+    bool guarded = false;
+    const CanFrame frame =
+        encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges, &guarded);
+    special_guarded_ += guarded;
+    if (buses_.arm->send(frame) != Status::kOk) {
       safe_stop(buses_.arm->error() + " (sending to " + device_name(config_, i) + ")", true);
       return Status::kError;
     }
@@ -498,6 +541,18 @@ std::string CanBackend::report() const {
     if (*s2 == ',') out += ")";
     out += ", " + std::to_string(wrong_motor) + " from the wrong motor";
     if (wrong_motor > 0) out += " (last: " + replies_.last_wrong_motor() + ")";
+  }
+  if (special_guarded_ > 0) {
+    out += "\nspecial-frame guard: " + std::to_string(special_guarded_) +
+           " command(s) would have read as enter/exit/zero; sent with kd one code lower";
+  }
+  if (wraps_.total() > 0) {
+    std::snprintf(buf, sizeof(buf),
+                  "\nwrapped fields: %llu (position %llu, drive torque %llu, board torque "
+                  "%llu)",
+                  u(wraps_.total()), u(wraps_.position), u(wraps_.drive_torque),
+                  u(wraps_.board_torque));
+    out += buf;
   }
   out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
   if (unconfirmed_exits_ > 0) {

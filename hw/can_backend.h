@@ -72,6 +72,15 @@ class CanBackend final : public Backend {
   // Since activation: replies that never came (per device) and replies from the wrong motor.
   const std::array<std::uint64_t, kDevices>& missing_replies() const { return replies_.missing(); }
   std::uint64_t wrong_motor_replies() const { return replies_.wrong_motor(); }
+  // Fields that wrapped past their range end: a drive's position or torque stops the robot, a
+  // board torque is counted (it measures past its field in a firm grasp, hw/README.md).
+  struct WrapCounts {
+    std::uint64_t position = 0, drive_torque = 0, board_torque = 0;
+    std::uint64_t total() const { return position + drive_torque + board_torque; }
+  };
+  const WrapCounts& wraps() const { return wraps_; }
+  // The last reply of drive `i` as it came (08bfade: its peak torque and voltage margin).
+  const MotorReply& drive_reply(int i) const { return drive_replies_[i]; }
   // The end-of-run report: loop period and jitter, bus and frame counts, why the robot stopped.
   std::string report() const;
   // Where configure() says what it waits for (the board's start-up); none by default.
@@ -87,6 +96,8 @@ class CanBackend final : public Backend {
   void handle(const RxFrame& rx, const Transport& from);
   // In the loop the drives' replies are matched to the requests (hw/reply_matcher.h).
   void match_replies();
+  // A board joint torque that jumped by more than half its field wrapped: counted.
+  void count_board_torque_wraps(const GripperJoints& s);
   // what a matched reply does: the drive's state, its last reply time, the watchdog
   auto use_reply() {
     return [this](int motor, const MotorReply& reply, double stamp) {
@@ -131,6 +142,13 @@ class CanBackend final : public Backend {
   // the last reply's position per drive [motor rad]: a jump of more than half the range is a wrap
   std::array<double, kArmJoints> last_p_{};
   std::array<bool, kArmJoints> have_p_{};
+  // the last reply's torque field per drive [N m] (NaN: none yet), and whether the board has sent
+  // a joint state since configure(): jumps of more than half a field are wraps
+  std::array<double, kArmJoints> last_t_{};
+  bool have_board_ = false;
+  WrapCounts wraps_;
+  std::uint64_t special_guarded_ = 0;  // commands whose kd was lowered a code (mit_motor_codec.h)
+  std::array<MotorReply, kArmJoints> drive_replies_{};
   std::string pending_fault_;  // found while draining, acted on by read()
   std::string fault_, stop_reason_;
   std::uint64_t clamped_ = 0;

@@ -10,6 +10,14 @@
 #include "hw/socket_io.h"
 
 namespace rg::hw {
+namespace {
+
+// v_max in motor mode (foc.c: OVERMODULATION 1.0 * v_bus * (DTC_MAX 0.94 - DTC_MIN 0) / sqrt 3) on
+// the lab's 24 V supply; the emulator has no motor voltages, so v_ref is 0 and the margin is v_max
+constexpr double kBusVoltage = 24.0;
+constexpr double kVMax = kBusVoltage * 0.94 / 1.7320508075688772;
+
+}  // namespace
 
 Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport& transport,
                    const EmulatorFaults& faults)
@@ -132,6 +140,14 @@ void Emulator::handle_drive(int i, const CanFrame& f) {
       break;
   }
   reply_drive(i);
+  // a command frame restarts the peak at the present i_q, after the reply carried the old one
+  // (can_tx_rx: pack_reply, then i_mag_max = i_q); in the menu i_q is 0 (reset_foc)
+  if (kind == MotorFrameKind::kCommand) d.peak_torque = d.enabled ? motor_torque(i) : 0.0;
+}
+
+double Emulator::motor_torque(int i) const {
+  const MotorConfig& m = config_.motors[i];
+  return state_.arm_tau[i] / (m.direction * m.transmission);
 }
 
 void Emulator::handle_board(const CanFrame& f) {
@@ -187,7 +203,9 @@ void Emulator::reply_drive(int i) {
   if (muted_[i].load()) return;
   const MotorConfig& m = config_.motors[i];
   EmulatedDrive& d = drives_[i];
-  d.replied = {state_.arm_q[i], state_.arm_qd[i], state_.arm_tau[i]};
+  const double n = m.direction * m.transmission;
+  d.replied = {state_.arm_q[i], state_.arm_qd[i], state_.arm_tau[i], n * d.peak_torque,
+               d.voltage_margin};
   MotorReply r = joint_to_reply(d.replied, m);
   r.p -= zero_offset_[i];
   const bool misnamed = i == faults_.wrong_id_drive && sim_->now() >= faults_.after;
@@ -256,6 +274,12 @@ bool Emulator::step() {
   if (sim_->write(cmd) != Status::kOk || sim_->read(state_, sensors_) != Status::kOk) {
     fault_ = "simulation fault: " + sim_->fault();
     return false;
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    EmulatedDrive& d = drives_[i];
+    if (!d.enabled) continue;
+    d.peak_torque = std::max(d.peak_torque, motor_torque(i));  // foc.c keeps the signed maximum
+    d.voltage_margin = kVMax;
   }
   ++steps_;
   return true;

@@ -43,6 +43,9 @@ struct EmulatedDrive {
   bool damped_before_exit = false;  // the command before the last exit had kp = 0 and kd > 0
   int enters = 0, exits = 0, commands = 0;
   JointReading replied;  // the exact joint state behind the last reply
+  // 08bfade's reply fields (foc.c, can_tx_rx): the largest i_q*KT*GR since the last command frame
+  // [N m, motor side] and v_max - v_ref [V]; both 0 from power-up until motor mode
+  double peak_torque = 0.0, voltage_margin = 0.0;
 };
 
 // eb563df from power-up (dxl_control.cpp dxl_main): silent until a mode frame, then deaf during
@@ -123,6 +126,7 @@ class Emulator {
   void handle_board(const CanFrame& f);
   bool step();
   void reply_drive(int i);
+  double motor_torque(int i) const;  // [N m] drive i's applied torque at its shaft
   void send_board_state();
   bool any_enabled() const;
   // Sends a reply through the injected faults (which may swallow or corrupt it).

@@ -59,8 +59,24 @@ std::string seconds_text(double s) {
 }
 
 // what a drive's reply says, for the report
-std::string reply_text(const CanFrame& f, const MotorConfig&) {
-  return std::to_string(f.len) + "-byte reply";
+std::string reply_text(const CanFrame& f, const MotorConfig& m) {
+  MotorReply r;
+  DecodeStats unused;
+  std::string out = std::to_string(f.len) + "-byte reply";
+  if (decode_motor_reply(f, f.id, motor_reply_id(f), m.ranges, r, unused) != DecodeResult::kOk) {
+    return out;
+  }
+  char buf[200];
+  // each field named for what this length carries (hw/README.md "MIT drive frames")
+  if (f.len == 7) {
+    std::snprintf(buf, sizeof(buf),
+                  " (p %.3f rad, peak i_q*KT*GR since the last command %.2f N m, voltage margin "
+                  "v_max - v_ref %.1f V)",
+                  r.p, r.peak_torque, r.voltage_margin);
+  } else {
+    std::snprintf(buf, sizeof(buf), " (p %.3f rad, measured torque %.2f N m)", r.p, r.torque);
+  }
+  return out + buf;
 }
 
 std::string range_text(Range r) {

@@ -1,6 +1,7 @@
 #include "wire/can_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -13,6 +14,7 @@ MotorRanges motor_ranges(DriveFirmware firmware, const DriveFlash& flash) {
   MotorRanges r;
   r.kd = {0.0, flash.kd_max};
   if (firmware == DriveFirmware::kUnset) return r;  // placeholder ranges; never on the wire
+  r.kd = kd_range(firmware, flash);
   r.t = command_torque_range(firmware, flash);
   r.t_reply = reply_torque_range(firmware, flash);
   r.reply_bytes = reply_length(firmware);
@@ -65,6 +67,17 @@ void check_can_config(const CanConfig& config) {
                         "and hw.drive_i_max, hw.drive_kt, hw.drive_gr as in their flash "
                         "(hw/README.md)");
     }
+    // 90061ee compiles its kd range in (can.h KD_MAX 5): any other value would scale every kd
+    if (m.firmware == DriveFirmware::k90061ee && m.flash.kd_max != kFixedKdMax) {
+      char buf[360];
+      std::snprintf(buf, sizeof(buf),
+                    "hw.drive_kd_max: drive %s runs 90061ee, whose kd range is fixed at 0..5 N m "
+                    "s/rad (KD_MAX in its can.h, not in flash), not 0..%g; fix: set %s's "
+                    "hw.drive_kd_max to 5, or flash 63b3d11 or later and set KD_MAX in its setup "
+                    "menu (hw/README.md \"Bring-up\")",
+                    j.c_str(), m.flash.kd_max, j.c_str());
+      throw ConfigError(buf);
+    }
     const bool needs_flash = m.firmware != DriveFirmware::k90061ee;
     const char* missing = !(m.flash.kd_max > 0)                 ? "hw.drive_kd_max"
                           : needs_flash && !(m.flash.i_max > 0) ? "hw.drive_i_max"
@@ -109,7 +122,8 @@ JointTarget motor_to_joint(const MotorCommand& c, const MotorConfig& m) {
 
 JointReading reply_to_joint(const MotorReply& r, const MotorConfig& m) {
   const double n = m.direction * m.transmission;
-  return {r.p / n + m.offset, r.v / n, r.t * n};
+  // only what the drive measures is a torque (NaN stays NaN: 08bfade sends a peak)
+  return {r.p / n + m.offset, r.v / n, r.torque * n, r.peak_torque * n, r.voltage_margin};
 }
 
 MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m) {
@@ -118,7 +132,10 @@ MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m) {
   r.id = static_cast<std::uint8_t>(m.id);
   r.p = n * (j.q - m.offset);
   r.v = n * j.qd;
-  r.t = j.tau / n;
+  r.torque = j.tau / n;
+  // without a peak of its own (the simulation has the applied torque only) the torque stands in
+  r.peak_torque = (std::isfinite(j.tau_peak) ? j.tau_peak : j.tau) / n;
+  r.voltage_margin = std::isfinite(j.voltage_margin) ? j.voltage_margin : 0.0;
   r.bytes = m.ranges.reply_bytes;
   return r;
 }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "core/joint_command.h"
@@ -76,7 +77,12 @@ std::string device_name(const CanConfig& config, int device);
 MotorCommand joint_to_motor(const JointTarget& t, const MotorConfig& m);
 JointTarget motor_to_joint(const MotorCommand& c, const MotorConfig& m);
 struct JointReading {
-  double q = 0.0, qd = 0.0, tau = 0.0;  // [rad], [rad/s], [N m]
+  double q = 0.0, qd = 0.0;  // [rad], [rad/s]
+  double tau = 0.0;          // [N m] measured; NaN from a drive that sends a peak instead (08bfade)
+  // 08bfade's fields (MotorReply): n * the largest i_q*KT*GR since the previous command [N m]
+  // and v_max - v_ref [V]; NaN from the 6-byte versions
+  double tau_peak = std::numeric_limits<double>::quiet_NaN();
+  double voltage_margin = std::numeric_limits<double>::quiet_NaN();
 };
 JointReading reply_to_joint(const MotorReply& r, const MotorConfig& m);
 MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m);

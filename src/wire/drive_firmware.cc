@@ -59,6 +59,10 @@ Range command_torque_range(DriveFirmware f, const DriveFlash& d) {
   return {-t, t};
 }
 
+Range kd_range(DriveFirmware f, const DriveFlash& d) {
+  return {0.0, f == DriveFirmware::k90061ee ? kFixedKdMax : d.kd_max};
+}
+
 Range reply_torque_range(DriveFirmware f, const DriveFlash& d) {
   if (f != DriveFirmware::k08bfade) return command_torque_range(f, d);
   const double t =

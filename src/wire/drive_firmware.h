@@ -11,11 +11,18 @@
 namespace rg::hw {
 
 enum class DriveFirmware {
-  kUnset,    // not configured: the drive is never enabled
-  k90061ee,  // 6-byte reply; torque over the fixed T_MIN..T_MAX = -18..18 N m
-  k63b3d11,  // 6-byte reply; torque over -I_MAX*KT*GR..I_MAX*KT*GR (flash)
-  k08bfade,  // 7-byte reply (byte 6 bus voltage, 8 bits over 0..40 V); reply torque over
-             // -(I_MAX+SENSE_BUFFER)*KT*GR.., SENSE_BUFFER = 0 in can.h
+  kUnset,  // not configured: the drive is never enabled
+  // 6-byte reply, torque = i_q_filt*KT*GR (measured); every range compiled in (can.h): torque
+  // -18..18 N m, kd 0..5 whatever the flash says
+  k90061ee,
+  // 6-byte reply, torque = i_q_filt*KT*GR (measured); torque over -I_MAX*KT*GR..I_MAX*KT*GR,
+  // kd over 0..KD_MAX, both from flash (user_config.h)
+  k63b3d11,
+  // 7-byte reply from can_tx_rx (stm32f4xx_it.c): the torque field is i_mag_max*KT*GR, the
+  // largest i_q since the previous command (foc.c), byte 6 v_max - v_ref, the voltage margin
+  // (8 bits over VB_MIN..VB_MAX = 0..40 V); reply torque over -(I_MAX+SENSE_BUFFER)*KT*GR..,
+  // SENSE_BUFFER = 0 in can.h. The current head (3586419) sends the same.
+  k08bfade,
 };
 
 // "08bfade" -> k08bfade; false for anything else.
@@ -35,6 +42,13 @@ struct DriveFlash {
 // The command's and the reply's torque field ranges [N m] at the output shaft.
 Range command_torque_range(DriveFirmware f, const DriveFlash& flash);
 Range reply_torque_range(DriveFirmware f, const DriveFlash& flash);
-inline constexpr Range kBusVoltageRange{0.0, 40.0};  // [V] VB_MIN..VB_MAX, byte 6 of 08bfade
+// The command's kd range: 90061ee compiles KD_MAX = 5 in (can.h), later versions read it from
+// flash.
+Range kd_range(DriveFirmware f, const DriveFlash& flash);
+inline constexpr double kFixedKdMax = 5.0;  // [N m s/rad] KD_MAX of can.h up to 90061ee
+// [V] VB_MIN..VB_MAX: the range 08bfade packs byte 6 over (its v_max - v_ref)
+inline constexpr Range kVoltageMarginRange{0.0, 40.0};
+// Whether the reply's torque field is the measured torque (6-byte layouts) or a peak (08bfade).
+inline bool replies_measured_torque(DriveFirmware f) { return f != DriveFirmware::k08bfade; }
 
 }  // namespace rg::hw

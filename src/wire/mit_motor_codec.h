@@ -6,10 +6,11 @@
 //     [0]=p[15:8] [1]=p[7:0] [2]=v[11:4] [3]=v[3:0]<<4|kp[11:8] [4]=kp[7:0] [5]=kd[11:4]
 //     [6]=kd[3:0]<<4|t[11:8] [7]=t[7:0]
 //   reply, id = master id, 6 or 7 bytes (pack_reply; drive_firmware.h): [0]=drive id [1..2]=p16
-//     [3]=v[11:4] [4]=v[3:0]<<4|t[11:8] [5]=t[7:0] ([6]=bus voltage, 08bfade on)
+//     [3]=v[11:4] [4]=v[3:0]<<4|t[11:8] [5]=t[7:0] ([6]=v_max - v_ref, 08bfade on; MotorReply)
 //   special, id = drive id: FF x7 FC enter motor mode, ...FD exit, ...FE zero (stm32f4xx_it.c)
 
 #include <cstdint>
+#include <limits>
 
 #include "wire/can_frame.h"
 #include "wire/decode_stats.h"
@@ -37,16 +38,27 @@ struct MotorCommand {
   double p = 0.0, v = 0.0, kp = 0.0, kd = 0.0, t = 0.0;
 };
 
+// What bytes 4..6 carry depends on the version (hw/README.md "MIT drive frames"): the 12-bit
+// field is i_q_filt*KT*GR, the measured torque, in a 6-byte reply (90061ee, 63b3d11:
+// stm32f4xx_it.c CAN1_RX0_IRQHandler), and i_mag_max*KT*GR, the largest i_q since the previous
+// command, in a 7-byte one (08bfade on: can_tx_rx), whose byte 6 is v_max - v_ref.
 struct MotorReply {
-  std::uint8_t id = 0;               // the replying motor's id (byte 0)
-  double p = 0.0, v = 0.0, t = 0.0;  // [rad], [rad/s], [N m] output shaft
-  double vb = 0.0;                   // [V] bus voltage, 7-byte replies only
-  int bytes = 6;                     // data length it came with
+  std::uint8_t id = 0;      // the replying motor's id (byte 0)
+  double p = 0.0, v = 0.0;  // [rad], [rad/s] output shaft
+  double torque = 0.0;      // [N m] measured (6-byte replies); NaN in a 7-byte reply
+  double peak_torque = std::numeric_limits<double>::quiet_NaN();     // [N m] 7-byte replies
+  double voltage_margin = std::numeric_limits<double>::quiet_NaN();  // [V] 7-byte replies
+  int bytes = 6;                                                     // data length it came with
+  // the 12-bit field as sent, whichever it is (wrap detection, hw-check)
+  double torque_field() const { return bytes == 7 ? peak_torque : torque; }
 };
 
 enum class MotorFrameKind { kCommand, kEnter, kExit, kZero };
 
-CanFrame encode_motor_command(std::uint32_t motor_id, const MotorCommand& c, const MotorRanges& r);
+// Never one of the special frames: a command whose fields encode to FF x7 FC..FE has its kd
+// lowered by one code (byte 6 becomes EF), and `guarded` (if given) is set.
+CanFrame encode_motor_command(std::uint32_t motor_id, const MotorCommand& c, const MotorRanges& r,
+                              bool* guarded = nullptr);
 CanFrame encode_motor_special(std::uint32_t motor_id, MotorFrameKind kind);  // not kCommand
 // As the drive packs it: its float maths truncated to int with no clamping, so a value past its
 // range wraps (13 rad reads as -12.0; the controller detects that by continuity).

@@ -9,6 +9,7 @@
 //    the one below (the firmware's float rounding, e.g. t exactly +21.84 N m -> 4094), and
 //    keeps byte 0 and the bus-voltage byte.
 
+#include <cmath>
 #include <string>
 
 #include "can_frame_input.h"
@@ -66,14 +67,19 @@ void check_controller_side(const hw::CanFrame& f, const hw::MotorRanges& r) {
   RG_FUZZ_CHECK(f.id == kMasterId && (f.len == 6 || f.len == 7) && f.data[0] == kMotorId,
                 "ours only");
   RG_FUZZ_CHECK(reply.bytes == f.len, "the length it came with");
-  RG_FUZZ_CHECK(in_range(reply.p, r.p) && in_range(reply.v, r.v) && in_range(reply.t, r.t_reply) &&
-                    in_range(reply.vb, hw::kBusVoltageRange),
-                "reply fields in range");
+  RG_FUZZ_CHECK(
+      in_range(reply.p, r.p) && in_range(reply.v, r.v) && in_range(reply.torque_field(), r.t_reply),
+      "reply fields in range");
+  // each field named for what its length carries: a measured torque (6) or a peak and a margin
+  RG_FUZZ_CHECK(f.len == 7 ? std::isnan(reply.torque) &&
+                                 in_range(reply.voltage_margin, hw::kVoltageMarginRange)
+                           : std::isnan(reply.peak_torque) && std::isnan(reply.voltage_margin),
+                "reply fields named by length");
   hw::MotorRanges same_length = r;
   same_length.reply_bytes = f.len;
   const hw::CanFrame back = hw::encode_motor_reply(kMasterId, reply, same_length);
   RG_FUZZ_CHECK(back.len == f.len && back.data[0] == f.data[0], "id byte and length kept");
-  RG_FUZZ_CHECK(f.len == 6 || back.data[6] == f.data[6], "bus voltage kept");
+  RG_FUZZ_CHECK(f.len == 6 || back.data[6] == f.data[6], "voltage margin kept");
   const ReplyCodes want = reply_codes(f), got = reply_codes(back);
   RG_FUZZ_CHECK(same_or_one_below(want.p, got.p) && same_or_one_below(want.v, got.v) &&
                     same_or_one_below(want.t, got.t),

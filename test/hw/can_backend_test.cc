@@ -92,7 +92,14 @@ TEST(CanBackend, HoldAndCloseOverUdpMatchesTheSimulationWithinQuantization) {
     const double tr = std::abs(m.transmission);
     EXPECT_NEAR(state.arm_q[i], truth.q, tol(m.ranges.p, 16) / tr) << i;
     EXPECT_NEAR(state.arm_qd[i], truth.qd, tol(m.ranges.v, 12) / tr) << i;
-    EXPECT_NEAR(state.arm_tau[i], truth.tau, tol(m.ranges.t_reply, 12) * tr) << i;
+    // the lab's 08bfade drives measure no torque for the reply: what they send is the largest i_q
+    // since the last command (MotorReply), which never reaches RobotState
+    EXPECT_TRUE(std::isnan(state.arm_tau[i])) << i;
+    EXPECT_NEAR(b.drive_reply(i).peak_torque * m.direction * m.transmission, truth.tau_peak,
+                tol(m.ranges.t_reply, 12) * tr)
+        << i;
+    EXPECT_NEAR(b.drive_reply(i).voltage_margin, truth.voltage_margin, 40.0 / 255) << i;
+    EXPECT_GT(truth.voltage_margin, 13.0) << i;  // in motor mode on 24 V
     // the hold holds: gravity feed-forward, stiff gains
     EXPECT_NEAR(state.arm_q[i], first.arm_q[i], 0.05) << i;
   }

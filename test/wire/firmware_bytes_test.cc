@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "wire/can_config.h"
@@ -12,6 +14,8 @@
 
 namespace rg::hw {
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // the first `n` data bytes (all `len` by default), as ints
 std::vector<int> first_bytes(const CanFrame& f, int n = -1) {
@@ -39,8 +43,10 @@ TEST(FirmwareBytes, DriveCommandTable) {
       // the range ends: every field at its top code / at code 0
       {{12.5, 65, 500, 5, t_max}, {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}},
       {{-12.5, -65, 0, 0, -t_max}, {0, 0, 0, 0, 0, 0, 0, 0}},
-      // t = 21.84 exactly is 2.4e-7 N m below the drive's T: 4094.99998 -> 4094 = 0xFFE
-      {{12.5, 65, 500, 5, 21.84}, {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFE}},
+      // t = 21.84 exactly is 2.4e-7 N m below the drive's T: 4094.99998 -> 4094 = 0xFFE, and with
+      // every other field at its top that is FF x7 FE, the set-zero frame: the guard sends kd one
+      // code lower (byte 6 EF) so the drive reads a command
+      {{12.5, 65, 500, 5, 21.84}, {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xEF, 0xFE}},
       // exactly on a code: kd = 2 is code 1638 (1638 * 5 / 4095 = 2), kp = 100 code 819
       // (819 * 500 / 4095 = 100); t = 10.16, on code 3000 of a +-21.84 range, is 2e-7 N m short
       // of it on the drive's float range: 2999.99998 -> 2999 = 0xBB7
@@ -93,17 +99,22 @@ TEST(FirmwareBytes, DriveReplyTable) {
       // at rest: p 0x7FFF, v 0x7FF, t 0x7FF; 63b3d11 and 90061ee send 6 bytes
       {DriveFirmware::k63b3d11, {3, 0, 0, 0}, {0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF}},
       {DriveFirmware::k90061ee, {3, 0, 0, 0}, {0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF}},
-      // 08bfade adds byte 6, the bus voltage: 24 V * 255 / 40 = 153 = 0x99
-      {DriveFirmware::k08bfade, {3, 0, 0, 0, 24.0}, {0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF, 0x99}},
+      // 08bfade adds byte 6, v_max - v_ref (the voltage margin, not the bus voltage): at rest in
+      // motor mode on 24 V, v_max = OVERMODULATION 1.0 * 24 * (DTC_MAX 0.94 - 0) / sqrt(3) =
+      // 13.025 V, * 255 / 40 = 83.03 -> 0x53 (00 after boot: neither is computed in the menu)
+      {DriveFirmware::k08bfade,
+       {3, 0, 0, kNaN, 0, 24.0 * 0.94f / std::sqrt(3.0f)},
+       {0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF, 0x53}},
+      {DriveFirmware::k08bfade, {3, 0, 0, kNaN, 0, 0}, {0x03, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF, 0x00}},
       // range ends: p +12.5 -> 65535, v -65 -> 0, 40 V -> 255; t exactly +21.84 N m is not the
       // top code: in float, 21.84f - -21.84f = 43.68f, times 4095 is 178869.59 (rounded down),
       // divided by 43.68f is 4094.9998, truncated to 4094 = 0xFFE (the top code takes 21.840004)
       {DriveFirmware::k08bfade,
-       {5, 12.5, -65, 21.84, 40.0},
+       {5, 12.5, -65, kNaN, 21.84, 40.0},
        {0x05, 0xFF, 0xFF, 0x00, 0x0F, 0xFE, 0xFF}},
       // -21.84 N m is code 0 exactly (0 * 4095 / 43.68f)
       {DriveFirmware::k08bfade,
-       {5, -12.5, 65, -21.84, 0.0},
+       {5, -12.5, 65, kNaN, -21.84, 0.0},
        {0x05, 0x00, 0x00, 0xFF, 0xF0, 0x00, 0x00}},
       // no clamp: 13 rad is 25.5 * 65535 / 25 = 66845.7 -> 66845 = 0x1051D, stored as 0x051D
       // (reads -12.0006 rad)
@@ -127,13 +138,22 @@ TEST(FirmwareBytes, DriveReplyTable) {
 
 TEST(FirmwareBytes, ReplyOfEitherLengthDecodes) {
   const MotorRanges r = current_drive();
-  CanFrame f = encode_motor_reply(0, {2, 1.0, 0, 0, 24.0}, r);
+  CanFrame f = encode_motor_reply(0, {2, 1.0, 0, kNaN, 3.5, 13.0}, r);
   DecodeStats stats;
   MotorReply got;
   ASSERT_EQ(decode_motor_reply(f, 0, 2, r, got, stats), DecodeResult::kOk);
-  EXPECT_NEAR(got.vb, 24.0, 40.0 / 255);
+  // 7 bytes: the peak and the margin, and no measured torque
+  EXPECT_NEAR(got.voltage_margin, 13.0, 40.0 / 255);
+  EXPECT_NEAR(got.peak_torque, 3.5, 0.011);
+  EXPECT_TRUE(std::isnan(got.torque));
+  EXPECT_TRUE(std::isnan(reply_to_joint(got, MotorConfig{}).tau));
   f.len = 6;
   ASSERT_EQ(decode_motor_reply(f, 0, 2, r, got, stats), DecodeResult::kOk);
+  // 6 bytes: the measured torque (i_q_filt*KT*GR), no peak, no margin
+  EXPECT_NEAR(got.torque, 3.5, 0.011);
+  EXPECT_NEAR(reply_to_joint(got, MotorConfig{}).tau, 3.5, 0.011);
+  EXPECT_TRUE(std::isnan(got.peak_torque));
+  EXPECT_TRUE(std::isnan(got.voltage_margin));
   f.len = 8;
   EXPECT_EQ(decode_motor_reply(f, 0, 2, r, got, stats), DecodeResult::kWrongLength);
 }

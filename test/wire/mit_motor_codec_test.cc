@@ -60,8 +60,9 @@ TEST(MitMotorCodec, ReplyRoundTripWithinOneStepOverEachRange) {
     r.reply_bytes = bytes;
     for (int k = 0; k <= 5000; ++k) {
       const double a = k / 5000.0;
-      const MotorReply m{9, r.p.min + a * (r.p.max - r.p.min), r.v.max - a * (r.v.max - r.v.min),
-                         r.t_reply.min + a * (r.t_reply.max - r.t_reply.min), 40.0 * a};
+      const double t = r.t_reply.min + a * (r.t_reply.max - r.t_reply.min);
+      const MotorReply m{
+          9, r.p.min + a * (r.p.max - r.p.min), r.v.max - a * (r.v.max - r.v.min), t, t, 40.0 * a};
       MotorReply back;
       ASSERT_EQ(decode_motor_reply(encode_motor_reply(0, m, r), 0, 9, r, back, stats),
                 DecodeResult::kOk);
@@ -69,11 +70,13 @@ TEST(MitMotorCodec, ReplyRoundTripWithinOneStepOverEachRange) {
       EXPECT_EQ(back.bytes, bytes);
       expect_within_float_step(m.p, back.p, r.p, kPositionBits);
       expect_within_float_step(m.v, back.v, r.v, kFieldBits);
-      expect_within_float_step(m.t, back.t, r.t_reply, kFieldBits);
+      expect_within_float_step(t, back.torque_field(), r.t_reply, kFieldBits);
       if (bytes == 7) {
-        expect_within_float_step(m.vb, back.vb, kBusVoltageRange, 8);
+        expect_within_float_step(m.voltage_margin, back.voltage_margin, kVoltageMarginRange, 8);
+        EXPECT_TRUE(std::isnan(back.torque));
       } else {
-        EXPECT_EQ(back.vb, 0.0);
+        EXPECT_TRUE(std::isnan(back.voltage_margin));
+        EXPECT_TRUE(std::isnan(back.peak_torque));
       }
     }
   }
