@@ -35,6 +35,7 @@ class FakeRobot {
   FakeTransport& bus() { return *bus_; }
 
   std::array<double, kArmJoints> q{};
+  std::array<double, kArmJoints> tau{};  // [N m] joint; what the 08bfade reply packs as its peak
   std::array<bool, kDevices> muted{};
   std::array<int, kArmJoints> answers_as{-1, -1, -1, -1, -1, -1, -1};
 
@@ -52,8 +53,8 @@ class FakeRobot {
       if (config_.motors[i].id != f.id || muted[i]) continue;
       const int as = answers_as[i] >= 0 ? answers_as[i] : i;
       const MotorConfig& m = config_.motors[as];
-      bus_->deliver(
-          encode_motor_reply(config_.master_id, joint_to_reply({q[as], 0.0, 0.0}, m), m.ranges));
+      bus_->deliver(encode_motor_reply(config_.master_id, joint_to_reply({q[as], 0.0, tau[as]}, m),
+                                       m.ranges));
     }
   }
 
@@ -184,6 +185,36 @@ TEST(CanBackendFake, ABusThatFailsStopsTheRobotWithItsError) {
   robot.bus().fail("bus-off");
   EXPECT_EQ(b.read(state, sensors), Status::kError);
   EXPECT_NE(b.fault().find("fake0: bus-off"), std::string::npos) << b.fault();
+}
+
+}  // namespace
+}  // namespace rg::hw
+
+namespace rg::hw {
+namespace {
+
+TEST(CanBackendFake, AWrappedReplyTorqueIsAFaultNamingTheDrive) {
+  FakeRobot robot(fast_config());
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  RobotState state;
+  SensorFrame sensors;
+  HoldStill controller;
+  // j3 near the top of its +-21.84 N m field, then past it: +22.0 is packed as -21.69 (no clamp)
+  for (double t : {21.7, 22.0}) {
+    robot.tau[2] = t;
+    if (b.read(state, sensors) != Status::kOk) break;
+    ASSERT_EQ(b.write(controller.update(state, sensors, Goal{})), Status::kOk) << b.fault();
+  }
+  EXPECT_EQ(b.read(state, sensors), Status::kError);
+  EXPECT_EQ(b.fault().rfind("motor j3 (CAN id 3): reply torque wrapped (21.69 -> -21.69 N m", 0),
+            0u)
+      << b.fault();
+  EXPECT_EQ(b.wraps().drive_torque, 1u);
+  EXPECT_NE(b.report().find("wrapped fields: 1 (position 0, drive torque 1, board torque 0)"),
+            std::string::npos)
+      << b.report();
 }
 
 }  // namespace
