@@ -79,6 +79,22 @@ std::string reply_text(const CanFrame& f, const MotorConfig& m) {
   return out + buf;
 }
 
+// the sensor frame's raw bytes 26..45, for a look at each sensor before the first run
+std::string extras_text(const GripperSensors& s) {
+  char buf[320];
+  std::snprintf(buf, sizeof(buf),
+                "palm ToF %u mm, palm FSR %u %u (or phalanx 1's: eb563df writes those there), "
+                "phalanx ToF %u %u %u %u mm, phalanx FSR 1 not sent (eb563df), 2: %u %u, 3: %u %u, "
+                "4: %u %u",
+                unsigned(s.palm_tof), unsigned(s.palm_fsr[0]), unsigned(s.palm_fsr[1]),
+                unsigned(s.phalanx_tof[0]), unsigned(s.phalanx_tof[1]), unsigned(s.phalanx_tof[2]),
+                unsigned(s.phalanx_tof[3]), unsigned(s.phalanx_fsr[1][0]),
+                unsigned(s.phalanx_fsr[1][1]), unsigned(s.phalanx_fsr[2][0]),
+                unsigned(s.phalanx_fsr[2][1]), unsigned(s.phalanx_fsr[3][0]),
+                unsigned(s.phalanx_fsr[3][1]));
+  return buf;
+}
+
 std::string range_text(Range r) {
   char buf[48];
   std::snprintf(buf, sizeof(buf), "%g..%g", r.min, r.max);
@@ -178,6 +194,10 @@ HwCheckResult hw_check(const BusPair& buses, const CanConfig& config, const Prog
       buses, *buses.board, config.answer_timeout + 2.0 / config.gripper.state_hz,
       [&](const CanFrame& c) { return c.id == ids.sensors; }, f, config, wrong);
   const bool sensors_fd = sensors >= 0 && f.fd();
+  GripperSensors raw;
+  DecodeStats unused;
+  const bool have_raw = sensors == kBoardFrameBytes && sensors_fd &&
+                        decode_gripper_sensors(f, ids, g, raw, unused) == DecodeResult::kOk;
   char line[600];
   std::snprintf(
       line, sizeof(line),
@@ -194,6 +214,7 @@ HwCheckResult hw_check(const BusPair& buses, const CanConfig& config, const Prog
           ? ""
           : (" (streaming " + seconds_text(joints_after) + " after the mode frame)").c_str());
   r.report += line;
+  if (have_raw) r.report += "gripper board sensors: " + extras_text(raw) + "\n";
   if (joints < 0 && sensors < 0) {
     note("gripper board (CAN id " + std::to_string(ids.joint_state) +
          ") sent no state frame (ids " + std::to_string(ids.joint_state) + ", " +

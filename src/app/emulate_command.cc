@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -24,6 +25,7 @@ struct EmulateArgs {
   double duration = 0.0;
   hw::EmulatorFaults faults;
   std::string wrong_id;  // "J:ID"
+  std::string fault_seed = "1";
 };
 
 // Checks the --fault options and parses --wrong-id J:ID (drive jJ's replies name CAN id ID).
@@ -41,6 +43,17 @@ void check_faults(EmulateArgs& a) {
   }
   if (!(a.duration >= 0.0) || !std::isfinite(a.duration)) {
     throw ConfigError("--duration: must be a finite number of seconds >= 0 (0: until Ctrl-C)");
+  }
+  {
+    // from_chars, not CLI11's integer: -1 and 2^64 and more must not wrap to a seed
+    const std::string& t = a.fault_seed;
+    std::uint64_t seed = 0;
+    const auto rs = std::from_chars(t.data(), t.data() + t.size(), seed);
+    if (t.empty() || rs.ec != std::errc() || rs.ptr != t.data() + t.size()) {
+      throw ConfigError("--fault-seed: expected a whole number 0..18446744073709551615, got '" +
+                        printable(t) + "' (e.g. --fault-seed 7)");
+    }
+    a.faults.seed = seed;
   }
   if (a.wrong_id.empty()) return;
   // from_chars, not sscanf's %u: 4294967297 must not wrap to 1
@@ -120,7 +133,7 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
                   "fault: the gripper board stops answering after this many simulated seconds");
   cmd->add_option("--faults-after", args->faults.after,
                   "the faults above start after this many simulated seconds (default 0)");
-  cmd->add_option("--fault-seed", args->faults.seed, "seed of the fault draws (default 1)");
+  cmd->add_option("--fault-seed", args->fault_seed, "seed of the fault draws (default 1)");
   cmd->callback([args, &exit_code] { exit_code = run_emulate(*args); });
 }
 

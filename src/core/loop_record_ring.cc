@@ -43,6 +43,10 @@ void header(std::FILE* f) {
     std::fprintf(f, ",tip%d_fx,tip%d_fy,tip%d_fz,tip%d_theta,tip%d_phi,tip%d_contact,tip%d_valid",
                  t, t, t, t, t, t, t);
   }
+  // the board's raw extras (SensorExtras; -1: not sent)
+  std::fputs(",extras_present,palm_fsr1,palm_fsr2,palm_fsr_may_be_phalanx1", f);
+  for (int k = 1; k <= 4; ++k)
+    std::fprintf(f, ",phalanx%d_tof,phalanx%d_fsr1,phalanx%d_fsr2", k, k, k);
   auto targets = [f](const char* joint, int n, int first) {
     for (int i = 0; i < n; ++i) {
       for (const char* v : {"q_des", "qd_des", "kp", "kd", "tau_ff"}) {
@@ -83,6 +87,12 @@ void row(std::FILE* f, const LoopRecord& r) {
     const FingertipContact& c = r.sensors.tip[t];
     std::fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d", c.force[0], c.force[1], c.force[2], c.theta,
                  c.phi, c.in_contact ? 1 : 0, r.sensors.tip_valid[t] ? 1 : 0);
+  }
+  const SensorExtras& x = r.sensors.extras;
+  std::fprintf(f, ",%d,%d,%d,%d", x.present ? 1 : 0, x.palm_fsr[0], x.palm_fsr[1],
+               x.palm_fsr_may_be_phalanx1 ? 1 : 0);
+  for (int k = 0; k < 4; ++k) {
+    std::fprintf(f, ",%d,%d,%d", x.phalanx_tof[k], x.phalanx_fsr[k][0], x.phalanx_fsr[k][1]);
   }
   targets(f, r.command.arm);
   targets(f, r.command.finger);

@@ -11,6 +11,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kSlotBytes = 8, kStateSlotBytes = 5;
 constexpr int kBoardPerFinger = 4;
+// the sensor frame's bytes past the ToF (pack_reply48_sens): palm FSRs, then phalanx 1..4
+constexpr int kPalmFsrByte = 27, kPhalanxByte = 30;
 // board finger slot k (MCP, PIP, DIP, abd) -> our finger joint index ([abd, MCP, PIP, DIP])
 constexpr int kOurJoint[kBoardPerFinger] = {1, 2, 3, 0};
 // joint-state slot -> (finger, board slot) (dxl_control.cpp currentPos order); 8 is the wrist
@@ -155,6 +157,13 @@ CanFrame encode_gripper_sensors(const BoardIds& ids, const GripperSensors& s,
     for (int k = 0; k < 5; ++k) f.data[16 + 5 * t + k] = s.tof[t][k];
   }
   f.data[26] = s.palm_tof;
+  // a ToF byte then two 12-bit FSRs per sensor, the palm's ToF being byte 26 (pack_reply48_sens)
+  pack12x2(s.palm_fsr[0], s.palm_fsr[1], &f.data[kPalmFsrByte]);
+  for (int k = 0; k < 4; ++k) {
+    std::uint8_t* b = &f.data[kPhalanxByte + 4 * k];
+    b[0] = s.phalanx_tof[k];
+    pack12x2(s.phalanx_fsr[k][0], s.phalanx_fsr[k][1], b + 1);
+  }
   return f;
 }
 
@@ -217,6 +226,17 @@ DecodeResult decode_gripper_sensors(const CanFrame& f, const BoardIds& ids, cons
     for (int k = 0; k < 5; ++k) out.tof[t][k] = f.data[16 + 5 * t + k];
   }
   out.palm_tof = f.data[26];
+  if (f.len >= kPhalanxByte + 16) {
+    std::uint32_t a, b;
+    unpack12x2(&f.data[kPalmFsrByte], a, b);
+    out.palm_fsr = {static_cast<std::uint16_t>(a), static_cast<std::uint16_t>(b)};
+    for (int k = 0; k < 4; ++k) {
+      const std::uint8_t* p = &f.data[kPhalanxByte + 4 * k];
+      out.phalanx_tof[k] = p[0];
+      unpack12x2(p + 1, a, b);
+      out.phalanx_fsr[k] = {static_cast<std::uint16_t>(a), static_cast<std::uint16_t>(b)};
+    }
+  }
   return result;
 }
 
@@ -235,6 +255,18 @@ void apply_gripper_sensors(const GripperSensors& s, const GripperRanges& r, doub
     pair(raw[4], raw[4], r, out.proximity[outward[t]], out.proximity_valid[outward[t]]);
   }
   pair(s.palm_tof, s.palm_tof, r, out.proximity[kPalm], out.proximity_valid[kPalm]);
+  // the raw extras, with eb563df's phalanx-1 quirk (dxl_control.cpp: its handler writes palm[1..2],
+  // never phal1[1..2]): the palm FSRs are the palm's or phalanx 1's, whichever came last, and
+  // phalanx 1's own FSR bytes (31..33) are always 0, so they are not a reading
+  SensorExtras& x = out.extras;
+  x.present = true;
+  x.palm_fsr = {s.palm_fsr[0], s.palm_fsr[1]};
+  x.palm_fsr_may_be_phalanx1 = true;
+  for (int k = 0; k < 4; ++k) {
+    x.phalanx_tof[k] = s.phalanx_tof[k];
+    x.phalanx_fsr[k] = {s.phalanx_fsr[k][0], s.phalanx_fsr[k][1]};
+  }
+  x.phalanx_fsr[0] = {-1, -1};
 }
 
 GripperSensors gripper_sensors_of(const SensorFrame& f) {

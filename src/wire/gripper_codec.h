@@ -10,7 +10,7 @@
 //   joint state,   id 1, FD 48 bytes: 9 x (p16 v12 t12): L MCP PIP DIP, R MCP PIP DIP, L abd,
 //                  R abd, wrist
 //   sensors,       id 2, FD 48 bytes: per tip fx fy fz theta phi (12 bits), 5 raw ToF bytes per
-//                  finger, the palm ToF byte
+//                  finger, the palm ToF byte, then the palm FSRs and the four phalanx sensors
 //
 // The board sends both state frames on its own timer (TIM3, about 199 Hz), not in answer to a
 // command, as FD frames without bit-rate switch. Gains and torques travel multiplied by the
@@ -64,6 +64,11 @@ struct GripperSensors {
   std::array<FingertipContact, 2> tip{};
   std::array<std::array<std::uint8_t, 5>, 2> tof{};  // raw [mm]: fwd, in, fwd, in, out
   std::uint8_t palm_tof = 0;                         // raw [mm]
+  // bytes 27..45 (pack_reply48_sens): per sensor a ToF byte and two 12-bit FSRs; the palm's ToF
+  // is byte 26 (palm_tof), so its FSRs are bytes 27..29, then phalanx 1..4 four bytes each
+  std::array<std::uint16_t, 2> palm_fsr{};
+  std::array<std::uint8_t, 4> phalanx_tof{};
+  std::array<std::array<std::uint16_t, 2>, 4> phalanx_fsr{};
 };
 
 enum class BoardMode : std::uint8_t { kCurrentControl = 0xFC, kPositionControl = 0xFD };

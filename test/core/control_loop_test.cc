@@ -136,7 +136,11 @@ TEST(LoopRecordRing, WritesAHeaderAndOneRowPerRecord) {
     s.time = i;
     JointCommand c;
     c.finger[7].kd = 0.5;
-    ring.push(s, SensorFrame{}, c);
+    SensorFrame sensors;
+    sensors.extras.present = true;
+    sensors.extras.palm_fsr = {2748, 291};
+    sensors.extras.palm_fsr_may_be_phalanx1 = true;
+    ring.push(s, sensors, c);
   }
   const std::string path = ::testing::TempDir() + "loop_records.csv";
   ring.write_csv(path);
@@ -157,6 +161,12 @@ TEST(LoopRecordRing, WritesAHeaderAndOneRowPerRecord) {
   };
   EXPECT_EQ(lines[0].rfind("time,arm1_q", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find("cmd_finger7_tau_ff"), std::string::npos);
+  // the board's raw extras are in the records (SensorExtras), -1 where nothing was sent
+  EXPECT_NE(
+      lines[0].find(",extras_present,palm_fsr1,palm_fsr2,palm_fsr_may_be_phalanx1,phalanx1_tof"),
+      std::string::npos);
+  EXPECT_NE(lines[0].find("phalanx4_fsr2,cmd_arm1_q_des"), std::string::npos);
+  EXPECT_NE(lines[1].find(",1,2748,291,1,-1,-1,-1,"), std::string::npos) << lines[1];
   for (int i = 1; i <= 3; ++i) EXPECT_EQ(columns(lines[i]), columns(lines[0])) << i;
   EXPECT_EQ(lines[1].rfind("2,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[3].rfind("4,", 0), 0u) << lines[3];

@@ -158,6 +158,9 @@ TEST(BoardBoot, HwCheckStartsTheBoardAndSaysWhatWasNeverHeard) {
   EXPECT_EQ(lines.size(), 1u);
   EXPECT_NE(r.report.find("seen: joints 48 FD, sensors 48 FD (streaming "), std::string::npos)
       << r.report;
+  // the sensor frame's bytes 26..45, raw, with the phalanx-1 quirk said
+  EXPECT_NE(r.report.find("gripper board sensors: palm ToF "), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("phalanx FSR 1 not sent (eb563df)"), std::string::npos) << r.report;
   // a board bus with nobody on it
   UdpTransport nobody("127.0.0.1", 0, UdpTransport::Role::kBind);
   UdpTransport board("127.0.0.1", nobody.local_port(), UdpTransport::Role::kConnect);

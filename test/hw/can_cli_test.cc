@@ -83,7 +83,8 @@ TEST(CanCli, MissingSocketCanIsOneLineAndExitCode2) {
 
 TEST(CanCli, BadEmulatorFaultOptionsAreOneLineAndExitCode2) {
   for (const char* bad : {"--wrong-id 9:5", "--wrong-id 3", "--drop-replies 1.5",
-                          "--corrupt-replies -0.1", "--board-silent-after -1"}) {
+                          "--corrupt-replies -0.1", "--board-silent-after -1", "--fault-seed -1",
+                          "--fault-seed 99999999999999999999", "--fault-seed 1x"}) {
     const Result r = run_cli("emulate --scenario " + kScenario +
                              " --transport udp:127.0.0.1:0 --duration 0.1 " + bad);
     EXPECT_EQ(r.code, 2) << bad;

@@ -268,3 +268,45 @@ TEST(FirmwareBytes, BoardSensorFrameAndToFMapping) {
 
 }  // namespace
 }  // namespace rg::hw
+
+namespace rg::hw {
+namespace {
+
+// Bytes 26..45 of the sensor frame (pack_reply48_sens): palm ToF, palm FSR 1 and 2, then per
+// phalanx 1..4 a ToF byte and two FSRs, 12 bits each packed a[11:4], a[3:0]<<4 | b[11:8], b[7:0].
+TEST(FirmwareBytes, SensorFrameExtrasTableAndThePhalanxOneQuirk) {
+  GripperSensors s;
+  s.palm_tof = 0x21;
+  s.palm_fsr = {0xABC, 0x123};
+  s.phalanx_tof = {0x11, 0x50, 0x60, 0x70};
+  s.phalanx_fsr = {{{0, 0}, {0x456, 0x789}, {0xFFF, 0x000}, {0x001, 0x800}}};
+  const GripperRanges r;
+  const CanFrame f = encode_gripper_sensors(BoardIds{}, s, r);
+  const std::vector<int> want = {0x21, 0xAB, 0xC1, 0x23, 0x11, 0x00, 0x00, 0x00, 0x50, 0x45,
+                                 0x67, 0x89, 0x60, 0xFF, 0xF0, 0x00, 0x70, 0x00, 0x18, 0x00};
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(f.data[26 + i], want[i]) << "byte " << 26 + i;
+  EXPECT_EQ(f.data[46], 0);  // 46, 47 free
+  GripperSensors got;
+  DecodeStats stats;
+  ASSERT_EQ(decode_gripper_sensors(f, BoardIds{}, r, got, stats), DecodeResult::kOk);
+  SensorFrame frame;
+  apply_gripper_sensors(got, r, 0.05, frame);
+  const SensorExtras& x = frame.extras;
+  EXPECT_TRUE(x.present);
+  EXPECT_EQ(x.palm_fsr[0], 0xABC);
+  EXPECT_EQ(x.palm_fsr[1], 0x123);
+  // eb563df's phalanx-1 handler writes palm[1..2] (dxl_control.cpp): the palm FSRs may be
+  // phalanx 1's, and phalanx 1's own FSR bytes (31..33, always 0) are no reading
+  EXPECT_TRUE(x.palm_fsr_may_be_phalanx1);
+  EXPECT_EQ(x.phalanx_fsr[0][0], -1);
+  EXPECT_EQ(x.phalanx_fsr[0][1], -1);
+  EXPECT_EQ(x.phalanx_tof[0], 0x11);
+  EXPECT_EQ(x.phalanx_tof[1], 0x50);
+  EXPECT_EQ(x.phalanx_fsr[1][0], 0x456);
+  EXPECT_EQ(x.phalanx_fsr[1][1], 0x789);
+  EXPECT_EQ(x.phalanx_fsr[2][0], 0xFFF);
+  EXPECT_EQ(x.phalanx_fsr[3][1], 0x800);
+}
+
+}  // namespace
+}  // namespace rg::hw
