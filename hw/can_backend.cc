@@ -205,7 +205,7 @@ void CanBackend::configure() {
   // the board first: eb563df is silent until a mode frame, then sets up its Dynamixels for
   // seconds (hw/README.md "Power-up"), so it starts up while the drives are pinged. The limp
   // command goes before the mode frame: its wait loop takes commands, and its joint PD starts
-  // with the last one. A board already streaming ignores both (it is limp already).
+  // with the last one. A board already streaming goes limp and stays in current control.
   const double board_since = monotonic_now();
   for (const CanFrame& f :
        encode_gripper_command(ids, GripperCommand{}, JointTarget{}, config_.gripper.ranges)) {

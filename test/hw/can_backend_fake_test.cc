@@ -36,6 +36,7 @@ class FakeRobot {
 
   std::array<double, kArmJoints> q{};
   std::array<double, kArmJoints> tau{};  // [N m] joint; what the 08bfade reply packs as its peak
+  std::array<double, kFingerJoints> finger_tau{};  // [N m] the board's joint state
   std::array<bool, kDevices> muted{};
   std::array<int, kArmJoints> answers_as{-1, -1, -1, -1, -1, -1, -1};
 
@@ -45,6 +46,7 @@ class FakeRobot {
     if (f.fd() || f.id == ids.mode) {
       if (muted[kArmJoints]) return;
       GripperJoints joints;
+      joints.tau = finger_tau;
       bus_->deliver(encode_gripper_joints(ids, joints, config_.gripper.ranges));
       bus_->deliver(encode_gripper_sensors(ids, GripperSensors{}, config_.gripper.ranges));
       return;
@@ -213,6 +215,34 @@ TEST(CanBackendFake, AWrappedReplyTorqueIsAFaultNamingTheDrive) {
       << b.fault();
   EXPECT_EQ(b.wraps().drive_torque, 1u);
   EXPECT_NE(b.report().find("wrapped fields: 1 (position 0, drive torque 1, board torque 0)"),
+            std::string::npos)
+      << b.report();
+}
+
+}  // namespace
+}  // namespace rg::hw
+
+namespace rg::hw {
+namespace {
+
+TEST(CanBackendFake, AWrappedBoardTorqueIsCountedAndDoesNotStopTheRobot) {
+  FakeRobot robot(fast_config());
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  RobotState state;
+  SensorFrame sensors;
+  HoldStill controller;
+  // the left MCP at 1.40 N m, then 1.5: past the board's +-1.44 field it is packed as -1.381
+  for (double t : {1.40, 1.5, 1.5}) {
+    robot.finger_tau[1] = t;
+    ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+    ASSERT_EQ(b.write(controller.update(state, sensors, Goal{})), Status::kOk) << b.fault();
+  }
+  ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+  EXPECT_NEAR(state.finger_tau[1], -1.381, 0.01);  // passed on as sent
+  EXPECT_EQ(b.wraps().board_torque, 1u);
+  EXPECT_NE(b.report().find("wrapped fields: 1 (position 0, drive torque 0, board torque 1)"),
             std::string::npos)
       << b.report();
 }
