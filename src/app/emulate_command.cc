@@ -89,13 +89,15 @@ int run_emulate(const EmulateArgs& args) {
   hw::Emulator emulator(s, config, *buses.arm, board_bus, checked.faults);
   std::printf(
       "emulating drives j1..j7 (CAN ids %u..%u, replies on %u) on %s and the gripper board "
-      "(commands on %u, %u, state on %u, %u) on %s; Ctrl-C to stop\n",
+      "(commands on %u, %u, state on %u, %u) on %s, booting as eb563df: silent until its mode "
+      "frame, then %.1f s of start-up (hw.board_startup); Ctrl-C to stop\n",
       static_cast<unsigned>(config.motors.front().id),
       static_cast<unsigned>(config.motors.back().id), static_cast<unsigned>(config.master_id),
       buses.arm->name().c_str(), static_cast<unsigned>(config.gripper.ids.left_command),
       static_cast<unsigned>(config.gripper.ids.right_command),
       static_cast<unsigned>(config.gripper.ids.joint_state),
-      static_cast<unsigned>(config.gripper.ids.sensors), board_bus.name().c_str());
+      static_cast<unsigned>(config.gripper.ids.sensors), board_bus.name().c_str(),
+      config.gripper.startup);
   std::fflush(stdout);
   hw::StopSignal::install();
   const double duration = args.duration > 0 ? args.duration : hw::kServeForever;
