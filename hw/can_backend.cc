@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/error.h"
 #include "hw/socket_io.h"
@@ -43,6 +44,7 @@ CanBackend::CanBackend(std::unique_ptr<Transport> arm_bus, std::unique_ptr<Trans
   RG_CHECK(arm_bus_ != nullptr, "CanBackend needs a transport");
   buses_ = {arm_bus_.get(), board_bus_ ? board_bus_.get() : arm_bus_.get()};
   last_reply_.fill(-1.0);
+  last_t_.fill(std::numeric_limits<double>::quiet_NaN());
   epoch_ = monotonic_now();
 }
 
@@ -94,7 +96,9 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
     // the drive does not clamp: past +-P_MAX its position wraps to the other end (13 rad reads
     // as -12.0); consecutive replies differ by far less than half the range unless it wrapped
     const double half = 0.5 * (m.ranges.p.max - m.ranges.p.min);
-    if (have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half && pending_fault_.empty()) {
+    const bool p_wrapped = have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half;
+    wraps_.position += p_wrapped;
+    if (p_wrapped && pending_fault_.empty()) {
       char buf[200];
       std::snprintf(buf, sizeof(buf),
                     "%s: position wrapped (%.3f -> %.3f rad at the shaft): it is past the "
@@ -104,6 +108,22 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
     }
     last_p_[motor] = reply.p;
     have_p_[motor] = true;
+    // the torque field wraps the same way (no clamp in pack_reply): +22 N m on a +-21.84 drive
+    // reads -21.69; a wrapped value is no measurement, so it is a fault like a wrapped position
+    const double t = reply.torque_field();
+    const double t_half = 0.5 * (m.ranges.t_reply.max - m.ranges.t_reply.min);
+    if (have_p_[motor] && std::isfinite(last_t_[motor]) && std::abs(t - last_t_[motor]) > t_half) {
+      ++wraps_.drive_torque;
+      char buf[220];
+      std::snprintf(buf, sizeof(buf),
+                    "%s: reply torque wrapped (%.2f -> %.2f N m at the shaft): past the drive's "
+                    "%.2f..%.2f N m field",
+                    device_name(config_, motor).c_str(), last_t_[motor], t, m.ranges.t_reply.min,
+                    m.ranges.t_reply.max);
+      if (pending_fault_.empty()) pending_fault_ = buf;
+    }
+    last_t_[motor] = t;
+    drive_replies_[motor] = reply;
     if (phase_ == Phase::kActive) {
       // matched against the requests once the drain is done (match_replies)
       replies_.receive(motor, reply, rx.stamp, use_reply());
@@ -115,6 +135,7 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   } else if (f.id == gc.ids.joint_state) {
     GripperJoints s;
     if (decode_gripper_joints(f, gc.ids, gc.ranges, s, decode_) != DecodeResult::kOk) return;
+    count_board_torque_wraps(s);
     gripper_ = s;
     last_reply_[kArmJoints] = rx.stamp;
     watchdog_.feed(kArmJoints, rx.stamp);
@@ -128,10 +149,27 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   }
 }
 
+void CanBackend::count_board_torque_wraps(const GripperJoints& s) {
+  // pack_reply48_joints does not clamp: a joint torque past +-1.44 N m (T_MAX / T_SCALE) wraps to
+  // the other end (1.5 reads -1.381), seen as a jump of more than half the field between two
+  // frames. The board measures past its field in a firm grasp (its Dynamixels' current limit is
+  // far above it) and its torques step faster than its 5 ms frames, so neither unwrapping nor a
+  // stop is safe: each is counted and reported (the report's "wrapped fields").
+  const Range& r = config_.gripper.ranges.t;
+  const double half = 0.5 * (r.max - r.min);
+  if (have_board_) {
+    for (int j = 0; j < kFingerJoints; ++j) {
+      wraps_.board_torque += std::abs(s.tau[j] - gripper_.tau[j]) > half;
+    }
+    wraps_.board_torque += std::abs(s.wrist_tau - gripper_.wrist_tau) > half;
+  }
+  have_board_ = true;
+}
+
 void CanBackend::match_replies() { replies_.match(use_reply()); }
 
-bool CanBackend::await_reply(int device, double since) {
-  const double deadline = since + config_.answer_timeout;
+bool CanBackend::await_reply(int device, double since, double timeout) {
+  const double deadline = since + timeout;
   for (;;) {
     if (const Transport* failed = drain()) {
       throw ConfigError(failed->error() + "; check the bus (hw/README.md)");
@@ -162,27 +200,80 @@ void CanBackend::configure() {
     bus.set_filter({config_.master_id, ids.joint_state, ids.sensors});
   });
   have_p_.fill(false);
+  last_t_.fill(std::numeric_limits<double>::quiet_NaN());
+  have_board_ = false;
+  // the board first: eb563df is silent until a mode frame, then sets up its Dynamixels for
+  // seconds (hw/README.md "Power-up"), so it starts up while the drives are pinged. The limp
+  // command goes before the mode frame: its wait loop takes commands, and its joint PD starts
+  // with the last one. A board already streaming goes limp and stays in current control.
+  const double board_since = monotonic_now();
+  for (const CanFrame& f :
+       encode_gripper_command(ids, GripperCommand{}, JointTarget{}, config_.gripper.ranges)) {
+    send_config(f, kArmJoints);
+  }
+  send_config(encode_board_mode(ids, BoardMode::kCurrentControl), kArmJoints);
   const std::string fix =
-      "; check its power, wiring and CAN id (hw/README.md), or that `reflexgrasp emulate` "
-      "serves this bus";
-  for (int i = 0; i <= kArmJoints; ++i) {
+      "; fix: check its power, wiring and CAN id (hw/README.md \"Bring-up\"), or that "
+      "`reflexgrasp emulate` serves this bus";
+  for (int i = 0; i < kArmJoints; ++i) {
     const double since = monotonic_now();
-    if (i < kArmJoints) {
-      send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit), i);
-    } else {
-      // the board streams its state on its timer, so listening is its ping; a limp command
-      // moves nothing (the safe stop's last word) and over UDP tells the emulator where to send
-      for (const CanFrame& f : encode_gripper_command(config_.gripper.ids, GripperCommand{},
-                                                      JointTarget{}, config_.gripper.ranges)) {
-        send_config(f, i);
-      }
-    }
-    if (!await_reply(i, since)) {
+    // exit-motor-mode is the ping: a drive in its menu stays there and replies
+    send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kExit), i);
+    if (!await_reply(i, since, config_.answer_timeout)) {
       throw ConfigError(buses_.of(i).name() + ": " + device_name(config_, i) +
-                        " did not answer within " + ms(config_.answer_timeout) + fix);
+                        " did not answer within " + ms(config_.answer_timeout) +
+                        (wrong_bus_ > 0 ? wrong_bus_text() : fix));
     }
   }
+  if (!await_board(board_since)) {
+    const bool joints = last_reply_[kArmJoints] >= board_since,
+               sensors = sensors_stamp_ >= board_since;
+    char heard[160];
+    std::snprintf(
+        heard, sizeof(heard), "sent %s joint state (id %u) %s sensor frame (id %u)",
+        joints ? "its" : "no", static_cast<unsigned>(ids.joint_state),
+        joints == sensors ? (joints ? "and its" : "and no") : (joints ? "but no" : "but its"),
+        static_cast<unsigned>(ids.sensors));
+    throw ConfigError(buses_.of(kArmJoints).name() + ": " + device_name(config_, kArmJoints) + " " +
+                      heard + " within " + ms(board_startup_timeout(config_)) +
+                      " of its mode frame (id " + std::to_string(ids.mode) + ")" +
+                      (wrong_bus_ > 0
+                           ? wrong_bus_text()
+                           : "; fix: check its power, wiring and FD bit rates (1 and 5 Mbit/s), "
+                             "and that it runs eb563df, which streams only after the mode frame "
+                             "and its Dynamixel start-up (hw.board_startup; hw/README.md "
+                             "\"Bring-up\")"));
+  }
   phase_ = Phase::kConfigured;
+}
+
+bool CanBackend::await_board(double since) {
+  if (await_reply(kArmJoints, since, config_.answer_timeout)) return true;
+  const double timeout = board_startup_timeout(config_);
+  if (progress_) {
+    char buf[240];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: waiting up to %.1f s for the gripper board's start-up (mode frame sent; "
+                  "eb563df sets up its Dynamixels for about %.1f s before it streams)",
+                  buses_.of(kArmJoints).name().c_str(), timeout, config_.gripper.startup);
+    progress_(buf);
+  }
+  const bool heard = await_reply(kArmJoints, since, timeout);
+  if (heard && progress_) {
+    char buf[120];
+    std::snprintf(buf, sizeof(buf), "%s streams, %.2f s after its mode frame",
+                  device_name(config_, kArmJoints).c_str(), last_reply_[kArmJoints] - since);
+    progress_(buf);
+  }
+  return heard;
+}
+
+std::string CanBackend::wrong_bus_text() const {
+  return "; " + std::to_string(wrong_bus_) + " frame(s) of a device of the other bus were heard " +
+         "(last: " + last_wrong_bus_ +
+         "): the buses are joined or swapped; fix: wire the drives and the board to separate "
+         "interfaces and give the board's to --board-iface/--board-transport (hw/README.md "
+         "\"Buses and ids\")";
 }
 
 void CanBackend::fail_activation(int device, const std::string& why) {
@@ -203,7 +294,7 @@ void CanBackend::activate() {
   for (int i = 0; i < kArmJoints; ++i) {
     const double since = monotonic_now();
     send_config(encode_motor_special(config_.motors[i].id, MotorFrameKind::kEnter), i);
-    if (!await_reply(i, since)) {
+    if (!await_reply(i, since, config_.answer_timeout)) {
       fail_activation(i, device_name(config_, i) + " did not confirm motor mode within " +
                              ms(config_.answer_timeout) + "; every drive was sent exit-motor-mode");
     }
@@ -222,7 +313,7 @@ void CanBackend::activate() {
   // state frame afterwards is the check that it is still there
   const double since = monotonic_now();
   send_config(encode_board_mode(config_.gripper.ids, BoardMode::kCurrentControl), kArmJoints);
-  if (!await_reply(kArmJoints, since)) {
+  if (!await_reply(kArmJoints, since, config_.answer_timeout)) {
     fail_activation(kArmJoints, device_name(config_, kArmJoints) + " sent no state within " +
                                     ms(config_.answer_timeout) + " of the mode frame");
   }
@@ -301,8 +392,11 @@ Status CanBackend::write(const JointCommand& command) {
   clamped_by_kind_ += limited.by_kind;
   for (int i = 0; i < kArmJoints; ++i) {
     const MotorConfig& m = config_.motors[i];
-    if (buses_.arm->send(encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges)) !=
-        Status::kOk) {
+    bool guarded = false;
+    const CanFrame frame =
+        encode_motor_command(m.id, joint_to_motor(c.arm[i], m), m.ranges, &guarded);
+    special_guarded_ += guarded;
+    if (buses_.arm->send(frame) != Status::kOk) {
       safe_stop(buses_.arm->error() + " (sending to " + device_name(config_, i) + ")", true);
       return Status::kError;
     }
@@ -370,7 +464,7 @@ void CanBackend::safe_stop(const std::string& reason, bool fault) {
   for (int i = 0; i < kDevices; ++i) {
     bool ok = false;
     try {
-      ok = await_reply(i, since);
+      ok = await_reply(i, since, config_.answer_timeout);
     } catch (const ConfigError&) {
       ok = false;  // the bus is gone; the drives' own timeouts take over
     }
@@ -447,6 +541,18 @@ std::string CanBackend::report() const {
     if (*s2 == ',') out += ")";
     out += ", " + std::to_string(wrong_motor) + " from the wrong motor";
     if (wrong_motor > 0) out += " (last: " + replies_.last_wrong_motor() + ")";
+  }
+  if (special_guarded_ > 0) {
+    out += "\nspecial-frame guard: " + std::to_string(special_guarded_) +
+           " command(s) would have read as enter/exit/zero; sent with kd one code lower";
+  }
+  if (wraps_.total() > 0) {
+    std::snprintf(buf, sizeof(buf),
+                  "\nwrapped fields: %llu (position %llu, drive torque %llu, board torque "
+                  "%llu)",
+                  u(wraps_.total()), u(wraps_.position), u(wraps_.drive_torque),
+                  u(wraps_.board_torque));
+    out += buf;
   }
   out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
   if (unconfirmed_exits_ > 0) {

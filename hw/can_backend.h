@@ -5,9 +5,10 @@
 // bus's devices arriving on the other is counted and never used.
 //
 //   configure()  refuses a drive whose configuration is missing (check_can_config), sets the
-//                filters and checks that every device answers on its bus (an exit-motor-mode
-//                frame is a harmless ping: the drive stays off and replies; the board streams
-//                its state, and a limp command moves nothing).
+//                filters and checks that every device answers on its bus, in the firmware's
+//                order: the board's limp command and mode frame first (eb563df streams only
+//                after it and its Dynamixel start-up, waited for with a progress line), then
+//                an exit-motor-mode ping per drive (a drive in its menu stays there, replies).
 //   activate()   enters motor mode on j1..j7 in order, each verified by its reply and by a
 //                position inside the joint's limits, then selects the board's current control.
 //   read()       drains the replies, runs the watchdog and builds RobotState / SensorFrame; the
@@ -19,6 +20,7 @@
 // non-finite command (kError, fault() says which device or joint). Loop calls never throw.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -70,8 +72,21 @@ class CanBackend final : public Backend {
   // Since activation: replies that never came (per device) and replies from the wrong motor.
   const std::array<std::uint64_t, kDevices>& missing_replies() const { return replies_.missing(); }
   std::uint64_t wrong_motor_replies() const { return replies_.wrong_motor(); }
+  // Fields that wrapped past their range end: a drive's position or torque stops the robot, a
+  // board torque is counted (it measures past its field in a firm grasp, hw/README.md).
+  struct WrapCounts {
+    std::uint64_t position = 0, drive_torque = 0, board_torque = 0;
+    std::uint64_t total() const { return position + drive_torque + board_torque; }
+  };
+  const WrapCounts& wraps() const { return wraps_; }
+  // The last reply of drive `i` as it came (08bfade: its peak torque and voltage margin).
+  const MotorReply& drive_reply(int i) const { return drive_replies_[i]; }
   // The end-of-run report: loop period and jitter, bus and frame counts, why the robot stopped.
   std::string report() const;
+  // Where configure() says what it waits for (the board's start-up); none by default.
+  void set_progress(std::function<void(const std::string&)> progress) {
+    progress_ = std::move(progress);
+  }
 
  private:
   enum class Phase { kIdle, kConfigured, kActive, kStopped };
@@ -81,6 +96,8 @@ class CanBackend final : public Backend {
   void handle(const RxFrame& rx, const Transport& from);
   // In the loop the drives' replies are matched to the requests (hw/reply_matcher.h).
   void match_replies();
+  // A board joint torque that jumped by more than half its field wrapped: counted.
+  void count_board_torque_wraps(const GripperJoints& s);
   // what a matched reply does: the drive's state, its last reply time, the watchdog
   auto use_reply() {
     return [this](int motor, const MotorReply& reply, double stamp) {
@@ -91,7 +108,12 @@ class CanBackend final : public Backend {
   }
   std::string fault_context(int silent) const;
   // Drains until `device` has replied after `since` (the board: a joint-state and a sensor frame).
-  bool await_reply(int device, double since);
+  bool await_reply(int device, double since, double timeout);
+  // The board after its mode frame (sent at `since`): a progress line when it is not streaming
+  // at once, then up to board_startup_timeout() for its start-up.
+  bool await_board(double since);
+  // "; N frame(s) of a device of the other bus were heard ...: the buses are joined or swapped"
+  std::string wrong_bus_text() const;
   void send_gripper(const GripperCommand& g, const JointTarget& wrist);
   void send_config(const CanFrame& f, int device);
   void send_damping();
@@ -100,6 +122,7 @@ class CanBackend final : public Backend {
   Status stopped() const { return fault_.empty() ? Status::kStop : Status::kError; }
   [[noreturn]] void fail_activation(int device, const std::string& why);
 
+  std::function<void(const std::string&)> progress_;
   std::unique_ptr<Transport> arm_bus_, board_bus_;  // board_bus_ null: the arm's carries both
   BusPair buses_;
   CanConfig config_;
@@ -119,6 +142,13 @@ class CanBackend final : public Backend {
   // the last reply's position per drive [motor rad]: a jump of more than half the range is a wrap
   std::array<double, kArmJoints> last_p_{};
   std::array<bool, kArmJoints> have_p_{};
+  // the last reply's torque field per drive [N m] (NaN: none yet), and whether the board has sent
+  // a joint state since configure(): jumps of more than half a field are wraps
+  std::array<double, kArmJoints> last_t_{};
+  bool have_board_ = false;
+  WrapCounts wraps_;
+  std::uint64_t special_guarded_ = 0;  // commands whose kd was lowered a code (mit_motor_codec.h)
+  std::array<MotorReply, kArmJoints> drive_replies_{};
   std::string pending_fault_;  // found while draining, acted on by read()
   std::string fault_, stop_reason_;
   std::uint64_t clamped_ = 0;

@@ -43,10 +43,20 @@ struct EmulatedDrive {
   bool damped_before_exit = false;  // the command before the last exit had kp = 0 and kd > 0
   int enters = 0, exits = 0, commands = 0;
   JointReading replied;  // the exact joint state behind the last reply
+  // 08bfade's reply fields (foc.c, can_tx_rx): the largest i_q*KT*GR since the last command frame
+  // [N m, motor side] and v_max - v_ref [V]; both 0 from power-up until motor mode
+  double peak_torque = 0.0, voltage_margin = 0.0;
 };
 
+// eb563df from power-up (dxl_control.cpp dxl_main): silent until a mode frame, then deaf during
+// its Dynamixel start-up, then streaming on its state timer.
+enum class BoardBoot { kWaitingForMode, kStartingUp, kStreaming };
+
 struct EmulatedBoard {
-  bool enabled = false;  // current control selected (mode frame FC)
+  BoardBoot boot = BoardBoot::kWaitingForMode;
+  double streaming_since = std::numeric_limits<double>::quiet_NaN();  // [s] monotonic
+  int ignored_in_startup = 0;  // frames that arrived while it set up its Dynamixels
+  bool enabled = false;        // current control selected (mode frame FC)
   GripperCommand command{};
   JointTarget wrist;
   // eb563df has no disable: the controller's stop is an all-zero (limp) command
@@ -116,6 +126,7 @@ class Emulator {
   void handle_board(const CanFrame& f);
   bool step();
   void reply_drive(int i);
+  double motor_torque(int i) const;  // [N m] drive i's applied torque at its shaft
   void send_board_state();
   bool any_enabled() const;
   // Sends a reply through the injected faults (which may swallow or corrupt it).
@@ -133,7 +144,11 @@ class Emulator {
   GripperCommand last_pair_{};  // the last complete left + right command
   std::array<std::atomic<bool>, kDevices> muted_{};
   DecodeStats decode_;
-  double next_state_ = 0.0;  // [s] monotonic: the board's next timer tick
+  double next_state_ = 0.0;    // [s] monotonic: the board's next timer tick
+  double boot_time_ = 0.0;     // [s] monotonic: the board's power-up (construction)
+  double startup_done_ = 0.0;  // [s] monotonic: its start-up ends, its state timer starts
+  // [s] monotonic: when the board next needs serving (a state tick, the end of its start-up)
+  double next_board_event() const;
   std::uint64_t steps_ = 0, resyncs_ = 0, replies_ = 0, send_errors_ = 0, wrong_bus_ = 0;
   EmulatorFaults faults_;
   std::mt19937_64 fault_rng_;
