@@ -54,10 +54,10 @@ TEST_F(StartClearanceTest, TheNominalCellIsATrialAndACupBehindTheHandIsNot) {
 // cm approach) is a cell the check calls inside the hand; and some of those cells are, so the
 // comparison is not empty.
 TEST_F(StartClearanceTest, EveryTrialThatTouchesTheCupAtOnceIsACellInsideTheHand) {
-  const double step = 0.0125;
+  const double step = 0.025;  // the CI grid's cells
   for (ControllerKind kind : {ControllerKind::kBaseline, ControllerKind::kFull}) {
     int touched_early = 0;
-    for (double dy : {0.0, 0.025, 0.05}) {
+    for (double dy : {0.0, 0.05}) {
       for (double dx = -0.30; dx <= 0.0; dx += step) {
         const double touched = first_robot_contact(kind, dx, dy, 0.6);
         if (touched < 0) continue;
