@@ -85,8 +85,10 @@ int run_on_can(const Scenario& scenario, const ReflexRunPlan& plan, const CanRun
                static_cast<unsigned long long>(pacing.overruns()),
                static_cast<unsigned long long>(pacing.ticks()));
   if (backend.fault().empty()) return 0;
-  std::fprintf(log, "error: %s; the last %d ticks are in %s\n", backend.fault().c_str(),
-               r.records_kept, r.records_path.empty() ? "(not written)" : r.records_path.c_str());
+  // the one error line on stderr, as every failed command's (the log may be stdout)
+  std::fprintf(stderr, "reflexgrasp: error: %s; the last %d ticks are in %s\n",
+               backend.fault().c_str(), r.records_kept,
+               r.records_path.empty() ? "(not written)" : r.records_path.c_str());
   return 1;
 }
 

@@ -24,14 +24,17 @@ void add_bandwidth_command(CLI::App& app, int& exit_code) {
   add_sweep_options(cmd, args->sweep, "grid.controllers");
   cmd->add_option("--controller-rates", args->study.controller_hz,
                   "rates.controller_hz values [Hz] (default 30,100,300,1000)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--sensor-rates", args->study.sensor_hz,
                   "rates.sensor_hz values [Hz] (default 50,200,1000)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--latencies", args->study.latency_ms,
                   "sensing latency added to sensors.tof_latency and sensors.force_latency [ms] "
                   "(default 0,10,25,50)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1e6));
   cmd->callback([args, &exit_code] {
     Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
     s.grid.step = args->sweep.step;

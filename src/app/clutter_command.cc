@@ -30,7 +30,8 @@ void add_clutter_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--gl", args->gl, "osmesa | egl (default: $MUJOCO_GL, else osmesa)");
   cmd->add_option("--video", args->video, "also render each attempt to DIR/attempt_S_A.mp4");
   cmd->add_option("--video-attempts", args->video_attempts,
-                  "with --video: only the first K attempts of each scene");
+                  "with --video: only the first K attempts of each scene (default: all)")
+      ->check(CLI::Range(0, 100000));
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
     ClutterStudyOptions o;

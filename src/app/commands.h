@@ -26,8 +26,16 @@ struct SweepArgs {
   double step = 0.025;  // [m] the coarse grid
 };
 void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& default_controllers);
+// The files a scenario run reads that an output must never replace: the scenario file and the
+// model's scene file (resolved as the model builder does; "" when it does not resolve).
+std::vector<std::string> scenario_inputs(const std::string& scenario_path,
+                                         const std::string& model_scene);
 // "a, b,c" -> {a, b, c} (scenario/list_value.h); a bad entry is a ConfigError naming `flag`
 std::vector<std::string> split_list(const std::string& text, const std::string& flag);
+
+// Every subcommand's options: no empty value, every number finite and declaring its range
+// (option_rules.cc). Called once all commands are added.
+void apply_option_rules(CLI::App& app);
 
 void add_info_command(CLI::App& app, int& exit_code);
 void add_keys_command(CLI::App& app, int& exit_code);

@@ -109,18 +109,24 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--board-iface", args->board_iface,
                   "the gripper board's own SocketCAN interface, e.g. vcan1");
   cmd->add_option("--duration", args->duration,
-                  "stop after this many seconds (default: until Ctrl-C)");
+                  "stop after this many seconds (default: until Ctrl-C)")
+      ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--drop-replies", args->faults.drop_replies,
-                  "fault: fraction of replies (every device) never sent");
+                  "fault: fraction of replies (every device) never sent")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--corrupt-replies", args->faults.corrupt_replies,
-                  "fault: fraction of replies sent corrupted (the receiver's CRC check fails)");
+                  "fault: fraction of replies sent corrupted (the receiver's CRC check fails)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--wrong-id", args->wrong_id,
                   "fault: J:ID, drive jJ's replies name CAN id ID (e.g. 3:5)");
   cmd->add_option("--board-silent-after", args->faults.board_silent_after,
-                  "fault: the gripper board stops answering after this many simulated seconds");
+                  "fault: the gripper board stops answering after this many simulated seconds")
+      ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--faults-after", args->faults.after,
-                  "the faults above start after this many simulated seconds (default 0)");
-  cmd->add_option("--fault-seed", args->faults.seed, "seed of the fault draws (default 1)");
+                  "the faults above start after this many simulated seconds (default 0)")
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--fault-seed", args->faults.seed, "seed of the fault draws (default 1)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53));
   cmd->callback([args, &exit_code] { exit_code = run_emulate(*args); });
 }
 

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "experiment/results_dir.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_schema.h"
 #include "sim/data_paths.h"
@@ -30,9 +31,16 @@ const char* name_of(const mjModel* m, int type, int id) {
   return n ? n : "(unnamed)";
 }
 
-int run_info(const std::string& model_path, const ScenarioArgs& args, const std::string& save_xml) {
+int run_info(const std::string& model_path, const ScenarioArgs& args, const std::string& save_xml,
+             bool force) {
   Scenario s;
   if (!args.scenario.empty()) s = load_scenario(args.scenario, args.overrides);
+  // before the model is built: never an input, never a study's file
+  if (!save_xml.empty()) {
+    std::vector<std::string> inputs = scenario_inputs(args.scenario, s.model.scene);
+    inputs.push_back(model_path);
+    check_single_output(save_xml, "--save-xml", inputs, force);
+  }
   std::vector<ModelFileEntry> files;
   ModelPtr model =
       model_path.empty() ? build_model(s, &files) : load_model_file(model_path, &files);
@@ -104,6 +112,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
     std::string model;
     ScenarioArgs scenario;
     std::string save_xml;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("info", "joints, actuators, cables, sensors and rates of a model");
@@ -112,8 +121,10 @@ void add_info_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--save-xml", args->save_xml,
                   "write the composed model (scene + object on the table) to one MJCF file, e.g. "
                   "for mujoco-testspeed");
-  cmd->callback(
-      [args, &exit_code] { exit_code = run_info(args->model, args->scenario, args->save_xml); });
+  cmd->add_flag("--force", args->force, "replace an existing --save-xml file (never a study's)");
+  cmd->callback([args, &exit_code] {
+    exit_code = run_info(args->model, args->scenario, args->save_xml, args->force);
+  });
 }
 
 void add_keys_command(CLI::App& app, int& exit_code) {

@@ -1,13 +1,18 @@
 // reflexgrasp: the command-line front end. Thin: parse, call, report.
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <new>
+#include <regex>
 #include <sstream>
 #include <string>
 
 #include "app/commands.h"
 #include "core/error.h"
 #include "scenario/list_value.h"
+#include "sim/model_files.h"
 
 namespace rg::app {
 
@@ -33,6 +38,17 @@ void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& defaul
   cmd->add_flag("--quiet", args.quiet, "no progress line");
 }
 
+std::vector<std::string> scenario_inputs(const std::string& scenario_path,
+                                         const std::string& model_scene) {
+  std::vector<std::string> inputs = {scenario_path};
+  try {
+    inputs.push_back(resolve_model_path(model_scene, "model.scene"));
+  } catch (const ConfigError&) {
+    // the model's own check reports it, where the model is built
+  }
+  return inputs;
+}
+
 std::vector<std::string> split_list(const std::string& text, const std::string& flag) {
   try {
     return parse_list(text);
@@ -42,6 +58,28 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
 }
 
 }  // namespace rg::app
+
+namespace {
+
+// an error message as the one line the CLI promises, whatever text it quotes
+std::string one_line(const std::string& what) { return rg::printable(what, 1000); }
+
+// CLI11 prints a range's bounds with std::to_string ("1.000000 to 240.000000", a double's
+// maximum in 309 digits): every such number as short_number prints it
+std::string short_numbers(const std::string& text) {
+  static const std::regex fixed("-?[0-9]+\\.[0-9]{6}");
+  std::string out;
+  auto last = text.cbegin();
+  for (std::sregex_iterator it(text.begin(), text.end(), fixed), end; it != end; ++it) {
+    out.append(last, text.cbegin() + it->position());
+    out += rg::short_number(std::strtod(it->str().c_str(), nullptr));
+    last = text.cbegin() + it->position() + it->length();
+  }
+  out.append(last, text.cend());
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"reflexgrasp: reflexive grasping simulation and evaluation harness"};
@@ -60,6 +98,7 @@ int main(int argc, char** argv) {
   rg::app::add_bandwidth_command(app, exit_code);
   rg::app::add_prob_command(app, exit_code);
   rg::app::add_tune_command(app, exit_code);
+  rg::app::apply_option_rules(app);
   // CLI11 reads an unknown first word as "A subcommand is required": name it instead
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
@@ -84,14 +123,25 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // one line, as for every bad input (CLI11's own report adds a second)
-    std::string what = e.what();
+    std::string what = short_numbers(e.what());
     for (char& c : what) c = c == '\n' ? ' ' : c;
     std::fprintf(stderr, "reflexgrasp: error: %s; fix: see reflexgrasp %s --help\n",
                  rg::printable(what, 300).c_str(), argc > 1 && argv[1][0] != '-' ? argv[1] : "");
     return 2;
   } catch (const rg::ConfigError& e) {
-    std::fprintf(stderr, "reflexgrasp: error: %s\n", e.what());
+    std::fprintf(stderr, "reflexgrasp: error: %s\n", one_line(e.what()).c_str());
     return 2;
+  } catch (const rg::IoError& e) {
+    // the user's file system, not a bug: one line, exit 1 (docs/design.md "Errors")
+    std::fprintf(stderr, "reflexgrasp: error: %s\n", one_line(e.what()).c_str());
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "reflexgrasp: error: %s; fix: check the paths and free space\n",
+                 one_line(e.what()).c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "reflexgrasp: error: out of memory; fix: a smaller study or --jobs\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "reflexgrasp: internal error: %s\n", e.what());
     return 1;

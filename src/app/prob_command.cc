@@ -38,7 +38,8 @@ void add_prob_command(CLI::App& app, int& exit_code) {
       "prob", "success probability per cell: the grid study repeated under seeded variation");
   add_scenario_options(cmd, args->scenario, true);
   add_sweep_options(cmd, args->sweep, "grid.controllers");
-  cmd->add_option("--repeats", args->study.repeats, "repeats of the whole grid study (default 10)");
+  cmd->add_option("--repeats", args->study.repeats, "repeats of the whole grid study (default 10)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--tof-noise", args->study.tof_noise_std,
                   "sensors.tof_noise_std of every repeat [m] (default 0.002)")
       ->check(CLI::Range(0.0, 0.1));

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "experiment/cell_replay.h"
 #include "experiment/grasp_run.h"
+#include "experiment/results_dir.h"
 #include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"
 #include "render/video_recorder.h"
@@ -24,10 +25,17 @@ struct RenderArgs {
   std::vector<double> lookat;
   std::string layout = "scene";
   std::string cell, controller;  // a cell of the scenario's grid study
+  bool force = false;
 };
 
 int render(RenderArgs& args) {
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
+  // the outputs before any work: never an input, never a study's file
+  check_single_output(args.video.out, "--out",
+                      scenario_inputs(args.scenario.scenario, s.model.scene), args.force);
+  if (!args.video.frames_dir.empty()) {
+    check_plain_output_dir(args.video.frames_dir, "--frames", {args.scenario.scenario});
+  }
   if (!args.lookat.empty()) {
     for (int i = 0; i < 3; ++i) args.video.view.lookat[i] = args.lookat[i];
   }
@@ -71,21 +79,32 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", v.out, "the MP4 to write")->required();
   cmd->add_option("--frames", v.frames_dir,
                   "also save each frame as PNGs in DIR: colour, depth (16-bit mm), segmentation");
-  cmd->add_option("--width", v.width, "video width [px]")->capture_default_str();
-  cmd->add_option("--height", v.height, "video height [px]")->capture_default_str();
-  cmd->add_option("--fps", v.fps, "video frame rate")->capture_default_str();
+  cmd->add_option("--width", v.width, "video width [px], even")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 7680));
+  cmd->add_option("--height", v.height, "video height [px], even")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4320));
+  cmd->add_option("--fps", v.fps, "video frame rate")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 240.0));
   cmd->add_option("--slowmo", v.slowmo, "slow-motion factor K (1 = real time)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1000.0));
   auto* camera = cmd->add_option("--camera", v.view.camera, "a camera of the model, by name");
   auto* lookat = cmd->add_option("--lookat", args->lookat, "free camera target x,y,z [m]")
                      ->expected(3)
-                     ->delimiter(',');
+                     ->delimiter(',')
+                     ->check(CLI::Range(-100.0, 100.0));
   auto* distance = cmd->add_option("--distance", v.view.distance, "free camera distance [m]")
-                       ->capture_default_str();
+                       ->capture_default_str()
+                       ->check(CLI::Range(0.01, 100.0));
   auto* azimuth = cmd->add_option("--azimuth", v.view.azimuth, "free camera azimuth [deg]")
-                      ->capture_default_str();
+                      ->capture_default_str()
+                      ->check(CLI::Range(-360.0, 360.0));
   auto* elevation = cmd->add_option("--elevation", v.view.elevation, "free camera elevation [deg]")
-                        ->capture_default_str();
+                        ->capture_default_str()
+                        ->check(CLI::Range(-90.0, 90.0));
   camera->excludes(lookat)->excludes(distance)->excludes(azimuth)->excludes(elevation);
   cmd->add_option("--samples", v.multisamples,
                   "anti-aliasing samples (default: the model's; 0 renders ~2x faster)")
@@ -100,6 +119,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
                   "printed)");
   cmd->add_option("--controller", args->controller, "with --cell: baseline | partial | full");
   cmd->add_flag("!--no-overlay", v.overlays, "no ToF rays, contact forces or text");
+  cmd->add_flag("--force", args->force, "replace an existing --out file (never a study's)");
   cmd->callback([args, &exit_code] { exit_code = render(*args); });
 }
 

@@ -7,6 +7,7 @@
 #include "core/output_path.h"
 #include "experiment/cell_replay.h"
 #include "experiment/grasp_run.h"
+#include "experiment/results_dir.h"
 #include "experiment/trial_csv.h"
 #include "hw/can_run.h"
 #include "render/controller_overlay.h"
@@ -23,7 +24,18 @@ struct RunArgs {
   std::string video;
   hw::CanRunOptions can;
   std::string from, cell, controller;  // --from DIR --cell IX,IY --controller NAME
+  bool force = false;
+  bool records_given = false;
 };
+
+// --video and --records before the robot or the simulation runs: never an input, never a
+// study's file; the default records file (not named by the user) is replaced as a log is.
+void check_run_outputs(const RunArgs& args, const std::vector<std::string>& inputs) {
+  if (!args.video.empty()) check_single_output(args.video, "--video", inputs, args.force);
+  if (args.backend == "can" && !args.can.records.empty()) {
+    check_single_output(args.can.records, "--records", inputs, args.force || !args.records_given);
+  }
+}
 
 // The narrated simulated trial, with --video: the render command's defaults (1280x720, 30 fps,
 // free camera); the overlay shows the controller's phase and which potential fields act.
@@ -56,6 +68,7 @@ int run_single(const RunArgs& args) {
     throw ConfigError("run: give --scenario FILE, or --from DIR --cell IX,IY --controller NAME");
   }
   const Scenario s = load_scenario(args.scenario.scenario, args.scenario.overrides);
+  check_run_outputs(args, scenario_inputs(args.scenario.scenario, s.model.scene));
   // one plan for both backends: the simulated trial commands the same controller and goal
   if (args.backend == "can") return hw::run_on_can(s, reflex_run_plan(s), args.can, stdout);
   const TrialResult r =
@@ -79,6 +92,7 @@ int replay_cell(const RunArgs& args) {
   if (args.controller.empty())
     throw ConfigError("--from: needs --controller baseline|partial|full");
   const CellReplay replay = prepare_cell_replay(args.from, args.cell, args.controller);
+  check_run_outputs(args, scenario_inputs(replay.scenario_path, replay.scenario.model.scene));
   std::printf("replaying %s, cell %d (ix %d, iy %d), seed %llu\n", replay.scenario_path.c_str(),
               replay.cell.cell, replay.cell.ix, replay.cell.iy,
               static_cast<unsigned long long>(replay.spec.seed));
@@ -137,10 +151,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
       cmd->add_option("--realtime", args->can.realtime, "--backend=can: mlockall + SCHED_FIFO")
           ->check(CLI::IsMember({"enforce", "ignore"}));
   auto* watchdog =
-      cmd->add_option("--watchdog-ms", args->can.watchdog_ms, "--backend=can: reply timeout [ms]");
+      cmd->add_option("--watchdog-ms", args->can.watchdog_ms, "--backend=can: reply timeout [ms]")
+          ->check(CLI::Range(0.1, 10000.0));
   auto* records = cmd->add_option(
       "--records", args->can.records,
       "--backend=can: CSV of the loop's last ticks, written when a fault stops the robot");
+  cmd->add_flag("--force", args->force,
+                "replace an existing --video or --records file (never a study's)");
   cmd->footer(
       "Either --scenario FILE [--set k=v]...: the trial of controller.kind with the object at\n"
       "task.target_xy + object.offset, seeded with the scenario's seed.\n"
@@ -161,7 +178,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
                           "drop " + o->get_name());
       }
     }
-    if (!args->video.empty()) check_output_file(args->video, "--video");
+    args->records_given = records->count() > 0;
     exit_code = args->from.empty() ? run_single(*args) : replay_cell(*args);
   });
 }

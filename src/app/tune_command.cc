@@ -32,7 +32,8 @@ void add_tune_command(CLI::App& app, int& exit_code) {
                   "reflex.t_fail)");
   cmd->add_option("--algorithm", args->study.algorithm, "bobyqa (default) | crs2 (NLopt)");
   cmd->add_option("--range-factor", args->study.range_factor,
-                  "search [v / f, v * f] around each value v (K_*: 10) (default 2)");
+                  "search [v / f, v * f] around each value v (K_*: 10) (default 2)")
+      ->check(CLI::Range(1.000001, 100.0));
   cmd->add_option("--controller", args->study.controller, "whose area is tuned (default full)");
   cmd->add_option("--jobs", args->jobs, "parallel trials (one MuJoCo data each)")
       ->check(CLI::Range(1, 256));

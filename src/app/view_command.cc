@@ -10,8 +10,8 @@
 #include "app/commands.h"
 #include "control/grasp_controller_config.h"
 #include "core/error.h"
-#include "core/output_path.h"
 #include "experiment/cell_replay.h"
+#include "experiment/results_dir.h"
 #include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"
 #include "render/viewer.h"
@@ -25,6 +25,7 @@ struct ViewArgs {
   std::string from, cell, controller;
   std::string layout = "scene";
   ViewerOptions viewer;
+  bool force = false;
 };
 
 // The trial to show: with a cell, its replay (and the study's row, when there is one).
@@ -71,7 +72,10 @@ int view(ViewArgs& a) {
   if (v.screenshot_after >= 0 && v.screenshot.empty()) {
     throw ConfigError("--screenshot-after: needs --screenshot FILE.png");
   }
-  if (!v.screenshot.empty()) check_output_file(v.screenshot, "--screenshot");
+  if (!v.screenshot.empty()) {
+    check_single_output(v.screenshot, "--screenshot",
+                        scenario_inputs(a.scenario.scenario, s.model.scene), a.force);
+  }
 
   GraspStatus live;
   Viewer viewer(v, overlay_from(live));
@@ -140,7 +144,8 @@ void add_view_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(64, 8192));
   cmd->add_option("--speed", v.speed, "simulated seconds per second (0.1: ten times slower)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 100.0));
   cmd->add_flag("!--unpaced", v.paced,
                 "as fast as it draws: a frame every 1/fps simulated seconds");
   cmd->add_option("--fps", v.fps, "frames per second")
@@ -153,11 +158,12 @@ void add_view_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--layout", args->layout, "scene | scene+hand (hand close-up and strip chart)")
       ->capture_default_str();
   cmd->add_flag("--paused", v.start_paused, "start paused (Space runs, Right steps)");
+  cmd->add_flag("--force", args->force, "replace an existing --screenshot file (never a study's)");
   cmd->add_option("--screenshot", v.screenshot,
                   "write the window as a PNG (see --screenshot-after)");
   cmd->add_option("--screenshot-after", v.screenshot_after,
                   "take it after N physics steps (default: when the trial ends)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0L, 1000000000L));
   cmd->add_flag("--exit-at-end", v.exit_at_end,
                 "close when the trial ends (default: show its end until Esc or Backspace)");
   cmd->footer(

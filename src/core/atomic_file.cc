@@ -7,7 +7,10 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <utility>
+
+#include "core/error.h"
 
 namespace rg {
 namespace {
@@ -32,7 +35,9 @@ std::string reason(const std::string& path, int error) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(path_ + ".tmp") {}
+// the pid in the temporary name: two processes writing one output never share it
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temp_(path_ + ".tmp" + std::to_string(::getpid())) {}
 
 AtomicFile::~AtomicFile() {
   if (!finished_) discard();
@@ -47,7 +52,7 @@ std::FILE* AtomicFile::open() {
 }
 
 void AtomicFile::commit() {
-  if (finished_) throw std::runtime_error(path_ + ": written twice or after a discard");
+  if (finished_) throw IoError(path_ + ": written twice or after a discard");
   if (file_ != nullptr) {
     // ferror: a short write through the stream shows here, not only in fflush
     bool ok = std::fflush(file_) == 0 && std::ferror(file_) == 0;
@@ -75,7 +80,7 @@ void AtomicFile::discard() {
 
 void AtomicFile::fail(const std::string& what, int error) {
   discard();
-  throw std::runtime_error(path_ + ": " + what + ": " + reason(temp_, error));
+  throw IoError(path_ + ": " + what + ": " + reason(temp_, error));
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
@@ -83,8 +88,7 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (std::fwrite(content.data(), 1, content.size(), file.open()) != content.size()) {
     const int error = errno;
     file.discard();
-    throw std::runtime_error(path + ": cannot write " + file.temp_path() + ": " +
-                             std::strerror(error));
+    throw IoError(path + ": cannot write " + file.temp_path() + ": " + std::strerror(error));
   }
   file.commit();
 }

@@ -1,8 +1,8 @@
 #pragma once
-// Files that appear whole or not at all: written to PATH.tmp in the same directory (so the rename
-// stays on one file system), flushed to disk, then renamed over PATH. A reader, or a study that
-// resumes after a kill, sees the old file or the new one, never a part of one. Every error is a
-// std::runtime_error that names the file, and leaves no PATH.tmp behind.
+// Files that appear whole or not at all: written to PATH.tmp<pid> in the same directory (so the
+// rename stays on one file system), flushed to disk, then renamed over PATH. A reader, or a study
+// that resumes after a kill, sees the old file or the new one, never a part of one. Every error is
+// a IoError (core/error.h) that names the file, and leaves no temporary file behind.
 
 #include <cstdio>
 #include <string>

@@ -33,4 +33,10 @@ std::string printable(std::string_view text, std::size_t max_chars) {
   return out;
 }
 
+std::string short_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
 }  // namespace rg

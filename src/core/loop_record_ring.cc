@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace rg {
@@ -26,8 +27,6 @@ const LoopRecord& LoopRecordRing::operator[](int i) const {
 }
 
 namespace {
-
-using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
 void header(std::FILE* f) {
   std::fputs("time", f);
@@ -92,15 +91,17 @@ void row(std::FILE* f, const LoopRecord& r) {
 }  // namespace
 
 void LoopRecordRing::write_csv(const std::string& path) const {
-  File f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) {
-    throw ConfigError(path + ": cannot write the loop's last records; choose a writable path");
+  // atomic: a run that fails while writing leaves the old file (or none), never half of one
+  AtomicFile file(path);
+  std::FILE* f = nullptr;
+  try {
+    f = file.open();
+  } catch (const IoError& e) {
+    throw IoError(std::string(e.what()) + "; fix: choose a writable path");
   }
-  header(f.get());
-  for (int i = 0; i < size_; ++i) row(f.get(), (*this)[i]);
-  if (std::fflush(f.get()) != 0) {
-    throw ConfigError(path + ": writing the loop's last records failed; check the disk");
-  }
+  header(f);
+  for (int i = 0; i < size_; ++i) row(f, (*this)[i]);
+  file.commit();
 }
 
 }  // namespace rg

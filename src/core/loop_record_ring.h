@@ -31,7 +31,7 @@ class LoopRecordRing {
   const LoopRecord& operator[](int i) const;
 
   // One CSV row per record, oldest first, with a header naming every column. Throws
-  // rg::ConfigError when `path` cannot be written.
+  // rg::IoError when `path` cannot be written; written atomically (core/atomic_file.h).
   void write_csv(const std::string& path) const;
 
  private:

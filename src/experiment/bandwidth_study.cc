@@ -39,9 +39,14 @@ Scenario variant_scenario(const Scenario& s, const std::string& axis, double v) 
     out.sensors.tof_latency += v * 1e-3;
     out.sensors.force_latency += v * 1e-3;
   }
-  validate_scenario(out, "bandwidth --" + std::string(axis == "controller_hz" ? "controller-rates"
-                                                      : axis == "sensor_hz"   ? "sensor-rates"
-                                                                              : "latencies"));
+  // through the key registry: a variant its own loader would refuse is never run or written
+  char value[32];
+  std::snprintf(value, sizeof value, "%g", v);
+  check_loadable(out, "--" +
+                          std::string(axis == "controller_hz" ? "controller-rates"
+                                      : axis == "sensor_hz"   ? "sensor-rates"
+                                                              : "latencies") +
+                          " " + value);
   return out;
 }
 
@@ -112,7 +117,7 @@ void write_outputs(const BandwidthReport& r, const Scenario& s, const BandwidthO
 }  // namespace
 
 BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o) {
-  check_sweep_dir(o.grid.out_dir, "--out");
+  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kBandwidth);
   const std::vector<Axis> axes = {
       {"controller_hz", "Hz", "controller_", &o.controller_hz, s.rates.controller_hz},
       {"sensor_hz", "Hz", "sensor_", &o.sensor_hz, s.rates.sensor_hz},

@@ -14,11 +14,13 @@
 #include "control/grasp_controller_config.h"
 #include "control/platform_geometry.h"
 #include "core/atomic_file.h"
+#include "core/dir_lock.h"
 #include "core/error.h"
 #include "core/output_path.h"
 #include "experiment/clutter_scene.h"
 #include "experiment/model_files_json.h"
 #include "experiment/progress_bar.h"
+#include "experiment/results_dir.h"
 #include "render/controller_overlay.h"
 #include "render/png_writer.h"
 #include "render/video_recorder.h"
@@ -190,7 +192,26 @@ void check_clutter_inputs(const mjModel* model, const Scenario& s, const Clutter
                       "'; name one of the scene's cameras (models/scenes/shelf.xml: d435i)");
   }
   check_output_dir(o.out_dir, "--out");
-  if (!o.video_dir.empty()) check_output_dir(o.video_dir, "--video");
+  check_results_kind(o.out_dir, ResultsKind::kClutter, "--out");
+  if (!o.video_dir.empty()) check_plain_output_dir(o.video_dir, "--video", {o.out_dir});
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.out_dir, ec)) lock_results_dir(o.out_dir, "--out");
+  // a clutter run does not resume: the attempts of an earlier run are never overwritten
+  const std::filesystem::path old_csv = std::filesystem::path(o.out_dir) / "trials.csv";
+  if (std::filesystem::exists(std::filesystem::symlink_status(old_csv, ec)) &&
+      (!std::filesystem::is_regular_file(std::filesystem::symlink_status(old_csv, ec)) ||
+       std::filesystem::file_size(old_csv, ec) > 0)) {
+    throw ConfigError("--out " + o.out_dir +
+                      ": holds the attempts of an earlier clutter run (trials.csv), which a new " +
+                      "run would replace; fix: give a new directory or delete that one");
+  }
+  for (const char* name : {"scenario.yaml", "summary.json"}) {
+    const std::filesystem::path p = std::filesystem::path(o.out_dir) / name;
+    const auto st = std::filesystem::symlink_status(p, ec);
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+      throw ConfigError(p.string() + ": not a regular file; fix: remove it or use another --out");
+    }
+  }
   if (!solve_arm_ik_horizontal(PlatformGeometry{}.arm, Eigen::Vector3d(s.arm.home_palm.data()),
                                s.arm.home_yaw)
            .success) {
@@ -215,15 +236,20 @@ void check_clutter_inputs(const mjModel* model, const Scenario& s, const Clutter
 std::ofstream open_clutter_output(const Scenario& s, const ClutterStudyOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
-  if (ec)
-    throw ConfigError("--out " + o.out_dir + ": cannot create the directory: " + ec.message());
+  if (ec) throw IoError("--out " + o.out_dir + ": cannot create the directory: " + ec.message());
+  lock_results_dir(o.out_dir, "--out");  // before its first file (a no-op when locked above)
+  if (std::filesystem::exists(std::filesystem::path(o.out_dir) / "trials.csv", ec) &&
+      std::filesystem::file_size(std::filesystem::path(o.out_dir) / "trials.csv", ec) > 0) {
+    throw ConfigError("--out " + o.out_dir + ": another run wrote trials.csv here while this " +
+                      "one prepared; fix: give a new directory");
+  }
   if (!o.video_dir.empty()) {
     std::filesystem::create_directories(o.video_dir, ec);
     if (ec) throw ConfigError("--video " + o.video_dir + ": cannot create the directory");
   }
   write_file_atomically(o.out_dir + "/scenario.yaml", scenario_to_yaml(s));
   std::ofstream csv(o.out_dir + "/trials.csv");
-  if (!csv) throw ConfigError("--out " + o.out_dir + ": cannot write trials.csv");
+  if (!csv) throw IoError("--out " + o.out_dir + ": cannot write trials.csv");
   csv << kClutterCsvHeader << "\n" << std::flush;
   return csv;
 }
@@ -276,10 +302,12 @@ class SceneRows {
         csv_ << clutter_csv_row(a) << "\n";
       }
       csv_ << std::flush;
+      failed_ = failed_ || !csv_;  // reported on the calling thread (a worker must not throw)
       ++next_to_write_;
     }
   }
   std::vector<ClutterEpisode> take() { return std::move(results_); }
+  bool failed() const { return failed_; }
 
  private:
   std::vector<ClutterEpisode> results_;
@@ -287,6 +315,7 @@ class SceneRows {
   std::ofstream& csv_;
   std::mutex mutex_;
   int next_to_write_ = 0;
+  bool failed_ = false;
 };
 
 // The scenes of `total` attempts on o.jobs threads; an episode that throws ends its scene with
@@ -324,6 +353,10 @@ std::vector<ClutterEpisode> run_scenes(const mjModel* model, const Scenario& s, 
   for (int j = 0; j < std::max(1, std::min(o.jobs, scenes)); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   progress.finish();
+  if (rows.failed()) {
+    throw IoError("--out " + o.out_dir + "/trials.csv: a write failed (disk full or removed?); " +
+                  "fix: free space and run again into a new directory");
+  }
   return rows.take();
 }
 

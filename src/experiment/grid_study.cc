@@ -203,7 +203,7 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
     std::map<std::size_t, std::optional<TrialRecord>> pending;
     std::size_t next_to_write = 0;
     std::exception_ptr failure;
-    auto worker = [&] {
+    auto work = [&] {
       for (std::size_t m = next++; m < n_batch; m = next++) {
         const std::size_t index = index_of(m);
         const std::size_t k = index / n_cells;
@@ -245,6 +245,17 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
           ++next_to_write;
         }
         if (ran) progress.advance(1, ordered[k]);
+      }
+    };
+    // any failure of a worker (a trial, claiming the directory, appending a row) ends the batch
+    // and is rethrown on the calling thread: an exception escaping a thread aborts the process
+    auto worker = [&] {
+      try {
+        work();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = n_batch;
       }
     };
     std::vector<std::thread> threads;
@@ -314,11 +325,19 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
   namespace fs = std::filesystem;
   if (shard_dirs.empty()) throw ConfigError("merge: give the shard directories to join");
   check_output_dir(out_dir, "merge --out");
+  for (const auto& dir : shard_dirs) {
+    std::error_code ec;
+    if (fs::equivalent(dir, out_dir, ec)) {
+      throw ConfigError("merge --out " + out_dir + ": is also a shard given to merge (" + dir +
+                        "); fix: give a new directory to --out");
+    }
+  }
   const std::string effective = slurp_file((fs::path(shard_dirs[0]) / "scenario.yaml").string());
   std::vector<TrialRecord> rows;
   std::string scenario_name;
   std::vector<std::string> controllers;
   std::vector<ModelFileEntry> model_files;
+  std::map<std::pair<std::string, int>, std::string> row_shard;  // (controller, cell) -> shard
   for (const auto& dir : shard_dirs) {
     const fs::path yaml = fs::path(dir) / "scenario.yaml";
     if (slurp_file(yaml.string()) != effective) {
@@ -350,7 +369,15 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
         controllers.push_back(name);
       }
     }
-    for (TrialRecord& r : read_trials_csv((fs::path(dir) / "trials.csv").string())) {
+    const std::string csv = (fs::path(dir) / "trials.csv").string();
+    for (TrialRecord& r : read_trials_csv(csv)) {
+      // overlapping shards: name both, so the fix is clear
+      const auto [at, fresh] = row_shard.emplace(std::make_pair(r.controller, r.cell), dir);
+      if (!fresh) {
+        throw ConfigError("merge: controller " + r.controller + " cell " + std::to_string(r.cell) +
+                          " is in both " + at->second + " and " + dir +
+                          " (overlapping shards); fix: give each shard of the study once");
+      }
       rows.push_back(std::move(r));
     }
   }
@@ -364,6 +391,12 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
   std::stable_sort(controllers.begin(), controllers.end(), controller_order_less);
   StudyInfo info = grid_study_info(s, scenario_name, controllers);
   info.model_files = model_files;
+  for (const auto& r : rows) {
+    check_row_cell(r, info,
+                   row_shard.at({r.controller, r.cell}) + "/trials.csv: controller '" +
+                       r.controller + "' cell " + std::to_string(r.cell),
+                   "re-run that shard (grid --shard K/N)");
+  }
   // duplicates (overlapping shards) are refused here; missing cells show as incomplete
   StudySummary summary = summarize_study(rows, info);
   for (const auto& c : summary.controllers) {
@@ -378,6 +411,19 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
     return a.cell < b.cell;
   });
   StudyDirectory out(out_dir, effective, info, "merge --out");
+  // a directory of this study's rows may be merged into again; any other rows are never replaced
+  if (!out.rows().empty()) {
+    std::vector<std::string> had, merged;
+    for (const auto& r : out.rows()) had.push_back(format_trial_row(r));
+    for (const auto& r : rows) merged.push_back(format_trial_row(r));
+    std::sort(had.begin(), had.end());
+    std::sort(merged.begin(), merged.end());
+    if (had != merged) {
+      throw ConfigError("merge --out " + out_dir +
+                        ": holds trials of its own that the merge would replace; fix: give a " +
+                        "new directory to --out");
+    }
+  }
   out.claim();
   const fs::path csv = fs::path(out_dir) / "trials.csv";
   if (fs::exists(csv)) fs::remove(csv);

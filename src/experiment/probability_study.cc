@@ -44,7 +44,7 @@ Scenario repeat_scenario(const Scenario& s, const ProbabilityOptions& o, int r) 
   out.sensors.force_noise_std = o.force_noise_std;
   out.variation.placement = o.placement;
   out.variation.yaw_deg = o.yaw_deg;
-  validate_scenario(out, "prob");
+  check_loadable(out, "prob repeat " + std::to_string(r));  // through the key registry
   return out;
 }
 
@@ -187,7 +187,7 @@ ProbabilityReport run_probability_study(const Scenario& s, const ProbabilityOpti
   }
   check_range(o.finger_friction, "--friction");
   check_range(o.surface_friction, "--surface-friction");
-  check_sweep_dir(o.grid.out_dir, "--out");
+  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kProbability);
   std::vector<SweepVariant> variants;
   for (int r = 0; r < o.repeats; ++r) {
     variants.push_back({"repeat_" + format_number("%02.0f", r), repeat_scenario(s, o, r)});

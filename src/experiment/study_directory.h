@@ -12,12 +12,20 @@
 
 namespace rg {
 
+// A row's cell as the study numbers it: inside the grid, its index and its dx_mm, dy_mm those of
+// (ix, iy). Throws ConfigError "where: problem; fix: `fix`".
+void check_row_cell(const TrialRecord& row, const StudyInfo& info, const std::string& where,
+                    const std::string& fix);
+
 class StudyDirectory {
  public:
-  // Reads DIR without writing. Throws ConfigError (naming the file and the fix) for: a path that
-  // cannot be a directory (check_output_dir), a scenario.yaml of another scenario, trials
-  // without a scenario.yaml, a trials.csv with a wrong header or a malformed line, a row naming
-  // an unknown controller, a (controller, cell) twice, or a cell outside `info`'s grid.
+  // Reads DIR without writing, locked first when it exists (core/dir_lock.h: one writer per
+  // directory; claim() locks a new one). Throws ConfigError for another kind's results, a
+  // study file that is not a regular file or a trials.csv it cannot append to, and (naming the file
+  // and the fix) for: a path that cannot be a directory (check_output_dir), a scenario.yaml of
+  // another scenario, trials without a scenario.yaml, a trials.csv with a wrong header or a
+  // malformed line, a row naming an unknown controller, a (controller, cell) twice, or a cell
+  // outside `info`'s grid.
   StudyDirectory(std::string dir, std::string effective_scenario, const StudyInfo& info,
                  const std::string& flag = "--out");
 
@@ -29,9 +37,11 @@ class StudyDirectory {
   const std::string& dir() const { return dir_; }
 
  private:
-  std::string dir_, effective_;
+  void claim_created();  // claim()'s writes, once DIR exists
+
+  std::string dir_, effective_, flag_;
   std::vector<TrialRecord> rows_;
-  bool has_scenario_ = false, claimed_ = false;
+  bool has_scenario_ = false, claimed_ = false, locked_ = false;
 };
 
 }  // namespace rg

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiment/grid_study.h"
+#include "experiment/results_dir.h"
 #include "scenario/scenario.h"
 
 namespace rg {
@@ -23,8 +24,9 @@ struct SweepVariant {
 GridStudyReport run_sweep_variant(const SweepVariant& variant, const GridStudyOptions& base);
 
 // Refuses (ConfigError naming `flag`) a sweep's --out before anything is run: a path that cannot
-// be a directory, or one holding a plain grid study (trials.csv at its top).
-void check_sweep_dir(const std::string& out_dir, const std::string& flag);
+// be a directory, or one holding results of another kind than `kind` (a plain grid study, another
+// sweep's). An existing directory is locked (core/dir_lock.h) for the rest of the process.
+void check_sweep_dir(const std::string& out_dir, const std::string& flag, ResultsKind kind);
 
 // Applies "key=value" overrides to a copy of `s` and validates it (ConfigError naming `origin`).
 Scenario with_overrides(const Scenario& s, const std::vector<std::string>& overrides,

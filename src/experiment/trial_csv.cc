@@ -105,16 +105,20 @@ int parse_int(const std::string& s, const char* column, const std::string& where
   int v = 0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size()) {
-    fail(where, std::string(column) + ": not an integer '" + s + "'");
+    fail(where, std::string(column) + ": not an integer '" + printable(s) + "'");
   }
   return v;
 }
 
+// the writer prints only finite numbers (a column not measured is empty): so does a valid row
 double parse_double(const std::string& s, const char* column, const std::string& where) {
   double v = 0.0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size()) {
-    fail(where, std::string(column) + ": not a number '" + s + "'");
+    fail(where, std::string(column) + ": not a number '" + printable(s) + "'");
+  }
+  if (!std::isfinite(v)) {
+    fail(where, std::string(column) + ": '" + printable(s) + "' is not a finite number");
   }
   return v;
 }
@@ -299,6 +303,19 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
     fail(where, std::string("success ") + (r.success ? "1" : "0") + " contradicts outcome '" +
                     to_string(r.outcome) + "'");
   }
+  // a row is valid as the writer writes it, byte for byte ("1.5" for "1.50", "+0", " 1" or a
+  // control character are not): what resume keeps, merge copies and the summary counts is
+  // exactly what a run would have written
+  std::string again;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    again.clear();
+    columns[i].write(again, r);
+    const std::vector<std::string> back = split_fields(again, where);
+    if (back.size() != 1 || back.front() != f[i]) {
+      fail(where, columns[i].name + ": '" + printable(f[i]) +
+                      "' is not as reflexgrasp writes it ('" + printable(again) + "')");
+    }
+  }
   return r;
 }
 
@@ -325,8 +342,14 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path, TornTail* torn
     }
     std::string line = text.substr(pos, nl - pos);
     pos = nl + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string where = path + ":" + std::to_string(line_no);
+    // the writer ends lines with LF alone: a CRLF file was edited elsewhere
+    if (!line.empty() && line.back() == '\r') {
+      throw ConfigError(where +
+                        ": a CRLF line ending (reflexgrasp writes LF alone; the file was edited "
+                        "or converted); fix: convert it back (sed -i 's/\\r$//' " +
+                        path + ") or use a fresh --out directory");
+    }
     if (line_no == 1) {
       if (line != trial_csv_header()) {
         throw ConfigError(where + ": not a trials.csv header (expected '" + trial_csv_header() +
@@ -348,7 +371,7 @@ bool truncate_torn_tail(const std::string& path) {
   const std::size_t last_nl = text.rfind('\n');
   const std::uintmax_t keep = last_nl == std::string::npos ? 0 : last_nl + 1;
   std::filesystem::resize_file(path, keep, ec);
-  if (ec) throw std::runtime_error(path + ": cannot truncate the torn last line: " + ec.message());
+  if (ec) throw IoError(path + ": cannot truncate the torn last line: " + ec.message());
   return true;
 }
 
@@ -366,7 +389,7 @@ TrialCsvWriter::TrialCsvWriter(const std::string& dir, bool fsync_each_row)
       throw ConfigError(path_ + ": last line is torn (a killed run); fix: the caller must call " +
                         "truncate_torn_tail before appending");
     }
-    if (first != trial_csv_header() && first != trial_csv_header() + "\r") {
+    if (first != trial_csv_header()) {
       throw ConfigError(path_ + ":1: not a trials.csv header; fix: use a fresh --out directory");
     }
     need_header = false;
@@ -394,7 +417,8 @@ void TrialCsvWriter::write_line(const std::string& line) {
   const std::string buf = line + '\n';
   if (std::fwrite(buf.data(), 1, buf.size(), file_) != buf.size() || std::fflush(file_) != 0 ||
       (fsync_ && ::fsync(fileno(file_)) != 0)) {
-    throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+    throw IoError(path_ + ": write failed: " + std::strerror(errno) +
+                  "; fix: free space or permissions, then run again to resume");
   }
 }
 

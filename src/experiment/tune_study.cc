@@ -58,6 +58,14 @@ std::vector<TuneParam> make_params(const Scenario& s, const TuneOptions& o) {
                         ": not a number key of the scenario; fix: a key `reflexgrasp keys` lists "
                         "with a range, e.g. reflex.d_near");
     }
+    // the controller's own parameters only: any other key (grid.step, task.*, object.*) changes
+    // the yardstick, the trials the area is measured on, not the controller
+    if (name.rfind("reflex.", 0) != 0 && name.rfind("grasp.", 0) != 0) {
+      throw ConfigError("--params " + printable(name) +
+                        ": not a parameter of the controller (reflex.*, grasp.*); tuning it would "
+                        "change the trials the area is measured on; fix: name reflex.* or "
+                        "grasp.* keys");
+    }
     for (const TuneParam& p : out) {
       if (p.key == name) throw ConfigError("--params " + name + ": named twice; fix: name it once");
     }
@@ -197,7 +205,7 @@ TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
                       std::to_string(cells) + " trials (the grid's cells); fix: --budget " +
                       std::to_string(cells) + " or more");
   }
-  check_sweep_dir(o.grid.out_dir, "--out");
+  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kTune);
   std::vector<double> start;
   for (const TuneParam& p : params) start.push_back(std::stod(g4(p.start)));
   with_values(s, params, start);  // validated before the first trial

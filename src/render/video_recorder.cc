@@ -16,7 +16,7 @@ namespace {
 void check_options(const VideoOptions& o) {
   if (o.out.empty()) throw ConfigError("--out: the video file to write is required");
   if (!(o.slowmo > 0 && o.slowmo <= 1000)) {
-    throw ConfigError("--slowmo " + std::to_string(o.slowmo) +
+    throw ConfigError("--slowmo " + short_number(o.slowmo) +
                       ": expected a factor in (0, 1000] (1 = real time, 10 = ten times slower)");
   }
   if (!(o.view.distance > 0)) throw ConfigError("--distance: expected a positive distance [m]");

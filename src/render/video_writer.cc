@@ -25,7 +25,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
                       ": H.264 (yuv420p) needs an even width and height");
   }
   if (!(fps > 0 && fps <= 240)) {
-    throw ConfigError("--fps " + std::to_string(fps) + ": expected a frame rate in (0, 240]");
+    throw ConfigError("--fps " + short_number(fps) + ": expected a frame rate in (0, 240]");
   }
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent)) {

@@ -14,16 +14,51 @@
 namespace rg {
 namespace {
 
+// yaml-cpp's words for what went wrong, made specific where they are not
+std::string yaml_problem(const std::string& msg) {
+  // its depth guard (a document nested thousands deep) says only "bad file"
+  if (msg.find("exceeded maximum") != std::string::npos || msg == "bad file") {
+    return "nested too deeply (lists or maps inside each other); fix: a scenario is a map of keys "
+           "whose values are numbers, names or short lists";
+  }
+  return printable(msg, 200);
+}
+
 std::string where(const std::string& origin, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
   if (m.is_null()) return origin;
   return origin + ":" + std::to_string(m.line + 1);
 }
 
+// The first control character of any scalar in `node` (a NUL would cut a path short, a line
+// break split a message), or npos; `at` is set to the scalar holding it.
+std::size_t control_char(const YAML::Node& node, YAML::Node* at) {
+  if (node.IsScalar()) {
+    const std::string& text = node.Scalar();
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(text[i]);
+      if (c < 0x20 || c == 0x7f) {
+        *at = node;
+        return i;
+      }
+    }
+    return std::string::npos;
+  }
+  if (node.IsSequence()) {
+    for (const auto& item : node) {
+      if (const std::size_t i = control_char(item, at); i != std::string::npos) return i;
+    }
+  }
+  return std::string::npos;
+}
+
+// Every key given in a document, by its full dotted name, with the line it was given on: the
+// same key in any spelling (nested `object: {mass: ..}` and dotted `object.mass:`) is refused.
+using SeenKeys = std::map<std::string, std::string>;
+
 // Walks a YAML map; every leaf must be a registered key, every inner map a section.
 void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
-               const std::string& origin) {
-  std::set<std::string> seen;  // yaml-cpp keeps the last of duplicated keys without a word
+               const std::string& origin, SeenKeys& seen) {
   for (const auto& item : map) {
     if (!item.first.IsScalar()) {
       throw ConfigError(where(origin, item.first) + ": " + prefix +
@@ -31,26 +66,35 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
                         "keys`)");
     }
     const std::string name = prefix + item.first.Scalar();
-    if (!seen.insert(name).second) {
-      throw ConfigError(where(origin, item.first) + ": " + printable(name) +
-                        ": given twice; fix: keep one of them");
+    const std::string here = where(origin, item.first);
+    if (const auto [at, fresh] = seen.emplace(name, here); !fresh) {
+      throw ConfigError(here + ": " + printable(name) + ": given twice (also at " + at->second +
+                        "); fix: keep one of them");
     }
 
     const YAML::Node& value = item.second;
     if (const ScenarioKey* key = find_scenario_key(name)) {
+      // a value with no mark of its own (`key:` and nothing) is reported on its key's line
+      const std::string value_at = value.IsNull() ? here : where(origin, value);
+      YAML::Node bad;
+      if (const std::size_t i = control_char(value, &bad); i != std::string::npos) {
+        throw ConfigError(where(origin, bad) + ": " + name + ": a control character (" +
+                          printable(bad.Scalar().substr(i, 1)) + ") in '" +
+                          printable(bad.Scalar()) + "'; fix: remove it");
+      }
       try {
         key->set(s, value);
       } catch (const ConfigError& e) {
-        throw ConfigError(where(origin, value) + ": " + name + ": " + e.what());
+        throw ConfigError(value_at + ": " + name + ": " + e.what());
       } catch (const YAML::Exception& e) {
-        throw ConfigError(where(origin, value) + ": " + name + ": " + printable(e.msg, 200));
+        throw ConfigError(value_at + ": " + name + ": " + printable(e.msg, 200));
       }
     } else if (is_scenario_section(name)) {
       if (!value.IsMap()) {
         throw ConfigError(where(origin, value) + ": " + name +
                           ": expected a map of keys (see `reflexgrasp keys`)");
       }
-      apply_map(s, value, name + ".", origin);
+      apply_map(s, value, name + ".", origin, seen);
     } else {
       throw ConfigError(where(origin, item.first) + ": " + printable(name) +
                         ": unknown key (see `reflexgrasp keys` for the valid ones)");
@@ -61,23 +105,40 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(yaml_text);
+    documents = YAML::LoadAll(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) +
-                      ": malformed YAML: " + printable(e.msg, 200));
+    const std::string line = e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1);
+    throw ConfigError(origin + line + ": malformed YAML: " + yaml_problem(e.msg));
   }
   Scenario s;
+  if (documents.empty()) return s;
+  // a second document would be ignored without a word: say where it starts
+  if (documents.size() > 1) {
+    throw ConfigError(where(origin, documents[1]) +
+                      ": a second YAML document (after '---'); fix: one document per scenario "
+                      "file (merge them, or remove the '---')");
+  }
+  const YAML::Node& root = documents.front();
   if (root.IsNull()) return s;
   if (!root.IsMap()) throw ConfigError(origin + ": expected a YAML map of scenario keys");
-  apply_map(s, root, "", origin);
+  SeenKeys seen;
+  apply_map(s, root, "", origin, seen);
   return s;
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   // an empty file is the defaults, as an empty YAML document is
   Scenario s = parse_scenario(read_input_file(path, "--scenario", true), path);
+  // one --set per key: with two, which one the user meant is a guess
+  std::set<std::string> set_keys;
+  for (const auto& o : overrides) {
+    const std::string name = o.substr(0, o.find('='));
+    if (!set_keys.insert(name).second) {
+      throw ConfigError("--set " + printable(name) + ": given twice; fix: keep one of them");
+    }
+  }
   for (const auto& o : overrides) apply_override(s, o);
   validate_scenario(s, path);
   return s;
@@ -96,11 +157,22 @@ void apply_override(Scenario& s, const std::string& assignment) {
                       ": unknown key (see `reflexgrasp keys` for the valid ones)");
   }
   try {
-    key->set(s, YAML::Load(assignment.substr(eq + 1)));
+    const std::string text = assignment.substr(eq + 1);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ConfigError("a second YAML document (after '---'); fix: one value");
+    }
+    const YAML::Node value = documents.empty() ? YAML::Node() : documents.front();
+    YAML::Node bad;
+    if (const std::size_t i = control_char(value, &bad); i != std::string::npos) {
+      throw ConfigError("a control character (" + printable(bad.Scalar().substr(i, 1)) +
+                        ") in the value; fix: remove it");
+    }
+    key->set(s, value);
   } catch (const ConfigError& e) {
     throw ConfigError("--set " + name + ": " + e.what());
   } catch (const YAML::Exception& e) {
-    throw ConfigError("--set " + name + ": malformed value: " + printable(e.msg, 200));
+    throw ConfigError("--set " + name + ": malformed value: " + yaml_problem(e.msg));
   }
 }
 
@@ -108,8 +180,8 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   const double physics_hz = 1.0 / s.model.timestep;
   auto rate_ok = [&](double hz, const char* key) {
     if (hz > physics_hz * (1 + 1e-9)) {
-      throw ConfigError(origin + ": " + key + ": " + std::to_string(hz) +
-                        " Hz is faster than the physics step (" + std::to_string(physics_hz) +
+      throw ConfigError(origin + ": " + key + ": " + short_number(hz) +
+                        " Hz is faster than the physics step (" + short_number(physics_hz) +
                         " Hz); lower it or reduce model.timestep");
     }
   };
@@ -123,6 +195,19 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
                         ": must contain 0 (the nominal location), e.g. [-0.1, 0.1]");
     }
   }
+}
+
+void check_loadable(const Scenario& s, const std::string& origin) {
+  try {
+    (void)parse_scenario(scenario_to_yaml(s), "");
+  } catch (const ConfigError& e) {
+    // ":LINE: " of the generated text means nothing to the user: the key does
+    std::string what = e.what();
+    const std::size_t colon = what.find(": ");
+    if (what.rfind(':', 0) == 0 && colon != std::string::npos) what = what.substr(colon + 2);
+    throw ConfigError(origin + ": makes " + what + "; fix: a value that keeps the key in range");
+  }
+  validate_scenario(s, origin);
 }
 
 std::string scenario_to_yaml(const Scenario& s) {

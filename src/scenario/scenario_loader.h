@@ -16,6 +16,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin)
 void apply_override(Scenario& scenario, const std::string& assignment);
 // Cross-field checks (rates against the physics step, ...). Throws ConfigError.
 void validate_scenario(const Scenario& scenario, const std::string& origin);
+// A scenario a program built (a sweep's variant) as its own loader would accept it: written out
+// and read back through the key registry (every key's range), then validate_scenario. Throws
+// ConfigError "origin: key: problem".
+void check_loadable(const Scenario& scenario, const std::string& origin);
 // Every key with its effective value, as YAML a user can load again.
 std::string scenario_to_yaml(const Scenario& scenario);
 

@@ -17,6 +17,8 @@ namespace rg {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// how the doc of every interval key begins (SectionKeys::numbers checks its order)
+constexpr std::string_view kIntervalDoc = "[min, max]";
 
 struct Range {
   double lo = -kInf;
@@ -24,16 +26,17 @@ struct Range {
 };
 
 std::string range_text(Range r) {
-  std::ostringstream s;
-  s << "[" << r.lo << ", " << r.hi << "]";
-  return s.str();
+  return "[" + short_number(r.lo) + ", " + short_number(r.hi) + "]";
 }
 
 double to_number(const YAML::Node& node, Range r) {
   double v = 0.0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, v)) {
-    throw ConfigError("expected a number, got '" +
-                      (node.IsScalar() ? printable(node.Scalar()) : "a list/map") + "'");
+    const std::string got = node.IsScalar()     ? "'" + printable(node.Scalar()) + "'"
+                            : node.IsSequence() ? "a list"
+                            : node.IsMap()      ? "a map"
+                                                : "no value";
+    throw ConfigError("expected a number, got " + got);
   }
   if (!std::isfinite(v)) throw ConfigError("value must be finite");
   if (v < r.lo || v > r.hi) {
@@ -148,17 +151,26 @@ class SectionKeys {
         [field](const Section& s, YAML::Emitter& e) { e << s.*field; });
   }
 
-  // a fixed-size std::array<double, N>
+  // a fixed-size std::array<double, N>; a key documented as "[min, max] ..." is an interval,
+  // refused when reversed (one rule for every range key, so no reversed region goes unnoticed)
   template <class Member>
   void numbers(const char* name, Member field, const char* unit, Range r, const char* doc) {
+    const bool interval = std::string_view(doc).rfind(kIntervalDoc, 0) == 0;
     add(
         name, unit, describe(doc, unit, " each in " + range_text(r)),
-        [field, r](Section& s, const YAML::Node& n) {
+        [field, r, interval](Section& s, const YAML::Node& n) {
           auto& values = s.*field;
           if (!n.IsSequence() || n.size() != values.size()) {
             throw ConfigError("expected a list of " + std::to_string(values.size()) + " numbers");
           }
-          for (std::size_t i = 0; i < values.size(); ++i) values[i] = to_number(n[i], r);
+          std::remove_reference_t<decltype(values)> read{};
+          for (std::size_t i = 0; i < values.size(); ++i) read[i] = to_number(n[i], r);
+          if (interval && read.size() == 2 && read[0] > read[1]) {
+            throw ConfigError("[" + short_number(read[0]) + ", " + short_number(read[1]) +
+                              "] is reversed (min above max); fix: [" + short_number(read[1]) +
+                              ", " + short_number(read[0]) + "]");
+          }
+          values = read;
         },
         [field](const Section& s, YAML::Emitter& e) {
           e << YAML::Flow << YAML::BeginSeq;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "sim/scene_builder.h"
 
@@ -24,14 +25,16 @@ void save_composed_model(const mjModel* model, const Scenario& s, const std::str
     quat[3] = std::sin(s.object.yaw / 2);
   }
   char error[1024] = "";
-  if (!mj_saveLastXML(path.c_str(), copy.get(), error, sizeof(error))) {
-    throw ConfigError(path + ": cannot save the composed model (" + error +
-                      "); check that the directory exists and is writable");
+  // written beside `path` and renamed over it once checked: a refused save leaves `path` as it was
+  AtomicFile file(path);
+  if (!mj_saveLastXML(file.temp_path().c_str(), copy.get(), error, sizeof(error))) {
+    throw IoError(path + ": cannot save the composed model (" + std::string(error) +
+                  "); fix: a path in an existing, writable directory");
   }
   // MuJoCo 2.2.2 writes geometry edits back but recomputes masses from the geoms, so a mass or
   // inertia set on the compiled model (object.mass, object.scale) would be silently lost
   // (absolute: a relative model path would name a file under the data root)
-  const ModelPtr saved = load_model_file(std::filesystem::absolute(path).string());
+  const ModelPtr saved = load_model_file(std::filesystem::absolute(file.temp_path()).string());
   for (int b = 0; b < model->nbody; ++b) {
     bool same = std::abs(saved->body_mass[b] - model->body_mass[b]) <= 1e-6 * model->body_mass[b];
     for (int k = 0; k < 3; ++k) {
@@ -44,6 +47,7 @@ void save_composed_model(const mjModel* model, const Scenario& s, const std::str
                         "object.scale); save with the object file's own mass and scale 1");
     }
   }
+  file.commit();
 }
 
 }  // namespace rg

@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -36,7 +37,7 @@ TEST(AtomicFile, WritesTheContentAndLeavesNoTemporaryFile) {
   EXPECT_EQ(slurp(path), "first\n");
   write_file_atomically(path, std::string("second\0bytes", 12));
   EXPECT_EQ(slurp(path), std::string("second\0bytes", 12));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(rg::testing::temp_file_left(path));
   fs::remove_all(dir);
 }
 
@@ -59,7 +60,7 @@ TEST(AtomicFile, FailedRenameKeepsTheTargetAndRemovesTheTemporaryFile) {
   const std::string error = error_of([&] { write_file_atomically(target.string(), "x"); });
   EXPECT_EQ(error.rfind(target.string() + ": rename from ", 0), 0u) << error;
   EXPECT_TRUE(fs::is_directory(target / "inside"));
-  EXPECT_FALSE(fs::exists(target.string() + ".tmp"));
+  EXPECT_FALSE(rg::testing::temp_file_left(target));
   fs::remove_all(dir);
 }
 
@@ -73,7 +74,7 @@ TEST(AtomicFile, UncommittedFileLeavesTheOldOneAndNoTemporaryFile) {
     EXPECT_TRUE(fs::exists(file.temp_path()));
   }  // an exception on the way, say
   EXPECT_EQ(slurp(path), "old");
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(rg::testing::temp_file_left(path));
   fs::remove_all(dir);
 }
 
@@ -95,7 +96,9 @@ TEST(AtomicFile, CommitWithoutAnyWriteNamesTheFile) {
   const std::string path = (dir / "a.txt").string();
   AtomicFile file(path);
   const std::string error = error_of([&] { file.commit(); });
-  EXPECT_EQ(error.rfind(path + ": cannot write " + path + ".tmp", 0), 0u) << error;
+  EXPECT_EQ(error.rfind(path + ": cannot write " + path + ".tmp" + std::to_string(::getpid()), 0),
+            0u)
+      << error;
   EXPECT_FALSE(fs::exists(path));
   fs::remove_all(dir);
 }

@@ -162,12 +162,12 @@ TEST(LoopRecordRing, WritesAHeaderAndOneRowPerRecord) {
   EXPECT_EQ(lines[3].rfind("4,", 0), 0u) << lines[3];
 }
 
-TEST(LoopRecordRing, AnUnwritablePathIsAConfigErrorNamingIt) {
+TEST(LoopRecordRing, AnUnwritablePathIsAnIoErrorNamingIt) {
   LoopRecordRing ring(1);
   try {
     ring.write_csv("/nonexistent-dir/records.csv");
     FAIL() << "write_csv should have thrown";
-  } catch (const ConfigError& e) {
+  } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/records.csv"), std::string::npos);
   }
 }

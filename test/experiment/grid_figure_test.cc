@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "support/file_text.h"
+
 namespace rg {
 namespace {
 
@@ -90,8 +92,8 @@ TEST(GridFigure, WritesPngAndSvgWithTheLegendColours) {
 
   ASSERT_TRUE(fs::exists(dir / "grid.png"));
   ASSERT_TRUE(fs::exists(dir / "grid.svg"));
-  EXPECT_FALSE(fs::exists(dir / "grid.png.tmp"));
-  EXPECT_FALSE(fs::exists(dir / "grid.svg.tmp"));
+  EXPECT_FALSE(rg::testing::temp_file_left(dir / "grid.png"));
+  EXPECT_FALSE(rg::testing::temp_file_left(dir / "grid.svg"));
   std::ifstream svg(dir / "grid.svg");
   const std::string svg_text((std::istreambuf_iterator<char>(svg)),
                              std::istreambuf_iterator<char>());

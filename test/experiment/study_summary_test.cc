@@ -155,7 +155,7 @@ TEST(StudySummary, JsonIsByteIdenticalForAnyRowOrder) {
   const std::string ja = slurp(a / "summary.json");
   EXPECT_FALSE(ja.empty());
   EXPECT_EQ(ja, slurp(b / "summary.json"));
-  EXPECT_FALSE(fs::exists(a / "summary.json.tmp"));
+  EXPECT_FALSE(rg::testing::temp_file_left(a / "summary.json"));
   // fixed key order: the result keys (docs/design.md, "Results") come first in each controller
   EXPECT_LT(ja.find("\"area_mm2\""), ja.find("\"successes\""));
   EXPECT_LT(ja.find("\"controllers\""), ja.find("\"increase_pct\""));

@@ -64,7 +64,7 @@ TEST(Video, RenderWritesAnMp4WithTheFramesAndSizeAsked) {
   const int frames = printed_frames(r.out);
   EXPECT_NEAR(frames, 0.3 * 20, 1) << r.out;  // one frame per 1/20 s of simulated time
   EXPECT_EQ(probe(mp4), "h264,160,120," + std::to_string(frames));
-  EXPECT_FALSE(std::filesystem::exists(mp4 + ".tmp"));
+  EXPECT_FALSE(rg::testing::temp_file_left(mp4));
 }
 
 TEST(Video, SlowMotionTakesFramesMoreOften) {

@@ -61,7 +61,7 @@ TEST(ModelExport, AMassTheFileCannotCarryIsAConfigError) {
 TEST(ModelExport, AnUnwritablePathIsAConfigError) {
   Scenario s;
   const ModelPtr m = build_model(s);
-  EXPECT_THROW(save_composed_model(m.get(), s, "/nonexistent_dir/x.xml"), ConfigError);
+  EXPECT_THROW(save_composed_model(m.get(), s, "/nonexistent_dir/x.xml"), IoError);
 }
 
 }  // namespace

@@ -10,11 +10,14 @@
 
 namespace rg::testing {
 
-// "<temp dir>/<suite>_<test><suffix>"
+// "<temp dir>/<suite>_<test><suffix>"; a parameterized test's '/' ("Cases/BadInput.Refused/3")
+// becomes '_', so the name stays one file name
 inline std::string test_temp_path(const std::string& suffix) {
-  return ::testing::TempDir() + "/" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
+  std::string name =
+      std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) +
+      "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& c : name) c = c == '/' ? '_' : c;
+  return ::testing::TempDir() + "/" + name + suffix;
 }
 
 // "<temp dir>/<suite>_<test>_<name>" with nothing there (what an earlier run left is removed):
