@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 #include <time.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -13,15 +14,21 @@ namespace {
 
 double to_seconds(const timespec& t) { return static_cast<double>(t.tv_sec) + t.tv_nsec * 1e-9; }
 
+std::atomic<ClockSource*> g_clock{nullptr};
+
 }  // namespace
 
+void set_clock_source(ClockSource* clock) { g_clock = clock; }
+
 double monotonic_now() {
+  if (ClockSource* c = g_clock.load()) return c->now();
   timespec t{};
   clock_gettime(CLOCK_MONOTONIC, &t);
   return to_seconds(t);
 }
 
 void sleep_until(double t) {
+  if (ClockSource* c = g_clock.load()) return c->sleep_until(t);
   timespec ts{};
   ts.tv_sec = static_cast<time_t>(std::floor(t));
   ts.tv_nsec = static_cast<long>((t - std::floor(t)) * 1e9);
@@ -33,6 +40,7 @@ void sleep_until(double t) {
 bool wait_readable(int fd, double timeout) { return wait_readable(fd, -1, timeout); }
 
 bool wait_readable(int fd_a, int fd_b, double timeout) {
+  if (ClockSource* c = g_clock.load()) return c->wait_readable(fd_a, fd_b, timeout);
   // poll() skips a negative descriptor
   pollfd p[2] = {{fd_a, POLLIN, 0}, {fd_b, POLLIN, 0}};
   if (timeout < 0) timeout = 0;
@@ -61,6 +69,7 @@ ssize_t receive_stamped(int fd, void* buf, std::size_t size, double& stamp, void
   const ssize_t n = recvmsg(fd, &msg, MSG_DONTWAIT);
   if (n < 0) return n;
   stamp = monotonic_now();
+  if (g_clock.load() != nullptr) return n;  // a simulated clock: received now, in its time
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
       timespec rx{};

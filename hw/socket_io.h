@@ -9,7 +9,20 @@
 
 namespace rg::hw {
 
-// [s] CLOCK_MONOTONIC.
+// A clock other than the system's, for tests (test/support/sim_clock.h): while one is set,
+// monotonic_now, sleep_until, wait_readable and the receive stamps read it, so that the emulator
+// and the backend can run in lockstep on one simulated time whatever the machine's load.
+class ClockSource {
+ public:
+  virtual ~ClockSource() = default;
+  virtual double now() = 0;
+  virtual void sleep_until(double t) = 0;
+  virtual bool wait_readable(int fd_a, int fd_b, double timeout) = 0;
+};
+// nullptr: CLOCK_MONOTONIC again. Set while no other thread uses the clock.
+void set_clock_source(ClockSource* clock);
+
+// [s] CLOCK_MONOTONIC (or the clock source's).
 double monotonic_now();
 
 // Sleeps until monotonic time `t` [s] (absolute, so a late wake-up does not shift the schedule).

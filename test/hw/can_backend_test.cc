@@ -64,7 +64,9 @@ TEST(CanBackend, ActivateEntersMotorModeInOrderAndDeactivateDampsThenExits) {
 TEST(CanBackend, HoldAndCloseOverUdpMatchesTheSimulationWithinQuantization) {
   Scenario s;
   const CanConfig config = testing::test_config(s);
-  EmulatedRobot robot(config, s);
+  // what travels over the wire is checked, not the machine's speed: lockstep on one clock
+  rg::testing::SimClock clock;
+  EmulatedRobot robot(config, s, {}, testing::Buses::kOne, &clock);
   CanBackend& b = robot.backend();
   b.configure();
   b.activate();

@@ -2,6 +2,10 @@
 // the CAN backend, against the emulator served by a thread, hardware-in-the-loop style; the
 // emulator's simulation is the judge (lifted, then set down standing at the place location). Once
 // with one bus for the drives and the board, once with each on its own, as on the robot.
+// What the controller does over the wire is the test, not how fast this machine is: the emulator
+// and the backend run in lockstep on one simulated clock (support/sim_clock.h), so a loaded
+// machine cannot make a reply late (issue 31: "watchdog: motor j1 sent no reply for 253.5 ms"
+// under ASan on two busy cores).
 
 #include <gtest/gtest.h>
 
@@ -21,6 +25,7 @@
 #include "hw/socket_io.h"
 #include "hw/udp_transport.h"
 #include "scenario/scenario_loader.h"
+#include "support/sim_clock.h"
 
 namespace rg::hw {
 namespace {
@@ -34,6 +39,8 @@ void expect_grasp(bool two_buses) {
   const Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml",
                                    {"controller.kind=full", "object.offset=[0, 0]"});
   CanConfig config = testing::test_config(s);
+  rg::testing::SimClock clock;  // before anything reads the time
+  std::optional<rg::testing::SimClock::Participant> me(std::in_place, clock);
   // the default drive set-up widens each drive's kd field to carry the scenario's arm damping
   UdpTransport robot_bus("127.0.0.1", 0, UdpTransport::Role::kBind);
   UdpTransport robot_board_bus("127.0.0.1", 0, UdpTransport::Role::kBind);
@@ -50,7 +57,10 @@ void expect_grasp(bool two_buses) {
   bool carried = false;
   std::optional<Pose3> last_touch;
   Status served = Status::kOk;
-  std::thread serving([&] {
+  // the serving thread takes part from before it starts: this thread must not wait alone on
+  // the clock (time would run on without the emulator)
+  auto serving_part = std::make_unique<rg::testing::SimClock::Participant>(clock);
+  std::thread serving([&, part = std::move(serving_part)]() mutable {
     served = emulator.serve([&] {
       const Pose3 p = emulator.sim().body_pose("object");
       peak_z = std::max(peak_z, p.pos[2]);
@@ -60,6 +70,7 @@ void expect_grasp(bool two_buses) {
       }
       return stop.load();
     });
+    part.reset();
   });
   ReflexRunResult r;
   std::string report, transcript;  // for the failure messages
@@ -90,6 +101,7 @@ void expect_grasp(bool two_buses) {
     }
   }
   stop = true;
+  me.reset();  // the emulator's thread alone on the clock: it sees `stop` at its next wait
   serving.join();
   ASSERT_EQ(served, Status::kOk) << emulator.fault();
 

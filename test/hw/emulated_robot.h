@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "control/gravity_compensation.h"
@@ -16,6 +17,7 @@
 #include "hw/socket_io.h"
 #include "hw/udp_transport.h"
 #include "support/lab_drives.h"
+#include "support/sim_clock.h"
 
 namespace rg::hw::testing {
 
@@ -70,9 +72,13 @@ enum class Buses { kOne, kTwo };
 
 class EmulatedRobot {
  public:
+  // With `clock` (support/sim_clock.h, created before the robot) the emulator and this thread
+  // run in lockstep on it: the constructing thread takes part while the robot lives.
   explicit EmulatedRobot(const CanConfig& config, const Scenario& s = Scenario{},
-                         const EmulatorFaults& faults = {}, Buses buses = Buses::kOne)
-      : scenario_(s),
+                         const EmulatorFaults& faults = {}, Buses buses = Buses::kOne,
+                         rg::testing::SimClock* clock = nullptr)
+      : clock_(clock),
+        scenario_(s),
         config_(config),
         robot_bus_(bind_any()),
         robot_board_bus_(buses == Buses::kTwo ? bind_any() : nullptr),
@@ -82,6 +88,7 @@ class EmulatedRobot {
       return std::make_unique<UdpTransport>("127.0.0.1", to.local_port(),
                                             UdpTransport::Role::kConnect);
     };
+    if (clock_) caller_.emplace(*clock_);
     backend_ = std::make_unique<CanBackend>(
         connect(*robot_bus_), robot_board_bus_ ? connect(*robot_board_bus_) : nullptr, config);
     start();
@@ -94,12 +101,21 @@ class EmulatedRobot {
   void start() {
     if (thread_.joinable()) return;
     stop_ = false;
-    thread_ = std::thread([this] { status_ = emulator_.serve([this] { return stop_.load(); }); });
+    // a participant from before the thread starts (this thread must never wait alone on it)
+    std::unique_ptr<rg::testing::SimClock::Participant> part;
+    if (clock_) part = std::make_unique<rg::testing::SimClock::Participant>(*clock_);
+    thread_ = std::thread([this, part = std::move(part)]() mutable {
+      status_ = emulator_.serve([this] { return stop_.load(); });
+      part.reset();
+    });
   }
   // Joins the serving thread; the emulator answers what was pending first.
   void stop() {
     stop_ = true;
-    if (thread_.joinable()) thread_.join();
+    if (!thread_.joinable()) return;
+    caller_.reset();  // alone on the clock, the emulator's thread reaches its stop check
+    thread_.join();
+    if (clock_) caller_.emplace(*clock_);
   }
   // Closes the robot's socket (a dead peer); only while stopped.
   void unplug() { robot_bus_.reset(); }
@@ -120,6 +136,8 @@ class EmulatedRobot {
   const CanConfig& config() const { return config_; }
 
  private:
+  rg::testing::SimClock* clock_;
+  std::optional<rg::testing::SimClock::Participant> caller_;
   Scenario scenario_;
   CanConfig config_;
   static std::unique_ptr<UdpTransport> bind_any() {
