@@ -168,3 +168,57 @@ TEST(ScenarioRegistry, ListKeysAreTypedAndCheckedAtLoad) {
 
 }  // namespace
 }  // namespace rg
+
+namespace rg {
+namespace {
+
+// Issue 31 (K): every interval is checked ordered by one rule, keyed on its doc ("[min, max]
+// ..."); a key named like an interval without that doc would escape it, so none may exist.
+TEST(ScenarioRegistry, EveryIntervalKeySaysSoAndIsRefusedReversed) {
+  int intervals = 0;
+  for (const ScenarioKey& k : scenario_keys()) {
+    const std::string leaf = k.name.substr(k.name.rfind('.') + 1);
+    const bool named = leaf.size() > 6 && leaf.compare(leaf.size() - 6, 6, "_range") == 0;
+    const bool region = leaf.rfind("region_", 0) == 0;
+    YAML::Emitter value;
+    k.emit(Scenario{}, value);
+    const YAML::Node pair = YAML::Load(value.c_str());
+    // a pair of numbers so named (sensors.tof_max_range is one number, a distance)
+    if ((!named && !region) || !pair.IsSequence() || pair.size() != 2) continue;
+    ++intervals;
+    EXPECT_EQ(k.doc.rfind("[min, max]", 0), 0u) << k.name << ": " << k.doc;
+    Scenario s;
+    std::string error;
+    try {
+      apply_override(s, k.name + "=[0.2, 0.1]");
+    } catch (const ConfigError& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find("[0.2, 0.1] is reversed (min above max); fix: [0.1, 0.2]"),
+              std::string::npos)
+        << k.name << ": " << error;
+  }
+  EXPECT_GE(intervals, 4);  // grid.x_range, grid.y_range, clutter.region_x, clutter.region_y
+}
+
+// Issue 31 (H): a document is one map whose keys are given once in any spelling, with no control
+// character in any string.
+TEST(ScenarioLoader, OneDocumentOneSpellingNoControlCharacters) {
+  const auto error = [](const std::string& yaml) { return scenario_error_of(yaml); };
+  EXPECT_NE(error("seed: 1\n---\nseed: 2\n").find("x.yaml:3: a second YAML document"),
+            std::string::npos);
+  EXPECT_NE(error("object: {mass: 0.12}\nobject.mass: 0.3\n")
+                .find("x.yaml:2: object.mass: given twice (also at x.yaml:1)"),
+            std::string::npos);
+  EXPECT_NE(error("model:\n  scene: \"a\\0b.xml\"\n").find("model.scene: a control character"),
+            std::string::npos);
+  EXPECT_NE(error("object:\n  mass:\nseed: 3\n")
+                .find("x.yaml:2: object.mass: expected a number, "
+                      "got no value"),
+            std::string::npos);
+  // the same key once in each of two sections is two keys
+  EXPECT_EQ(error("object: {mass: 0.2}\ngrid: {step: 0.05}\n"), "");
+}
+
+}  // namespace
+}  // namespace rg
