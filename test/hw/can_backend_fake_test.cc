@@ -12,6 +12,7 @@
 #include "hw/can_backend.h"
 #include "support/fake_transport.h"
 #include "support/lab_drives.h"
+#include "support/sim_clock.h"
 
 namespace rg::hw {
 namespace {
@@ -83,6 +84,9 @@ class HoldStill final : public Controller {
 };
 
 TEST(CanBackendFake, ConfigureNamesTheDriveThatDoesNotAnswer) {
+  // behaviour, not speed: the watchdog and the pacing on a simulated clock (support/sim_clock.h)
+  rg::testing::SimClock clock;
+  const rg::testing::SimClock::Participant me(clock);
   FakeRobot robot(fast_config());
   robot.muted[5] = true;
   try {
@@ -95,6 +99,9 @@ TEST(CanBackendFake, ConfigureNamesTheDriveThatDoesNotAnswer) {
 }
 
 TEST(CanBackendFake, TheLoopReadsWhatTheDrivesReplyAndSendsAFramePerDevice) {
+  // behaviour, not speed: the watchdog and the pacing on a simulated clock (support/sim_clock.h)
+  rg::testing::SimClock clock;
+  const rg::testing::SimClock::Participant me(clock);
   FakeRobot robot(fast_config());
   CanBackend& b = robot.backend();
   b.configure();
@@ -122,6 +129,9 @@ TEST(CanBackendFake, TheLoopReadsWhatTheDrivesReplyAndSendsAFramePerDevice) {
 }
 
 TEST(CanBackendFake, AReplyFromTheWrongMotorIsCountedAndNotUsed) {
+  // behaviour, not speed: the watchdog and the pacing on a simulated clock (support/sim_clock.h)
+  rg::testing::SimClock clock;
+  const rg::testing::SimClock::Participant me(clock);
   FakeRobot robot(fast_config());
   CanBackend& b = robot.backend();
   b.configure();
@@ -144,6 +154,9 @@ TEST(CanBackendFake, AReplyFromTheWrongMotorIsCountedAndNotUsed) {
 }
 
 TEST(CanBackendFake, ASilentDriveTripsTheWatchdogAndTheRingKeepsTheLastTicks) {
+  // behaviour, not speed: the watchdog and the pacing on a simulated clock (support/sim_clock.h)
+  rg::testing::SimClock clock;
+  const rg::testing::SimClock::Participant me(clock);
   const CanConfig config = fast_config();
   FakeRobot robot(config);
   CanBackend& b = robot.backend();
@@ -174,6 +187,9 @@ TEST(CanBackendFake, ASilentDriveTripsTheWatchdogAndTheRingKeepsTheLastTicks) {
 }
 
 TEST(CanBackendFake, ABusThatFailsStopsTheRobotWithItsError) {
+  // behaviour, not speed: the watchdog and the pacing on a simulated clock (support/sim_clock.h)
+  rg::testing::SimClock clock;
+  const rg::testing::SimClock::Participant me(clock);
   FakeRobot robot(fast_config());
   CanBackend& b = robot.backend();
   b.configure();
