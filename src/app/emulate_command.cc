@@ -126,7 +126,7 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
                   "the faults above start after this many simulated seconds (default 0)")
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--fault-seed", args->faults.seed, "seed of the fault draws (default 1)")
-      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53));
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{4294967295}));
   cmd->callback([args, &exit_code] { exit_code = run_emulate(*args); });
 }
 

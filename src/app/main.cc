@@ -124,6 +124,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // one line, as for every bad input (CLI11's own report adds a second)
     std::string what = short_numbers(e.what());
+    // a range check reached before the empty-value rule: say what was wrong first
+    const std::string empty = "Value  not in range";
+    if (const auto at = what.find(empty); at != std::string::npos) {
+      what.replace(at, empty.size(),
+                   "an empty value (give a value, or leave the option out), not in range");
+    }
     for (char& c : what) c = c == '\n' ? ' ' : c;
     std::fprintf(stderr, "reflexgrasp: error: %s; fix: see reflexgrasp %s --help\n",
                  rg::printable(what, 300).c_str(), argc > 1 && argv[1][0] != '-' ? argv[1] : "");

@@ -316,6 +316,10 @@ TrialRecord parse_trial_row(const std::string& line, const std::string& where) {
                       "' is not as reflexgrasp writes it ('" + printable(again) + "')");
     }
   }
+  // and the quoting: only a field with a comma or a quote is quoted
+  if (format_trial_row(r) != line) {
+    fail(where, "a field quoted that reflexgrasp writes without quotes");
+  }
   return r;
 }
 

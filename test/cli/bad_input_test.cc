@@ -652,6 +652,18 @@ std::vector<Case> issue31_cases() {
          return resume_with_row(d, s, [c](std::string row) { return with_field(row, c, "+0"); });
        },
        "regrasps"},
+      // found by the probe of issue 31
+      {"31.G", "resume_a_number_in_quotes",
+       [](const fs::path& d, const fs::path& s) {
+         const int c = column_of(s, "dx_mm");
+         return resume_with_row(d, s, [c](std::string row) {
+           // the field as written, in quotes: the same number, not as the writer writes it
+           std::string field = row;
+           for (int k = 0; k < c; ++k) field = field.substr(field.find(',') + 1);
+           return with_field(row, c, "\"" + field.substr(0, field.find(',')) + "\"");
+         });
+       },
+       "a field quoted that reflexgrasp writes without quotes"},
       {"31.G", "clutter_onto_an_earlier_clutter_run",
        [](const fs::path& d, const fs::path&) {
          fs::create_directories(d / "results");
@@ -786,6 +798,16 @@ std::vector<Case> issue31_cases() {
                 (d / "results").string();
        },
        "--latencies: 'nan' is not a finite number"},
+      {"31.J", "emulate_fault_seed_empty_says_empty",
+       [](const fs::path&, const fs::path&) {
+         return "emulate --scenario " + kTable + " --fault-seed '' --duration 0.1";
+       },
+       "--fault-seed: an empty value"},
+      {"31.M", "emulate_fault_seed_range_printed_short",
+       [](const fs::path&, const fs::path&) {
+         return "emulate --scenario " + kTable + " --fault-seed -1 --duration 0.1";
+       },
+       "--fault-seed: Value -1 not in range 0 to 4294967295"},
       {"31.J", "render_fps_beyond_a_double",
        [](const fs::path& d, const fs::path&) {
          return "render --scenario " + kTable + " --fps 1e999 --out " + (d / "v.mp4").string();
