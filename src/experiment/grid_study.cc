@@ -373,6 +373,11 @@ StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
     for (TrialRecord& r : read_trials_csv(csv)) {
       // overlapping shards: name both, so the fix is clear
       const auto [at, fresh] = row_shard.emplace(std::make_pair(r.controller, r.cell), dir);
+      if (!fresh && at->second == dir) {
+        throw ConfigError(csv + ": controller " + r.controller + " cell " + std::to_string(r.cell) +
+                          " appears twice; fix: delete one of the rows " +
+                          "or re-run that shard (grid --shard K/N)");
+      }
       if (!fresh) {
         throw ConfigError("merge: controller " + r.controller + " cell " + std::to_string(r.cell) +
                           " is in both " + at->second + " and " + dir +

@@ -850,6 +850,15 @@ std::vector<Case> issue31_cases() {
                 (s / "shard1").string() + " --out " + (d / "results").string();
        },
        "(overlapping shards); fix: give each shard of the study once"},
+      {"31.M", "merge_a_row_twice_in_one_shard_names_it",
+       [](const fs::path& d, const fs::path& s) {
+         fs::copy(s / "shard0", d / "shard0", fs::copy_options::recursive);
+         const std::string csv = slurp((d / "shard0" / "trials.csv").string());
+         write(d / "shard0" / "trials.csv", csv + csv.substr(csv.find('\n') + 1));
+         return "merge " + (d / "shard0").string() + " " + (s / "shard1").string() + " --out " +
+                (d / "results").string();
+       },
+       "shard0/trials.csv: controller full cell 0 appears twice; fix: delete one of the rows"},
       {"31.M", "info_save_xml_dev_null_names_save_xml",
        [](const fs::path&, const fs::path&) { return std::string("info --save-xml /dev/null"); },
        "--save-xml /dev/null: exists and is not a regular file"},

@@ -45,8 +45,9 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 }
 
 TEST(ProbabilityStudy, SummaryAgreesWithItsRowsAndAnyJobsGiveTheSameBytes) {
-  const fs::path a = fs::path(::testing::TempDir()) / "prob_j1";
-  const fs::path b = fs::path(::testing::TempDir()) / "prob_j2";
+  // the test's own names: two runs of the suite at once (two worktrees) never share them
+  const fs::path a = fs::path(rg::testing::test_temp_path("_j1"));
+  const fs::path b = fs::path(rg::testing::test_temp_path("_j2"));
   fs::remove_all(a);
   fs::remove_all(b);
   const auto ra = run_cli(tiny_prob_args(a, 1));

@@ -40,6 +40,13 @@ Result run_shell(const std::string& command) {
 
 const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup.yaml";
 
+// A test's output file, removed first: an existing one is refused without --force (issue 31)
+std::string fresh_file(const std::string& suffix) {
+  const std::string path = temp_path(suffix);
+  std::filesystem::remove(path);
+  return path;
+}
+
 // "width,height,frames" of the first video stream
 std::string probe(const std::string& mp4) {
   const Result r = run_shell(
@@ -56,7 +63,7 @@ int printed_frames(const std::string& out) {
 }
 
 TEST(Video, RenderWritesAnMp4WithTheFramesAndSizeAsked) {
-  const std::string mp4 = temp_path(".mp4");
+  const std::string mp4 = fresh_file(".mp4");
   const Result r =
       run_shell(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
                 " --set task.time_limit=0.3 --width 160 --height 120 --fps 20 --out " + mp4);
@@ -68,7 +75,7 @@ TEST(Video, RenderWritesAnMp4WithTheFramesAndSizeAsked) {
 }
 
 TEST(Video, SlowMotionTakesFramesMoreOften) {
-  const std::string mp4 = temp_path(".mp4");
+  const std::string mp4 = fresh_file(".mp4");
   const Result r = run_shell(
       std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
       " --set task.time_limit=0.2 --width 96 --height 64 --fps 25 --slowmo 4 --camera front "
@@ -86,7 +93,7 @@ TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
   const Result r =
       run_shell(std::string(RG_CLI_PATH) + " render --scenario " + kScenario +
                 " --set task.time_limit=0.1 --width 64 --height 48 --fps 10 --frames " + dir +
-                " --out " + temp_path(".mp4"));
+                " --out " + fresh_file(".mp4"));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* kind : {"color", "depth", "seg"}) {
     const std::string png = dir + "/frame_000000_" + std::string(kind) + ".png";
@@ -100,7 +107,7 @@ TEST(Video, FramesDirectoryHoldsColourDepthAndSegmentationPngs) {
 }
 
 TEST(Video, RunWithVideoOption) {
-  const std::string mp4 = temp_path(".mp4");
+  const std::string mp4 = fresh_file(".mp4");
   const Result r = run_shell(std::string(RG_CLI_PATH) + " run --scenario " + kScenario +
                              " --set task.time_limit=0.1 --video " + mp4);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -112,7 +119,7 @@ TEST(Video, NoGlContextIsOneLineAndExitCode2) {
   for (const std::string env : {"MUJOCO_GL=nonsense ", ""}) {
     const std::string flag = env.empty() ? " --gl vulkan" : "";
     const Result r = run_shell(env + RG_CLI_PATH + " render --scenario " + kScenario + flag +
-                               " --set task.time_limit=0.1 --out " + temp_path(".mp4"));
+                               " --set task.time_limit=0.1 --out " + fresh_file(".mp4"));
     EXPECT_EQ(r.code, 2) << env << flag;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("osmesa|egl"), std::string::npos) << r.err;

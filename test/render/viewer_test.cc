@@ -113,6 +113,7 @@ TEST(Viewer, BadLayoutAndScreenshotOptionsAreOneLine) {
 
 TEST(Video, SceneHandLayoutHasTheSizeAsked) {
   const std::string mp4 = test_temp_path(".mp4");
+  std::filesystem::remove(mp4);  // an existing output is refused without --force
   const CliResult r = run_cli("render --scenario " + std::string(RG_SOURCE_DIR) +
                               "/scenarios/table_cup.yaml --set task.time_limit=0.2 --width 320 "
                               "--height 180 --fps 10 --layout scene+hand --out " +
