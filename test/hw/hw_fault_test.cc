@@ -2,7 +2,12 @@
 // on 127.0.0.1: lost replies, a reply naming the wrong motor, corrupted frames and a gripper
 // board that falls silent each end in the watchdog's damping stop within its time, and the stop
 // message names the device and the fault. Frames that are corrupt or from the wrong motor are
-// counted and never used.
+// counted and never used. The stop is bounded in the emulator's own clock instants
+// (expect_stop_in_time). A wrong id, corrupt frames and a silent board run in lockstep on a
+// simulated clock (support/sim_clock.h): a loaded machine delaying a healthy drive's reply cannot
+// trip the watchdog first (issue 31). Lost replies stay on the wall clock: in lockstep the
+// backend counts 7 replies of one cycle "from the wrong motor" when every reply is dropped, which
+// is not understood yet.
 
 #include <gtest/gtest.h>
 
@@ -149,7 +154,8 @@ TEST(HwFaults, AReplyNamingTheWrongMotorIsNeverUsed) {
   f.after = kFaultsAfter;
   f.wrong_id_drive = 2;  // j3's replies claim to be j5's
   f.wrong_id = 5;
-  EmulatedRobot robot(config, s, f);
+  rg::testing::SimClock clock;  // lockstep: the trip is the backend's, not the scheduler's
+  EmulatedRobot robot(config, s, f, testing::Buses::kOne, &clock);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
   expect_stop_in_time(r, config, robot);
@@ -169,7 +175,8 @@ TEST(HwFaults, CorruptFramesAreCountedNotUsedAndTripTheWatchdog) {
   EmulatorFaults f;
   f.after = kFaultsAfter;
   f.corrupt_replies = 1.0;
-  EmulatedRobot robot(config, s, f);
+  rg::testing::SimClock clock;  // lockstep: the trip is the backend's, not the scheduler's
+  EmulatedRobot robot(config, s, f, testing::Buses::kOne, &clock);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
   expect_stop_in_time(r, config, robot);
@@ -189,7 +196,8 @@ TEST(HwFaults, ASilentGripperBoardTripsTheWatchdogByName) {
   const CanConfig config = fault_config(s);
   EmulatorFaults f;
   f.board_silent_after = kFaultsAfter;
-  EmulatedRobot robot(config, s, f);
+  rg::testing::SimClock clock;  // lockstep: the trip is the backend's, not the scheduler's
+  EmulatedRobot robot(config, s, f, testing::Buses::kOne, &clock);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
   expect_stop_in_time(r, config, robot);
