@@ -50,7 +50,7 @@ void check_faults(EmulateArgs& a) {
     std::uint64_t seed = 0;
     const auto rs = std::from_chars(t.data(), t.data() + t.size(), seed);
     if (t.empty() || rs.ec != std::errc() || rs.ptr != t.data() + t.size()) {
-      throw ConfigError("--fault-seed: expected a whole number 0..18446744073709551615, got '" +
+      throw ConfigError("--fault-seed: expected a whole number from 0 below 2^64, got '" +
                         printable(t) + "' (e.g. --fault-seed 7)");
     }
     a.faults.seed = seed;
@@ -124,17 +124,22 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--board-iface", args->board_iface,
                   "the gripper board's own SocketCAN interface, e.g. vcan1");
   cmd->add_option("--duration", args->duration,
-                  "stop after this many seconds (default: until Ctrl-C)");
+                  "stop after this many seconds (default: until Ctrl-C)")
+      ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--drop-replies", args->faults.drop_replies,
-                  "fault: fraction of replies (every device) never sent");
+                  "fault: fraction of replies (every device) never sent")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--corrupt-replies", args->faults.corrupt_replies,
-                  "fault: fraction of replies sent corrupted (the receiver's CRC check fails)");
+                  "fault: fraction of replies sent corrupted (the receiver's CRC check fails)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--wrong-id", args->wrong_id,
                   "fault: J:ID, drive jJ's replies name CAN id ID (e.g. 3:5)");
   cmd->add_option("--board-silent-after", args->faults.board_silent_after,
-                  "fault: the gripper board stops answering after this many simulated seconds");
+                  "fault: the gripper board stops answering after this many simulated seconds")
+      ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--faults-after", args->faults.after,
-                  "the faults above start after this many simulated seconds (default 0)");
+                  "the faults above start after this many simulated seconds (default 0)")
+      ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--fault-seed", args->fault_seed, "seed of the fault draws (default 1)");
   cmd->callback([args, &exit_code] { exit_code = run_emulate(*args); });
 }
