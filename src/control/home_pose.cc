@@ -54,8 +54,8 @@ double nominal_gap(const NominalPoses& poses, ControllerKind kind) {
 TipTarget nominal_tip(const FingerGeometry& finger, const NominalPoses& poses,
                       ControllerKind kind) {
   const double tip_y = 0.5 * nominal_gap(poses, kind) + finger.tip_radius;
-  // the wide pose is the demo's, its distal links turned outward; the baseline's fingertip
-  // heads along the base-to-tip direction, so that finger is nearly straight
+  // the baseline's fingertip heads along the base-to-tip direction (that finger nearly straight);
+  // the wide pose's is its own key (the same line by default, not the demo's 0.5 rad outward turn)
   const double heading =
       kind == ControllerKind::kBaseline
           ? std::atan2(finger.base_half_spacing - tip_y, poses.tip_x - finger.base_x)
