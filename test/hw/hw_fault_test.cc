@@ -3,11 +3,9 @@
 // board that falls silent each end in the watchdog's damping stop within its time, and the stop
 // message names the device and the fault. Frames that are corrupt or from the wrong motor are
 // counted and never used. The stop is bounded in the emulator's own clock instants
-// (expect_stop_in_time). A wrong id, corrupt frames and a silent board run in lockstep on a
-// simulated clock (support/sim_clock.h): a loaded machine delaying a healthy drive's reply cannot
-// trip the watchdog first (issue 31). Lost replies stay on the wall clock: in lockstep the
-// backend counts 7 replies of one cycle "from the wrong motor" when every reply is dropped, which
-// is not understood yet.
+// (expect_stop_in_time). Every test runs in lockstep on a simulated clock (support/sim_clock.h):
+// a loaded machine delaying a healthy drive's reply can neither trip the watchdog first nor turn
+// a late reply into a lost one (issue 31).
 
 #include <gtest/gtest.h>
 
@@ -107,7 +105,8 @@ TEST(HwFaults, LostRepliesTripTheWatchdogAndAreCounted) {
   EmulatorFaults f;
   f.after = kFaultsAfter;
   f.drop_replies = 1.0;
-  EmulatedRobot robot(config, s, f);
+  rg::testing::SimClock clock;
+  EmulatedRobot robot(config, s, f, testing::Buses::kOne, &clock);
   robot.backend().activate();
   const LoopResult r = run_until_stop(robot);
   expect_stop_in_time(r, config, robot);
@@ -119,7 +118,7 @@ TEST(HwFaults, LostRepliesTripTheWatchdogAndAreCounted) {
   } else {
     EXPECT_EQ(fault.rfind("watchdog: gripper board", 0), 0u) << fault;
   }
-  EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u);
+  EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u) << robot.backend().fault();
   robot.stop();
   expect_all_damped_then_off(robot.emulator());
 }
@@ -131,7 +130,8 @@ TEST(HwFaults, APartOfTheRepliesLostIsCountedAtItsRate) {
   EmulatorFaults f;
   f.drop_replies = 0.3;
   f.after = 0.05;  // after activation; 15 of the 600 cycles are clean
-  EmulatedRobot robot(config, s, f);
+  rg::testing::SimClock clock;
+  EmulatedRobot robot(config, s, f, testing::Buses::kOne, &clock);
   robot.backend().activate();
   const int cycles = 600;
   const LoopResult r = run_until_stop(robot, cycles);
@@ -144,7 +144,7 @@ TEST(HwFaults, APartOfTheRepliesLostIsCountedAtItsRate) {
   // the board's frames carry no sequence number in eb563df and come on its own timer, so their
   // losses cannot be counted (only a silence trips the watchdog)
   EXPECT_EQ(robot.backend().missing_replies()[kArmJoints], 0u);
-  EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u);
+  EXPECT_EQ(robot.backend().wrong_motor_replies(), 0u) << robot.backend().fault();
 }
 
 TEST(HwFaults, AReplyNamingTheWrongMotorIsNeverUsed) {

@@ -73,7 +73,10 @@ TEST_P(WatchdogTrip, WithinItsTimeAndLeavesEveryMotorInDamping) {
   CanConfig config = testing::test_config(s);
   config.watchdog_timeout = 0.05;
   config.answer_timeout = 0.1;  // the muted device never confirms its exit
-  EmulatedRobot robot(config, s);
+  // lockstep (support/sim_clock.h): on the wall clock a loaded machine that stalls the emulator's
+  // thread for 50 ms silences every device at once, and the trip may name a healthy one first
+  rg::testing::SimClock clock;
+  EmulatedRobot robot(config, s, {}, testing::Buses::kOne, &clock);
   robot.backend().activate();
   Status why = Status::kOk;
   const int after = cycles_after_muting(robot, device, 30, why);
