@@ -1,11 +1,13 @@
 #include "scenario/scenario_loader.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "core/input_file.h"
@@ -28,6 +30,73 @@ std::string where(const std::string& origin, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
   if (m.is_null()) return origin;
   return origin + ":" + std::to_string(m.line + 1);
+}
+
+// Where each of the first two documents of a text starts, and whether it holds anything.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  struct Document {
+    YAML::Mark start;
+    YAML::Mark first;  // of its first node, when it has one
+    bool content = false;
+  };
+  std::vector<Document> documents;
+
+  void OnDocumentStart(const YAML::Mark& m) override { documents.push_back({m, m, false}); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { seen(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    seen(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    seen(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    seen(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void seen(const YAML::Mark& m) {
+    if (documents.empty() || documents.back().content) return;
+    documents.back().first = m;
+    documents.back().content = true;
+  }
+};
+
+// The one YAML document of `text` (a null node when it is empty). yaml-cpp 0.7 (Debian 12)
+// does not advance on some malformed input (a leading ',') and hands out empty documents at the
+// same place for ever: LoadAll would never return, and Load would read the text as empty. So the
+// documents are counted here, two at most, and a document that starts where the one before it
+// did is malformed text. `what` names the file in messages (empty for a --set value).
+YAML::Node one_document(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (starts.documents.size() < 2 && parser.HandleNextDocument(starts)) {
+  }
+  const auto& docs = starts.documents;
+  // "FILE:LINE: ", or nothing for a --set value (one line: its caller names the key)
+  const auto at = [&](const YAML::Mark& m) {
+    return what.empty() ? std::string() : what + ":" + std::to_string(m.line + 1) + ": ";
+  };
+  if (docs.size() == 2 && docs[1].start.pos == docs[0].start.pos) {
+    throw ConfigError(at(docs[0].start) +
+                      "malformed YAML: the parser cannot read on from here; fix: remove the flow "
+                      "character (',', ']' or '}') that starts it, or quote the value");
+  }
+  if (docs.size() == 2) {
+    throw ConfigError(at(docs[1].first) +
+                      "a second YAML document (after '---'); fix: one document (merge them, or "
+                      "remove the '---')");
+  }
+  if (docs.empty() || !docs[0].content) return YAML::Node();
+  return YAML::Load(text);
 }
 
 // The first control character of any scalar in `node` (a NUL would cut a path short, a line
@@ -105,22 +174,14 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(yaml_text);
+    root = one_document(yaml_text, origin);
   } catch (const YAML::Exception& e) {
     const std::string line = e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1);
     throw ConfigError(origin + line + ": malformed YAML: " + yaml_problem(e.msg));
   }
   Scenario s;
-  if (documents.empty()) return s;
-  // a second document would be ignored without a word: say where it starts
-  if (documents.size() > 1) {
-    throw ConfigError(where(origin, documents[1]) +
-                      ": a second YAML document (after '---'); fix: one document per scenario "
-                      "file (merge them, or remove the '---')");
-  }
-  const YAML::Node& root = documents.front();
   if (root.IsNull()) return s;
   if (!root.IsMap()) throw ConfigError(origin + ": expected a YAML map of scenario keys");
   SeenKeys seen;
@@ -158,11 +219,7 @@ void apply_override(Scenario& s, const std::string& assignment) {
   }
   try {
     const std::string text = assignment.substr(eq + 1);
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw ConfigError("a second YAML document (after '---'); fix: one value");
-    }
-    const YAML::Node value = documents.empty() ? YAML::Node() : documents.front();
+    const YAML::Node value = one_document(text, "");
     YAML::Node bad;
     if (const std::size_t i = control_char(value, &bad); i != std::string::npos) {
       throw ConfigError("a control character (" + printable(bad.Scalar().substr(i, 1)) +

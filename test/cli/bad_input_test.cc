@@ -700,6 +700,17 @@ std::vector<Case> issue31_cases() {
          return "run --scenario " + (d / "two.yaml").string();
        },
        "two.yaml:3: a second YAML document"},
+      {"31.H", "a_line_starting_with_a_comma",
+       [](const fs::path& d, const fs::path&) {
+         write(d / "comma.yaml", ",eed: 1\nmodel:\n  timestep:: 1 0.001\nseed: 2");
+         return "run --scenario " + (d / "comma.yaml").string();
+       },
+       "comma.yaml:1: malformed YAML: the parser cannot read on from here"},
+      {"31.H", "a_set_value_starting_with_a_comma",
+       [](const fs::path&, const fs::path&) {
+         return "run --scenario " + kTable + " --set seed=,1";
+       },
+       "--set seed: malformed YAML: the parser cannot read on from here"},
       {"31.H", "a_key_nested_and_dotted",
        [](const fs::path& d, const fs::path&) {
          write(d / "dup.yaml", "object: {mass: 0.12}\nobject.mass: 0.3\n");

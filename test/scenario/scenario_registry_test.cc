@@ -216,6 +216,15 @@ TEST(ScenarioLoader, OneDocumentOneSpellingNoControlCharacters) {
                 .find("x.yaml:2: object.mass: expected a number, "
                       "got no value"),
             std::string::npos);
+  // yaml-cpp 0.7 does not advance past a line that starts with a flow character and hands out
+  // empty documents there for ever: refused at once, not a hang (fuzz input) nor an empty scenario
+  EXPECT_NE(error(",eed: 1\nmodel:\n  timestep:: 1 0.001\nseed: 2")
+                .find("x.yaml:1: malformed YAML: the parser cannot read on from here"),
+            std::string::npos);
+  EXPECT_NE(error("]").find("x.yaml:1: malformed YAML"), std::string::npos);
+  // an empty second document is still a second document; comments alone are no document
+  EXPECT_NE(error("seed: 1\n---\n").find("a second YAML document"), std::string::npos);
+  EXPECT_EQ(error("# nothing here\n"), "");
   // the same key once in each of two sections is two keys
   EXPECT_EQ(error("object: {mass: 0.2}\ngrid: {step: 0.05}\n"), "");
 }

@@ -1,0 +1,4 @@
+,eed: 1
+model:
+  timestep:: 1 0.001
+seed: 2
