@@ -11,6 +11,7 @@
 
 #include "support/cli_runner.h"
 #include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -19,7 +20,7 @@ using rg::testing::line_count;
 using rg::testing::run_cli;
 
 std::string write_scenario(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" +
+  const std::string path = rg::testing::test_root() + "/" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
                            name;
   std::ofstream(path) << text;

@@ -924,7 +924,7 @@ fs::path shared_study() {
   struct stat cli {};
   ::stat(RG_CLI_PATH, &cli);
   const fs::path root =
-      fs::path(::testing::TempDir()) /
+      fs::path(rg::testing::test_root()) /
       ("bad_input_study_" + std::to_string(cli.st_size) + "_" + std::to_string(cli.st_mtim.tv_sec) +
        "_" + std::to_string(cli.st_mtim.tv_nsec));
   const int fd = ::open((root.string() + ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0600);

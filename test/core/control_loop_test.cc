@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "support/allocation_counter.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -142,7 +143,7 @@ TEST(LoopRecordRing, WritesAHeaderAndOneRowPerRecord) {
     sensors.extras.palm_fsr_may_be_phalanx1 = true;
     ring.push(s, sensors, c);
   }
-  const std::string path = ::testing::TempDir() + "loop_records.csv";
+  const std::string path = rg::testing::test_root() + "/loop_records.csv";
   ring.write_csv(path);
   std::FILE* f = std::fopen(path.c_str(), "r");
   ASSERT_NE(f, nullptr);

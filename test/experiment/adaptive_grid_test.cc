@@ -14,6 +14,7 @@
 #include "experiment/grid_study.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -51,7 +52,7 @@ std::map<int, std::string> rows_by_cell(const fs::path& csv) {
 }
 
 TEST(AdaptiveGrid, RunsFewerCellsWithTheExhaustiveRowsAndArea) {
-  const fs::path base = fs::path(::testing::TempDir()) / "adaptive_strip";
+  const fs::path base = fs::path(rg::testing::test_root()) / "adaptive_strip";
   fs::remove_all(base);
   const Scenario s = strip();
   const GridStudyReport all = sweep(s, base / "exhaustive", false);
@@ -77,7 +78,7 @@ TEST(AdaptiveGrid, RunsFewerCellsWithTheExhaustiveRowsAndArea) {
 
 TEST(AdaptiveGrid, RefusesToBeSharded) {
   GridStudyOptions o;
-  o.out_dir = (fs::path(::testing::TempDir()) / "adaptive_shard").string();
+  o.out_dir = (fs::path(rg::testing::test_root()) / "adaptive_shard").string();
   o.progress = false;
   o.adaptive = true;
   o.shard_index = 0;

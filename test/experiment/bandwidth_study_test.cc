@@ -11,6 +11,7 @@
 
 #include "support/cli_runner.h"
 #include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -27,8 +28,8 @@ std::string tiny_bandwidth_args(const fs::path& out, int jobs) {
 }
 
 TEST(BandwidthStudy, TinySweepIsTheSameForAnyJobsAndMatchesItsGridStudies) {
-  const fs::path a = fs::path(::testing::TempDir()) / "bandwidth_j1";
-  const fs::path b = fs::path(::testing::TempDir()) / "bandwidth_j2";
+  const fs::path a = fs::path(rg::testing::test_root()) / "bandwidth_j1";
+  const fs::path b = fs::path(rg::testing::test_root()) / "bandwidth_j2";
   fs::remove_all(a);
   fs::remove_all(b);
   const auto ra = run_cli(tiny_bandwidth_args(a, 1));
@@ -81,7 +82,7 @@ TEST(BandwidthStudy, TinySweepIsTheSameForAnyJobsAndMatchesItsGridStudies) {
 }
 
 TEST(BandwidthStudy, BadInputIsOneLineAndWritesNothing) {
-  const fs::path out = fs::path(::testing::TempDir()) / "bandwidth_bad";
+  const fs::path out = fs::path(rg::testing::test_root()) / "bandwidth_bad";
   fs::remove_all(out);
   std::string base = std::string("bandwidth --scenario ") + RG_SOURCE_DIR +
                      "/scenarios/grid_cup.yaml --quiet --out " + out.string();

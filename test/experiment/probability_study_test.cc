@@ -16,6 +16,7 @@
 #include "experiment/trial_csv.h"
 #include "support/cli_runner.h"
 #include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -117,7 +118,7 @@ TEST(ProbabilityStudy, SummaryAgreesWithItsRowsAndAnyJobsGiveTheSameBytes) {
 }
 
 TEST(ProbabilityStudy, BadInputIsOneLineAndWritesNothing) {
-  const fs::path out = fs::path(::testing::TempDir()) / "prob_bad";
+  const fs::path out = fs::path(rg::testing::test_root()) / "prob_bad";
   fs::remove_all(out);
   const std::string base = std::string("prob --scenario ") + RG_SOURCE_DIR +
                            "/scenarios/grid_cup.yaml --quiet --out " + out.string();

@@ -11,6 +11,7 @@
 #include "experiment/grid_study.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(SimFaultStudy, EveryTrialIsARecordedFaultAndTheSummaryCountsThem) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "sim_fault_study";
+  const fs::path dir = fs::path(rg::testing::test_root()) / "sim_fault_study";
   fs::remove_all(dir);
   const Scenario s = load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/sim_fault.yaml");
   GridStudyOptions o;

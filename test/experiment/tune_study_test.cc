@@ -11,6 +11,7 @@
 
 #include "support/cli_runner.h"
 #include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -26,8 +27,8 @@ std::string tiny_tune_args(const fs::path& out, int jobs) {
 }
 
 TEST(TuneStudy, FewTrialsWriteAScenarioGridAccepts) {
-  const fs::path a = fs::path(::testing::TempDir()) / "tune_j1";
-  const fs::path b = fs::path(::testing::TempDir()) / "tune_j2";
+  const fs::path a = fs::path(rg::testing::test_root()) / "tune_j1";
+  const fs::path b = fs::path(rg::testing::test_root()) / "tune_j2";
   fs::remove_all(a);
   fs::remove_all(b);
   const auto ra = run_cli(tiny_tune_args(a, 1));
@@ -47,7 +48,7 @@ TEST(TuneStudy, FewTrialsWriteAScenarioGridAccepts) {
   EXPECT_FALSE(fs::exists(a / "evals" / "eval_003"));
 
   // the tuned scenario runs as a grid study; on the tuning grid it gives the tuned area
-  const fs::path g = fs::path(::testing::TempDir()) / "tune_grid";
+  const fs::path g = fs::path(rg::testing::test_root()) / "tune_grid";
   fs::remove_all(g);
   const auto rgrid =
       run_cli("grid --scenario " + (a / "tuned.yaml").string() +
@@ -63,7 +64,7 @@ TEST(TuneStudy, FewTrialsWriteAScenarioGridAccepts) {
 }
 
 TEST(TuneStudy, BadInputIsOneLineAndWritesNothing) {
-  const fs::path out = fs::path(::testing::TempDir()) / "tune_bad";
+  const fs::path out = fs::path(rg::testing::test_root()) / "tune_bad";
   fs::remove_all(out);
   const std::string base = std::string("tune --scenario ") + RG_SOURCE_DIR +
                            "/scenarios/grid_cup.yaml" + kTiny + " --quiet --out " + out.string();

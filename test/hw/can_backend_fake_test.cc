@@ -13,6 +13,7 @@
 #include "support/fake_transport.h"
 #include "support/lab_drives.h"
 #include "support/sim_clock.h"
+#include "support/temp_dir.h"
 
 namespace rg::hw {
 namespace {
@@ -182,7 +183,7 @@ TEST(CanBackendFake, ASilentDriveTripsTheWatchdogAndTheRingKeepsTheLastTicks) {
       << b.fault();
   EXPECT_FALSE(b.active());
   ASSERT_EQ(loop.records().size(), 20);
-  const std::string path = ::testing::TempDir() + "can_fault_records.csv";
+  const std::string path = rg::testing::test_root() + "/can_fault_records.csv";
   loop.records().write_csv(path);
   std::FILE* f = std::fopen(path.c_str(), "r");
   ASSERT_NE(f, nullptr);

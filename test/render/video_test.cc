@@ -15,6 +15,7 @@
 #include "scenario/scenario_loader.h"
 #include "sim/sim_backend.h"
 #include "support/file_text.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -27,7 +28,7 @@ struct Result {
 using rg::testing::slurp;
 
 std::string temp_path(const std::string& suffix) {
-  return ::testing::TempDir() + "/video_" +
+  return rg::testing::test_root() + "/video_" +
          ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
 }
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "scenario/scenario_loader.h"
 #include "sim/scene_builder.h"
+#include "support/temp_dir.h"
 
 namespace rg {
 namespace {
@@ -18,7 +19,7 @@ TEST(ModelExport, TheSavedFileIsTheComposedModelWithTheCupOnTheTable) {
   s.object.yaw = 0.5;
   s.object.friction = 0.7;  // set on the compiled model, so the file must carry it
   const ModelPtr m = build_model(s);
-  const std::string path = ::testing::TempDir() + "/model_export_composed.xml";
+  const std::string path = rg::testing::test_root() + "/model_export_composed.xml";
   save_composed_model(m.get(), s, path);
   const ModelPtr saved = load_model_file(path);
   // (MJCF holds numbers to about 7 significant digits, hence the 1e-6 tolerances)
@@ -54,8 +55,9 @@ TEST(ModelExport, AMassTheFileCannotCarryIsAConfigError) {
   Scenario s;
   s.object.scale = 1.2;  // MuJoCo would recompute the cup's mass from its geoms' own masses
   const ModelPtr m = build_model(s);
-  EXPECT_THROW(save_composed_model(m.get(), s, ::testing::TempDir() + "/model_export_scaled.xml"),
-               ConfigError);
+  EXPECT_THROW(
+      save_composed_model(m.get(), s, rg::testing::test_root() + "/model_export_scaled.xml"),
+      ConfigError);
 }
 
 TEST(ModelExport, AnUnwritablePathIsAConfigError) {
