@@ -10,10 +10,12 @@ seconds="${1:-60}"
 targets=(${RG_FUZZ_TARGETS:-scenario mit_motor gripper udp_framing})
 
 "$root/scripts/install-deps.sh"
-werror=OFF
-[ "${CI:-}" = "true" ] && werror=ON
+# CI builds with -Werror; elsewhere the build dir's own setting stays (a developer's -DRG_WERROR=ON
+# is not switched off, and the whole tree rebuilt, by the next script that builds)
+werror=()
+[ "${CI:-}" = "true" ] && werror=(-DRG_WERROR=ON)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRG_FUZZ=ON \
-  -DCMAKE_CXX_COMPILER=clang++-14 -DRG_WERROR="$werror" "${@:2}" >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++-14 "${werror[@]}" "${@:2}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 mkdir -p "$build/artifacts"

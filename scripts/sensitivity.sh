@@ -39,6 +39,10 @@ rows=(
   "squeeze_lo|squeeze force 5 N|grasp.squeeze_force=5"
   "squeeze_hi|squeeze force 10 N|grasp.squeeze_force=10"
   "table1_k10|field stiffnesses 10x Table I|reflex.k_out=200 reflex.k_fwd=300 reflex.k_in=120"
+  # Table I's occlusion threshold (4 cm): the paper calls its thresholds experimentally tuned;
+  # what an occluded tip costs the reflex controllers (README "What decides the areas")
+  "occlude_0.02|occlusion trigger 2 cm (Table I 4 cm)|reflex.d_occlude=0.02"
+  "occlude_off|no occlusion trigger (beta_occlude off)|reflex.d_occlude=0"
   # variations of the object (not unknowns: other objects); the planner hands the baseline the
   # object's width, as the paper's does
   "scale_0.9|object: cup 58.5 mm (scale 0.9)|object.scale=0.9 pose.baseline_object_width=0.0585"

@@ -257,7 +257,7 @@ namespace rg {
 
 ModelPtr build_clutter_model(const Scenario& s, std::vector<ModelFileEntry>* files_read) {
   ModelPtr m = build_model(s.model.scene, clutter_pool(s.clutter), s.model.timestep, "",
-                           s.scene.surface_friction, files_read);
+                           s.scene.surface_friction, files_read, scene_key_label(s.model));
   // a shelf of objects touching each other, and the rest parked on the floor, need more contact
   // and constraint rows than MuJoCo sizes for by default
   m->nconmax = std::max(m->nconmax, 1500);

@@ -17,7 +17,17 @@ namespace rg {
 struct ModelConfig {
   std::string scene = "models/scenes/table.xml";  // relative to the repo root or absolute
   double timestep = 0.001;                        // [s] physics step (<= 2.5 ms)
+  // where `scene` was given ("FILE:LINE" or "--set"; empty: the default), so that the model's
+  // own checks, made later, name it; not a key
+  std::string scene_origin;
 };
+
+// "FILE:LINE: model.scene", "--set model.scene" or "model.scene": the key as a message names it
+inline std::string scene_key_label(const ModelConfig& m) {
+  if (m.scene_origin.empty()) return "model.scene";
+  if (m.scene_origin == "--set") return "--set model.scene";
+  return m.scene_origin + ": model.scene";
+}
 
 // Simulation-only options.
 struct SimConfig {

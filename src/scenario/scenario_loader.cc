@@ -153,6 +153,7 @@ void apply_map(Scenario& s, const YAML::Node& map, const std::string& prefix,
       }
       try {
         key->set(s, value);
+        if (name == "model.scene") s.model.scene_origin = value_at;
       } catch (const ConfigError& e) {
         throw ConfigError(value_at + ": " + name + ": " + e.what());
       } catch (const YAML::Exception& e) {
@@ -226,6 +227,7 @@ void apply_override(Scenario& s, const std::string& assignment) {
                         ") in the value; fix: remove it");
     }
     key->set(s, value);
+    if (name == "model.scene") s.model.scene_origin = "--set";
   } catch (const ConfigError& e) {
     throw ConfigError("--set " + name + ": " + e.what());
   } catch (const YAML::Exception& e) {

@@ -100,10 +100,10 @@ void install_mujoco_handlers() {
 
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
                      double timestep, const std::string& extra_worldbody, double surface_friction,
-                     std::vector<ModelFileEntry>* files_read) {
-  const std::string scene = resolve_model_path(scene_path, "model.scene");
+                     std::vector<ModelFileEntry>* files_read, const std::string& scene_key) {
+  const std::string scene = resolve_model_path(scene_path, scene_key);
   ModelFileSet files;
-  const std::string scene_name = files.add(scene, "model.scene");
+  const std::string scene_name = files.add(scene, scene_key);
   std::ostringstream xml;
   xml << "<mujoco model=\"reflexgrasp\">\n  <include file=\"" << scene_name << "\"/>\n";
   xml << "  <option timestep=\"" << timestep << "\"/>\n  <worldbody>\n";
@@ -142,7 +142,7 @@ ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec
 ModelPtr build_model(const Scenario& s, std::vector<ModelFileEntry>* files_read) {
   ObjectSpec object{"object", s.object.kind, s.object.scale, s.object.mass, s.object.friction};
   return build_model(s.model.scene, {object}, s.model.timestep, "", s.scene.surface_friction,
-                     files_read);
+                     files_read, scene_key_label(s.model));
 }
 
 double object_bottom_depth(const mjModel* m, int body_id) {

@@ -38,11 +38,13 @@ struct ObjectSpec {
 // Compiles the scene with `objects` added; throws ConfigError naming the file and the fix.
 // `extra_worldbody` is MJCF inserted into <worldbody> (fixtures for tests, props);
 // `surface_friction` > 0 replaces the support surfaces' friction (scene.surface_friction);
-// `files_read`, when given, receives every file the model read (for `info` and the results).
+// `files_read`, when given, receives every file the model read (for `info` and the results);
+// `scene_key` is how messages name the scene's path (scene_key_label: where it was given).
 ModelPtr build_model(const std::string& scene_path, const std::vector<ObjectSpec>& objects,
                      double timestep, const std::string& extra_worldbody = "",
                      double surface_friction = 0.0,
-                     std::vector<ModelFileEntry>* files_read = nullptr);
+                     std::vector<ModelFileEntry>* files_read = nullptr,
+                     const std::string& scene_key = "model.scene");
 // The scenario's scene with its one object (body "object").
 ModelPtr build_model(const Scenario& scenario, std::vector<ModelFileEntry>* files_read = nullptr);
 

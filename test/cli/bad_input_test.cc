@@ -700,6 +700,18 @@ std::vector<Case> issue31_cases() {
          return "run --scenario " + (d / "two.yaml").string();
        },
        "two.yaml:3: a second YAML document"},
+      // found by scripts/probe-bad-input.sh: the model's own checks name where the path was given
+      {"31.M", "a_missing_scene_names_its_file_and_line",
+       [](const fs::path& d, const fs::path&) {
+         write(d / "scene.yaml", "seed: 1\nmodel:\n  scene: models/scenes/nope.xml\n");
+         return "run --scenario " + (d / "scene.yaml").string();
+       },
+       "scene.yaml:3: model.scene: file not found: 'models/scenes/nope.xml'"},
+      {"31.M", "a_scene_given_by_set_says_so",
+       [](const fs::path&, const fs::path&) {
+         return "run --scenario " + kTable + " --set model.scene=/dev/null";
+       },
+       "--set model.scene /dev/null: is not a regular file"},
       {"31.H", "a_line_starting_with_a_comma",
        [](const fs::path& d, const fs::path&) {
          write(d / "comma.yaml", ",eed: 1\nmodel:\n  timestep:: 1 0.001\nseed: 2");
