@@ -29,6 +29,12 @@ option(RG_FUZZ "Build only the libFuzzer targets of test/fuzz (clang; scripts/fu
 option(RG_SANITIZE "Build everything with AddressSanitizer + UBSan (scripts/test.sh: build-asan)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# GCC 12 at -O2/-O3 reports -Wrestrict inside libstdc++ for `"literal" + std::string` (GCC bug
+# 105329, fixed in 13): where it fires depends on what the unity build puts in one translation
+# unit, so a new file elsewhere can break -Werror; the warning is off for that compiler only
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(RG_WERROR)
   add_compile_options(-Werror)
 endif()

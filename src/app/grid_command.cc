@@ -1,11 +1,18 @@
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
 #include "app/cell_videos.h"
 #include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/input_file.h"
+#include "experiment/ci_report.h"
 #include "experiment/grid_study.h"
+#include "experiment/results_dir.h"
+#include "experiment/study_verdict.h"
 #include "render/gl_context.h"
 #include "scenario/scenario_loader.h"
 
@@ -22,6 +29,9 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     bool allow_large = false;
     int videos = 0;
     bool adaptive = false;
+    std::string expect, junit, summary_md;
+    int tolerance = 1;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -45,8 +55,30 @@ void add_grid_command(CLI::App& app, int& exit_code) {
                   "then render K trials to OUT/videos/ (failures nearest the nominal location; "
                   "scene+hand layout)")
       ->check(CLI::Range(0, 1000));
+  cmd->add_option("--expect", args->expect,
+                  "a reference summary.json (of a study of the same grid): exit 3 when an area "
+                  "moves beyond --tolerance cells, or a bounded set touches the border");
+  cmd->add_option("--tolerance", args->tolerance,
+                  "--expect: cells an area may move and still pass (default 1)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--junit", args->junit,
+                  "also write a JUnit XML report (one test case per --expect check, else per "
+                  "controller)");
+  cmd->add_option("--summary-md", args->summary_md,
+                  "also write a Markdown summary: a row per controller, the ratios, the figure");
+  cmd->add_flag("--force", args->force,
+                "replace an existing --junit or --summary-md file (never a study's)");
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
+    // the reference and the report paths are checked before the first trial
+    std::string reference_text;
+    if (!args->expect.empty()) reference_text = read_input_file(args->expect, "--expect");
+    std::vector<std::string> inputs = scenario_inputs(args->scenario.scenario, s.model.scene);
+    if (!args->expect.empty()) inputs.push_back(args->expect);
+    if (!args->junit.empty()) check_single_output(args->junit, "--junit", inputs, args->force);
+    if (!args->summary_md.empty()) {
+      check_single_output(args->summary_md, "--summary-md", inputs, args->force);
+    }
     // --videos: a machine that cannot render says so before the study, not after it
     if (args->videos > 0) {
       const GlContext probe(select_gl_backend());
@@ -75,10 +107,34 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
                 o.out_dir.c_str());
     exit_code = 0;
+    std::optional<StudyVerdict> verdict;
+    if (!args->expect.empty()) {
+      verdict = judge_study(report.summary, reference_text, args->expect, args->tolerance);
+      print_verdict(stdout, *verdict);
+    }
+    const StudyVerdict* judged = verdict ? &*verdict : nullptr;
+    if (!args->junit.empty()) {
+      // the suite is the scenario's name ("grid.grid_cup"), not its path
+      const std::string suite = std::filesystem::path(o.scenario_name).stem().string();
+      write_file_atomically(args->junit, junit_report(report.summary, judged, suite));
+      std::printf("wrote %s\n", args->junit.c_str());
+    }
+    if (!args->summary_md.empty()) {
+      write_file_atomically(args->summary_md,
+                            markdown_summary(report.summary, judged, o.out_dir + "/grid.png"));
+      std::printf("wrote %s\n", args->summary_md.c_str());
+    }
+    if (verdict && !verdict->ok()) {
+      std::fprintf(stderr,
+                   "reflexgrasp: expect: %d of the areas moved beyond %d cells of %s (the lines "
+                   "above); fix: find why, or keep this study's summary.json as the reference\n",
+                   verdict->failures(), args->tolerance, args->expect.c_str());
+      exit_code = 3;
+    }
     if (args->videos > 0) {
       VideoOptions v;
       v.layout = Layout::kSceneHand;
-      exit_code = render_cell_videos(o.out_dir, args->videos, v, stdout) > 0 ? 1 : 0;
+      if (render_cell_videos(o.out_dir, args->videos, v, stdout) > 0) exit_code = 1;
     }
   });
 }

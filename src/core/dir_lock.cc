@@ -38,7 +38,6 @@ long lock_holder(const struct stat& st) {
   char want[64];
   std::snprintf(want, sizeof want, "%02x:%02x:%lu", major(st.st_dev), minor(st.st_dev),
                 static_cast<unsigned long>(st.st_ino));
-  // appended, not `":" + to_string(...)`: GCC 12 -O3 warns falsely (-Wrestrict) on that form
   std::string inode = ":";
   inode += std::to_string(static_cast<unsigned long>(st.st_ino));
   long by_inode = 0;

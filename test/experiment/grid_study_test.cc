@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "experiment/study_verdict.h"
 #include "experiment/trial_csv.h"
 #include "scenario/scenario_loader.h"
 #include "support/file_text.h"
@@ -77,6 +78,16 @@ TEST(GridStudy, CoarseDefaultStudyIsBoundedOnEverySide) {
   EXPECT_TRUE(fs::exists(dir / "grid.png"));
   EXPECT_TRUE(fs::exists(dir / "grid.svg"));
   EXPECT_EQ(report.trials_run, 3 * cells);
+
+  // the CI gate (README "Gating CI on a study"): no area moved by more than a cell from the kept
+  // reference; a change that moves one on purpose replaces the reference with this summary.json
+  const std::string reference =
+      std::string(RG_SOURCE_DIR) + "/test/reference/grid_cup_25mm_summary.json";
+  const StudyVerdict verdict = judge_study(report.summary, slurp(reference), reference, 1);
+  for (const VerdictCheck& c : verdict.checks) {
+    EXPECT_TRUE(c.ok || !c.gates) << c.text << " (replace " << reference << " with "
+                                  << (dir / "summary.json").string() << " if it moved on purpose)";
+  }
 }
 
 // The reflexes' mechanisms in the paper's order where the open hand lets them act: with the
