@@ -151,6 +151,30 @@ class SectionKeys {
         [field](const Section& s, YAML::Emitter& e) { e << s.*field; });
   }
 
+  // a file name without its extension ([a-z0-9_], 1-64 characters): a model the data root may
+  // hold beyond the shipped ones (`examples`), so the model's own check reports a missing file
+  template <class Member>
+  void file_stem(const char* name, Member field, std::vector<std::string> examples,
+                 const char* doc) {
+    add(
+        name, "", describe(doc, "", " (e.g. " + alternatives_text(examples) + ")"),
+        [field](Section& s, const YAML::Node& n) {
+          if (!n.IsScalar()) throw ConfigError("expected a string");
+          const std::string v = n.Scalar();
+          const bool shape =
+              !v.empty() && v.size() <= 64 && std::all_of(v.begin(), v.end(), [](char c) {
+                return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+              });
+          if (!shape) {
+            throw ConfigError("'" + printable(v) +
+                              "' is not a model name; fix: lower-case letters, digits and '_' "
+                              "(the file name without .xml)");
+          }
+          s.*field = v;
+        },
+        [field](const Section& s, YAML::Emitter& e) { e << s.*field; });
+  }
+
   // a fixed-size std::array<double, N>; a key documented as "[min, max] ..." is an interval,
   // refused when reversed (one rule for every range key, so no reversed region goes unnoticed)
   template <class Member>
@@ -297,7 +321,8 @@ void scene_keys(Keys& k) {
 void object_keys(Keys& k) {
   using C = ObjectConfig;
   SectionKeys<C> s(k, "object", RG_SECTION(object));
-  s.text("kind", &C::kind, kObjectKinds, "object model, models/objects/<kind>.xml");
+  s.file_stem("kind", &C::kind, kObjectKinds,
+              "object model, models/objects/<kind>.xml (your own: add its file there)");
   s.numbers("offset", &C::offset, "m", {-1, 1},
             "object displacement from task.target_xy, world x/y");
   s.number("yaw", &C::yaw, "rad", {-10, 10}, "object yaw about world z");

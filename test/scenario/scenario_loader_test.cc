@@ -39,8 +39,11 @@ TEST(ScenarioLoader, WrongTypeAndRangeAreErrors) {
                       "expected a number"),
             std::string::npos);
   EXPECT_NE(scenario_error_of("model:\n  timestep: 0.5\n").find("out of range"), std::string::npos);
-  EXPECT_NE(scenario_error_of("object:\n  kind: ful\n").find("unknown value 'ful' (expected cup|"),
+  // any model name is a kind (a file the model's check then looks for: test/app/own_object_test),
+  // but not a path or another spelling
+  EXPECT_NE(scenario_error_of("object:\n  kind: Cup/x\n").find("'Cup/x' is not a model name"),
             std::string::npos);
+  EXPECT_EQ(scenario_error_of("object:\n  kind: mug_2\n"), "");
   EXPECT_NE(scenario_error_of("object:\n  offset: [1]\n").find("expected a list of 2 numbers"),
             std::string::npos);
   EXPECT_NE(scenario_error_of("rates: 3\n").find("expected a map"), std::string::npos);
