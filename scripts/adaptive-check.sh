@@ -13,7 +13,7 @@ step="${3:-0.0125}"
 cli="${RG_CLI:-$root/build/reflexgrasp}"
 scenario="$root/scenarios/grid_cup.yaml"
 mkdir -p "$out"
-# name | overrides (the object variations of the README's sensitivity table)
+# name | overrides (the object variations of docs/grid-study.md's sensitivity table)
 variants=(
   "default|"
   "size_0.9|object.scale=0.9"

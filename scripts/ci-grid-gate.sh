@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A CI job that gates on the grid study (README "Gating CI on a study"): the coarse 25 mm study of
+# A CI job that gates on the grid study (docs/grid-study.md "Gating CI on a study"): the coarse 25 mm study of
 # scenarios/grid_cup.yaml, judged against the summary.json kept in test/reference/. Exits 0 when
 # no controller's area moved by more than TOLERANCE cells, 3 when one did (one line per
 # controller says which), 2 for bad input. Writes OUT/junit.xml and OUT/summary.md for the CI

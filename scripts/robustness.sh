@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's robustness table: the grid study once without faults and once under each sensor
+# docs/robustness.md's table: the grid study once without faults and once under each sensor
 # fault (faults.* keys, one representative level each), run one after another, then a markdown
 # table of the success areas (baseline / partial / full) written to OUT/robustness.md and printed.
 #

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The README's sensitivity table: the grid study at each unknown parameter's low and high
+# docs/grid-study.md's sensitivity table: the grid study at each unknown parameter's low and high
 # plausible value (everything else at its default), one after another, then a markdown table of
 # the three areas and their ordering, written to OUT/sensitivity.md and printed.
 #
 #   scripts/sensitivity.sh [OUT] [STEP] [JOBS]      defaults: out/sensitivity 0.025 2
 #
-# The unknowns are those of the README's "Parameters the paper leaves open" table; the last rows
+# The unknowns are those of docs/grid-study.md "Parameters the paper leaves open" table; the last rows
 # vary the object instead. Each study goes
 # to OUT/<name>; a killed study resumes there. The 25 mm grid takes about a minute per row.
 set -euo pipefail
@@ -40,7 +40,7 @@ rows=(
   "squeeze_hi|squeeze force 10 N|grasp.squeeze_force=10"
   "table1_k10|field stiffnesses 10x Table I|reflex.k_out=200 reflex.k_fwd=300 reflex.k_in=120"
   # Table I's occlusion threshold (4 cm): the paper calls its thresholds experimentally tuned;
-  # what an occluded tip costs the reflex controllers (README "What decides the areas")
+  # what an occluded tip costs the reflex controllers (docs/grid-study.md "Sensitivity")
   "occlude_0.02|occlusion trigger 2 cm (Table I 4 cm)|reflex.d_occlude=0.02"
   "occlude_off|no occlusion trigger (beta_occlude off)|reflex.d_occlude=0"
   # variations of the object (not unknowns: other objects); the planner hands the baseline the

@@ -1,5 +1,5 @@
 #pragma once
-// The CLI's subcommands (README "The command line"). Each add_*_command registers one
+// The CLI's subcommands (docs/cli.md "The command line"). Each add_*_command registers one
 // subcommand on the app; its callback stores the process exit code in `exit_code`. A ConfigError
 // escapes to main(), which prints it as one line and exits with 2.
 

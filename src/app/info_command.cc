@@ -48,7 +48,7 @@ int run_info(const std::string& model_path, const ScenarioArgs& args, const std:
   std::printf("model: %s  (timestep %.4g s, %d bodies, %d geoms, mass %.3f kg)\n",
               model_path.empty() ? s.model.scene.c_str() : model_path.c_str(), m->opt.timestep,
               m->nbody, m->ngeom, m->body_subtreemass[0]);
-  // the files the model read, resolved (README "Model files"): relative to the data root
+  // the files the model read, resolved (docs/cli.md "Model files"): relative to the data root
   std::printf("\nmodel files (data root %s):\n", data_root().c_str());
   for (const ModelFileEntry& f : files) {
     std::printf("  %-40s %7zu bytes  fnv1a64 %s\n", f.path.c_str(), f.bytes, f.fnv1a64.c_str());

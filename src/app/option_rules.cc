@@ -1,5 +1,5 @@
 // The rules every option of every subcommand obeys, applied once over the whole CLI rather than
-// option by option (README "Bad input"): a value given is never empty (an empty --controllers
+// option by option (docs/cli.md "Bad input"): a value given is never empty (an empty --controllers
 // is not "the default"), a number is finite, and every number option declares its range, so a
 // value outside it is refused before any work starts.
 

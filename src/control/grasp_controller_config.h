@@ -36,8 +36,8 @@ struct FingerGains {
 struct TaskMotion {
   // [m] palm (abduction axes) -> object centre at the target, along the approach: the palm ToF
   // offset (21 mm) + d_near (50 mm) + the cup's radius (32.5 mm), so that the hand arrives at the
-  // nominal location as beta_near would stop it there (README, "What was changed in the simulated
-  // platform")
+  // nominal location as beta_near would stop it there (docs/grid-study.md, "What was changed in the
+  // simulated platform")
   double grasp_depth = 0.1035;
   double approach_distance = 0.20;                     // [m] the approach's straight final segment
   double approach_speed = 0.25;                        // [m/s] peak speed on it
@@ -76,9 +76,9 @@ struct GraspParams {
 // finger_demos/potential_fields.py: MCR, MCP, PIP, DIP = 0, 0.4, -1.1, 1.2 rad in hand.xml's
 // convention puts the tip centres 123.7 mm ahead of the finger bases at +-65.8 mm, a 111.6 mm
 // surface gap). The demo also turns its distal links 0.5 rad outward; the wide pose keeps them
-// on the base-to-tip line instead (README, "What was changed": turned outward, the forward rays
-// splay 29 deg and beta_occlude fires on cups beside the hand). nominal_tip() (home_pose.h) makes
-// GraspControllerConfig::nominal_tip of them.
+// on the base-to-tip line instead (docs/grid-study.md, "What was changed": turned outward, the
+// forward rays splay 29 deg and beta_occlude fires on cups beside the hand). nominal_tip()
+// (home_pose.h) makes GraspControllerConfig::nominal_tip of them.
 struct NominalPoses {
   double baseline_object_width = 0.065;  // [m] the width the planner hands the baseline
   double baseline_clearance = 0.010;     // [m] added to it

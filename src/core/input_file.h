@@ -8,7 +8,7 @@
 
 namespace rg {
 
-inline constexpr std::size_t kMaxInputBytes = 16u << 20;  // 16 MiB (README "Bad input")
+inline constexpr std::size_t kMaxInputBytes = 16u << 20;  // 16 MiB (docs/cli.md "Bad input")
 
 // Throws ConfigError "what path: reason; fix: ..." for a missing, non-regular, oversized or
 // (unless allow_empty) empty file.

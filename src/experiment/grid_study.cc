@@ -39,7 +39,7 @@ namespace {
 int first_cell(double lo, double step) { return static_cast<int>(std::ceil(lo / step - 1e-9)); }
 int last_cell(double hi, double step) { return static_cast<int>(std::floor(hi / step + 1e-9)); }
 
-// README "Bad input": a study above this many trials needs --allow-large. Counted in doubles
+// docs/cli.md "Bad input": a study above this many trials needs --allow-large. Counted in doubles
 // so an absurd grid.step cannot overflow the cell indices before it is refused.
 constexpr double kMaxTrials = 100000;
 constexpr double kMaxIndexedTrials = 1e9;

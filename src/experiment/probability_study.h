@@ -24,11 +24,11 @@ namespace rg {
 
 struct ProbabilityOptions {
   int repeats = 10;
-  double tof_noise_std = 0.002;                         // [m] VL6180X-class ranging noise
-  double force_noise_std = 0.05;                        // [N] per component
-  double placement = 0.002;                             // [m] +- in x and y
-  double yaw_deg = 15.0;                                // [deg] +-
-  std::array<double, 2> finger_friction = {0.6, 1.0};   // object.friction (README range)
+  double tof_noise_std = 0.002;                        // [m] VL6180X-class ranging noise
+  double force_noise_std = 0.05;                       // [N] per component
+  double placement = 0.002;                            // [m] +- in x and y
+  double yaw_deg = 15.0;                               // [deg] +-
+  std::array<double, 2> finger_friction = {0.6, 1.0};  // object.friction (docs/grid-study.md range)
   std::array<double, 2> surface_friction = {0.3, 0.5};  // scene.surface_friction
   GridStudyOptions grid;  // controllers, jobs, progress; out_dir is the study's
 };

@@ -1,5 +1,5 @@
 #pragma once
-// A results directory, validated then claimed (README "Bad input"): everything that can refuse
+// A results directory, validated then claimed (docs/cli.md "Bad input"): everything that can refuse
 // it is checked before the first write, and the directory becomes a study's (scenario.yaml
 // written, a killed run's torn last row cut) only when its first output is written. A refused or
 // failed run therefore leaves the directory byte-identical.

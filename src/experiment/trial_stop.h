@@ -1,6 +1,6 @@
 #pragma once
 // When a grasp trial may stop early: as soon as its outcome (trial_record.h) can no longer
-// change. Pure, so the rule is tested on hand-made inputs and written once (README, "When a
+// change. Pure, so the rule is tested on hand-made inputs and written once (docs/speed.md, "When a
 // trial stops").
 
 namespace rg {

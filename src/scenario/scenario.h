@@ -111,7 +111,7 @@ struct TaskConfig : TaskMotion {
   double set_down_tolerance = 0.05;
   double upright_tolerance_deg = 20.0;  // success: left standing within this tilt
   // a trial starts at rest at the pre-grasp, the hand open, as if the arm had come in from behind
-  // along the approach line (the grid study, README); false: at arm.home_palm
+  // along the approach line (the grid study, docs/grid-study.md); false: at arm.home_palm
   bool start_at_pregrasp = false;
   double time_limit = 15.0;  // [s] simulated, per trial
 };

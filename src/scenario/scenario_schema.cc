@@ -256,7 +256,7 @@ void model_keys(Keys& k) {
   s.text("scene", &ModelConfig::scene, {},
          "MJCF scene (robot + environment), relative to the repo root or absolute");
   // up to 2.5 ms: MuJoCo needs a contact time constant of at least 2 steps, and the fingertips'
-  // solref is 5 ms (models/platform.xml); README "Speed" has the 1 ms against 2 ms study
+  // solref is 5 ms (models/platform.xml); docs/speed.md "Speed" has the 1 ms against 2 ms study
   s.number("timestep", &ModelConfig::timestep, "s", {1e-5, 2.5e-3}, "physics step");
 }
 

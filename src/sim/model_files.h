@@ -1,5 +1,5 @@
 #pragma once
-// The one rule for every file a model reads (README "Model files"):
+// The one rule for every file a model reads (docs/cli.md "Model files"):
 //  - a model path a user gives (model.scene, info --model) is absolute, or relative to the data
 //    root (the repository, or $RG_DATA_DIR); the current directory is never searched, so a
 //    same-named file there can neither win over nor lose to the repository's copy;

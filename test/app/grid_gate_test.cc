@@ -1,7 +1,7 @@
-// The CI gate of README "Gating CI on a study": a study judged by `grid --expect` against a kept
-// summary.json exits 0 while its areas hold and 3 with one stderr line when one moved; a finished
-// study is judged again without a trial (resume), and the JUnit and Markdown reports are written
-// either way.
+// The CI gate of docs/grid-study.md "Gating CI on a study": a study judged by `grid --expect`
+// against a kept summary.json exits 0 while its areas hold and 3 with one stderr line when one
+// moved; a finished study is judged again without a trial (resume), and the JUnit and Markdown
+// reports are written either way.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// README "Bad input": one test per bad input (a TEST_P row, filterable by its name, e.g.
+// docs/cli.md "Bad input": one test per bad input (a TEST_P row, filterable by its name, e.g.
 // --gtest_filter='*I31_A_*'), each refused with its exit code (2 for a bad input, 1 for a file
 // system failure) and exactly one stderr line naming the input, with the case's directory (the
 // results directories and every file given to the command) and the shared study byte-identical
@@ -328,7 +328,7 @@ std::vector<Case> issue14_cases() {
                 "'";
        },
        "a\"b.xml: MuJoCo cannot load the model: XML Error: invalid keyword: 'nope'"},
-      // 4: the files a model reads, by one rule (README "Model files")
+      // 4: the files a model reads, by one rule (docs/cli.md "Model files")
       {"14.4", "an_include_the_scene_s_own_directory_lacks",
        [](const fs::path& d, const fs::path&) {
          // models/scenes/table.xml copied as is: its ../platform.xml is not beside the copy (the

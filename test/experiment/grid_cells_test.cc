@@ -1,5 +1,5 @@
 // GridCells: the grid's cells made from their index, so a study of millions of cells allocates
-// nothing per cell before it runs (README "Bad input", issue 14 item 7).
+// nothing per cell before it runs (docs/cli.md "Bad input", issue 14 item 7).
 
 #include <gtest/gtest.h>
 

@@ -79,8 +79,9 @@ TEST(GridStudy, CoarseDefaultStudyIsBoundedOnEverySide) {
   EXPECT_TRUE(fs::exists(dir / "grid.svg"));
   EXPECT_EQ(report.trials_run, 3 * cells);
 
-  // the CI gate (README "Gating CI on a study"): no area moved by more than a cell from the kept
-  // reference; a change that moves one on purpose replaces the reference with this summary.json
+  // the CI gate (docs/grid-study.md "Gating CI on a study"): no area moved by more than a cell from
+  // the kept reference; a change that moves one on purpose replaces the reference with this
+  // summary.json
   const std::string reference =
       std::string(RG_SOURCE_DIR) + "/test/reference/grid_cup_25mm_summary.json";
   const StudyVerdict verdict = judge_study(report.summary, slurp(reference), reference, 1);
@@ -92,9 +93,9 @@ TEST(GridStudy, CoarseDefaultStudyIsBoundedOnEverySide) {
 
 // The reflexes' mechanisms in the paper's order where the open hand lets them act: with the
 // fingertips 160 mm apart (pose.reflex_gap; the default is the group's demo's 112 mm, where
-// beta_occlude fires on cups ahead of a tip: README, "What was changed") contour following widens
-// the set over the baseline's and re-grasping widens it further (25 mm grid: 14375, 19375 and
-// 20625 mm^2 when this test was written).
+// beta_occlude fires on cups ahead of a tip: docs/grid-study.md, "What was changed") contour
+// following widens the set over the baseline's and re-grasping widens it further (25 mm grid:
+// 14375, 19375 and 20625 mm^2 when this test was written).
 TEST(GridStudy, WithTheWidePoseTheReflexesOrderTheControllersAsThePaper) {
   const fs::path dir = fresh_dir("grid25wide");
   Scenario s = coarse(0.025, 0.0, true);
