@@ -12,37 +12,6 @@
 
 namespace rg {
 
-const char* to_string(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::kBaseline:
-      return "baseline";
-    case ControllerKind::kPartial:
-      return "partial";
-    case ControllerKind::kFull:
-      break;
-  }
-  return "full";
-}
-
-ControllerKind controller_kind(const std::string& name) {
-  if (name == "baseline") return ControllerKind::kBaseline;
-  if (name == "partial") return ControllerKind::kPartial;
-  if (name == "full") return ControllerKind::kFull;
-  throw ConfigError("controller '" + name + "': unknown (expected baseline|partial|full)");
-}
-
-ReflexSwitches reflexes_of(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::kBaseline:
-      return {};
-    case ControllerKind::kPartial:
-      return {true, true, true, true, false};
-    case ControllerKind::kFull:
-      break;
-  }
-  return {true, true, true, true, true};
-}
-
 const char* to_string(GraspPhase phase) {
   switch (phase) {
     case GraspPhase::kApproach:

@@ -13,9 +13,10 @@
 
 namespace rg {
 
+// The rows of control/controller_table.h, which also implements these three.
 enum class ControllerKind { kBaseline, kPartial, kFull };
 const char* to_string(ControllerKind kind);
-// The kind named `name` (baseline | partial | full); throws ConfigError for an unknown name.
+// The kind named `name` (a row of the table); throws ConfigError for an unknown name.
 ControllerKind controller_kind(const std::string& name);
 
 struct ReflexSwitches {
@@ -111,6 +112,7 @@ struct GraspControllerConfig {
   double arm_speed_fraction = 0.3;
 };
 
+// The table's switches for `kind`.
 ReflexSwitches reflexes_of(ControllerKind kind);
 
 }  // namespace rg

@@ -6,6 +6,7 @@
 
 #include "control/arm_ik.h"
 #include "control/arm_swivel.h"
+#include "control/controller_table.h"
 #include "control/finger_ik.h"
 #include "core/error.h"
 
@@ -47,8 +48,9 @@ ArmVector pregrasp_arm_q(const ArmGeometry& arm, const SwivelPolicy& swivel,
 }
 
 double nominal_gap(const NominalPoses& poses, ControllerKind kind) {
-  return kind == ControllerKind::kBaseline ? poses.baseline_object_width + poses.baseline_clearance
-                                           : poses.reflex_gap;
+  return controller_spec(kind).pose == NominalPose::kObjectWidth
+             ? poses.baseline_object_width + poses.baseline_clearance
+             : poses.reflex_gap;
 }
 
 TipTarget nominal_tip(const FingerGeometry& finger, const NominalPoses& poses,
@@ -57,7 +59,7 @@ TipTarget nominal_tip(const FingerGeometry& finger, const NominalPoses& poses,
   // the baseline's fingertip heads along the base-to-tip direction (that finger nearly straight);
   // the wide pose's is its own key (the same line by default, not the demo's 0.5 rad outward turn)
   const double heading =
-      kind == ControllerKind::kBaseline
+      controller_spec(kind).pose == NominalPose::kObjectWidth
           ? std::atan2(finger.base_half_spacing - tip_y, poses.tip_x - finger.base_x)
           : poses.reflex_heading;
   return {poses.tip_x, tip_y, heading};

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <set>
 
+#include "control/controller_table.h"
 #include "experiment/figure_file.h"
 #include "experiment/figure_text.h"
 
@@ -298,10 +299,8 @@ void draw_figure(cairo_t* cr, const StudySummary& s, const GridFigureOptions& op
 }  // namespace
 
 Rgb controller_colour(const std::string& controller) {
-  if (controller == "baseline") return kBaselineSetColour;
-  if (controller == "partial") return kPartialExtraColour;
-  if (controller == "full") return kFullExtraColour;
-  return {0.99, 0.70, 0.38};
+  if (const ControllerSpec* c = find_controller(controller)) return rgb_of(c->set_colour);
+  return {0.99, 0.70, 0.38};  // a controller the table does not have
 }
 
 GridFigureLayout::GridFigureLayout(const StudySummary& s, const GridFigureOptions& options)

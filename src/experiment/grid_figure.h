@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controller_table.h"
 #include "experiment/study_summary.h"
 
 namespace rg {
@@ -22,9 +23,12 @@ struct Rgb {
   double r = 0.0, g = 0.0, b = 0.0;  // [0, 1]
 };
 
-inline constexpr Rgb kBaselineSetColour{0.80, 0.80, 0.80};
-inline constexpr Rgb kPartialExtraColour{0.62, 0.80, 0.95};
-inline constexpr Rgb kFullExtraColour{0.30, 0.69, 0.29};
+constexpr Rgb rgb_of(const std::array<double, 3>& c) { return {c[0], c[1], c[2]}; }
+
+// the controllers' colours are their rows' (control/controller_table.h)
+inline constexpr Rgb kBaselineSetColour = rgb_of(kControllerTable[0].set_colour);
+inline constexpr Rgb kPartialExtraColour = rgb_of(kControllerTable[1].set_colour);
+inline constexpr Rgb kFullExtraColour = rgb_of(kControllerTable[2].set_colour);
 inline constexpr Rgb kNominalColour{0.30, 0.30, 0.30};
 inline constexpr Rgb kFailureColour{1.0, 1.0, 1.0};
 inline constexpr Rgb kFingerBaseColour{0.85, 0.10, 0.10};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "control/controller_table.h"
 #include "experiment/figure_file.h"
 #include "experiment/figure_text.h"
 
@@ -162,10 +163,8 @@ void draw(cairo_t* cr, const LineFigure& f) {
 }  // namespace
 
 Rgb controller_line_colour(const std::string& controller) {
-  if (controller == "baseline") return {0.45, 0.45, 0.45};
-  if (controller == "partial") return {0.20, 0.50, 0.85};
-  if (controller == "full") return {0.20, 0.62, 0.20};
-  return {0.90, 0.55, 0.10};
+  if (const ControllerSpec* c = find_controller(controller)) return rgb_of(c->line_colour);
+  return {0.90, 0.55, 0.10};  // a controller the table does not have
 }
 
 void write_line_figure(const LineFigure& figure, const std::string& dir, const std::string& stem) {

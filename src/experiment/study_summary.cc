@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "control/controller_table.h"
 #include "core/error.h"
 #include "experiment/model_files_json.h"
 #include "experiment/trial_csv.h"
@@ -28,13 +29,6 @@ constexpr PaperIncrease kPaperIncreases[] = {
     {"full_over_baseline", "full", "baseline", 55.6},
     {"full_over_partial", "full", "partial", 20.4},
 };
-
-int canonical_rank(const std::string& name) {
-  if (name == "baseline") return 0;
-  if (name == "partial") return 1;
-  if (name == "full") return 2;
-  return 3;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;
@@ -134,7 +128,7 @@ ControllerSummary summarize_controller(const std::string& name,
 }  // namespace
 
 bool controller_order_less(const std::string& a, const std::string& b) {
-  const int ra = canonical_rank(a), rb = canonical_rank(b);
+  const int ra = controller_rank(a), rb = controller_rank(b);
   return ra != rb ? ra < rb : a < b;
 }
 
@@ -146,10 +140,8 @@ const ControllerSummary* StudySummary::find(const std::string& name) const {
 }
 
 double paper_area_mm2(const std::string& controller) {
-  if (controller == "baseline") return 11250.0;
-  if (controller == "partial") return 14530.0;
-  if (controller == "full") return 17500.0;
-  return 0.0;
+  const ControllerSpec* c = find_controller(controller);
+  return c ? c->paper_area_mm2 : 0.0;
 }
 
 StudySummary summarize_study(std::vector<TrialRecord> rows, const StudyInfo& info) {
@@ -289,7 +281,7 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     paper_inc[a.key] = a.paper_pct;
   }
   Json& paper_area = j["paper"]["area_mm2"];
-  for (const char* name : {"baseline", "partial", "full"}) paper_area[name] = paper_area_mm2(name);
+  for (const ControllerSpec& c : kControllerTable) paper_area[c.name] = c.paper_area_mm2;
   j["model_files"] = model_files_to_json(info.model_files);
   return j;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controller_table.h"
 #include "control/grasp_controller_config.h"
 
 namespace rg {
@@ -121,7 +122,7 @@ struct GridConfig {
   // [m] offsets from the nominal location the grid spans (rounded inward to whole cells)
   std::array<double, 2> x_range = {-0.20, 0.10};
   std::array<double, 2> y_range = {-0.10, 0.10};
-  std::vector<std::string> controllers = {"baseline", "partial", "full"};
+  std::vector<std::string> controllers = controller_names();
 };
 
 // Clutter clearing with the vision planner (Sec. V-B, Table II).

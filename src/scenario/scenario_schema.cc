@@ -10,6 +10,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "control/controller_table.h"
 #include "core/error.h"
 #include "scenario/list_value.h"
 
@@ -360,8 +361,7 @@ void finger_keys(Keys& k) {
 
 void controller_keys(Keys& k) {
   SectionKeys<ControllerConfig> s(k, "controller", RG_SECTION(controller));
-  s.text("kind", &ControllerConfig::kind, {"baseline", "partial", "full"},
-         "which controller `run` uses");
+  s.text("kind", &ControllerConfig::kind, controller_names(), "which controller `run` uses");
 }
 
 void reflex_keys(Keys& k) {
@@ -484,8 +484,7 @@ void grid_keys(Keys& k) {
             "[min, max] object offset along world x the grid spans");
   s.numbers("y_range", &C::y_range, "m", {-1, 1},
             "[min, max] object offset along world y the grid spans");
-  s.list("controllers", &C::controllers, {"baseline", "partial", "full"},
-         "controllers of the study");
+  s.list("controllers", &C::controllers, controller_names(), "controllers of the study");
 }
 
 void clutter_keys(Keys& k) {
