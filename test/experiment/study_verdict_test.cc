@@ -7,10 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "core/error.h"
 #include "experiment/ci_report.h"
+#include "nested_rows.h"
 
 namespace rg {
 namespace {
@@ -29,32 +28,7 @@ StudyInfo verdict_grid() {
 // the n cells nearest the nominal one succeed for each controller (discs well inside the grid)
 StudySummary verdict_study(int n_base, int n_partial, int n_full) {
   const StudyInfo info = verdict_grid();
-  std::vector<std::pair<int, int>> order;
-  for (int ix = info.ix_min; ix <= info.ix_max; ++ix) {
-    for (int iy = info.iy_min; iy <= info.iy_max; ++iy) order.emplace_back(ix, iy);
-  }
-  std::stable_sort(order.begin(), order.end(), [](auto a, auto b) {
-    return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
-  });
-  std::vector<TrialRecord> rows;
-  const std::pair<const char*, int> sets[] = {
-      {"baseline", n_base}, {"partial", n_partial}, {"full", n_full}};
-  for (const auto& [name, n] : sets) {
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      TrialRecord r;
-      r.controller = name;
-      r.ix = order[k].first;
-      r.iy = order[k].second;
-      r.cell = (r.ix - info.ix_min) * (info.iy_max - info.iy_min + 1) + (r.iy - info.iy_min);
-      r.dx_mm = r.ix * info.step_mm;
-      r.dy_mm = r.iy * info.step_mm;
-      r.success = static_cast<int>(k) < n;
-      r.outcome = r.success ? TrialOutcome::kSuccess : TrialOutcome::kMissed;
-      r.trial_time = 5.0;
-      rows.push_back(r);
-    }
-  }
-  return summarize_study(rows, info);
+  return summarize_study(rg::testing::nested_rows(info, n_base, n_partial, n_full), info);
 }
 
 std::string reference_of(const StudySummary& s) { return summary_to_json(s).dump(2); }
