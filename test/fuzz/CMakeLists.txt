@@ -1,5 +1,5 @@
 # libFuzzer targets (RG_FUZZ=ON, clang only; scripts/fuzz.sh configures build-fuzz/). Only the
-# code under test is compiled here: the scenario loader, the wire codecs of src/wire/ and hw/'s
+# code under test is compiled here: the scenario loader (and the controller table it lists), the wire codecs of src/wire/ and hw/'s
 # UDP framing, all with ASan + UBSan and libFuzzer's coverage instrumentation.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "RG_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
@@ -14,6 +14,7 @@ set(RG_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_library(rg_fuzz_code STATIC
   ${RG_ROOT}/src/core/error.cc
   ${RG_ROOT}/src/core/input_file.cc
+  ${RG_ROOT}/src/control/controller_table.cc
   ${RG_ROOT}/src/scenario/scenario_loader.cc
   ${RG_ROOT}/src/scenario/scenario_schema.cc
   ${RG_ROOT}/src/scenario/list_value.cc
