@@ -72,7 +72,14 @@ void add_grid_command(CLI::App& app, int& exit_code) {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
     // the reference and the report paths are checked before the first trial
     std::string reference_text;
-    if (!args->expect.empty()) reference_text = read_input_file(args->expect, "--expect");
+    if (!args->expect.empty()) {
+      reference_text = read_input_file(args->expect, "--expect");
+      const std::vector<std::string> names = args->controllers.empty()
+                                                 ? s.grid.controllers
+                                                 : split_list(args->controllers, "--controllers");
+      check_reference(reference_text, args->expect,
+                      grid_study_info(s, args->scenario.scenario, names));
+    }
     std::vector<std::string> inputs = scenario_inputs(args->scenario.scenario, s.model.scene);
     if (!args->expect.empty()) inputs.push_back(args->expect);
     if (!args->junit.empty()) check_single_output(args->junit, "--junit", inputs, args->force);

@@ -45,20 +45,29 @@ int as_int(const Json& v, const std::string& what, const std::string& ref) {
 // The increase in percent of n over d successes (the same cell area on both).
 double increase_pct(int n, int d) { return (static_cast<double>(n) / d - 1.0) * 100.0; }
 
-void check_same_grid(const StudySummary& s, const Json& ref, const std::string& name) {
+void check_same_grid(const StudyInfo& info, const Json& ref, const std::string& name) {
   const Json& step = field(ref, {"grid", "step_mm"}, name);
-  if (!step.is_number() || std::abs(step.get<double>() - s.info.step_mm) > 1e-9) {
+  if (!step.is_number() || std::abs(step.get<double>() - info.step_mm) > 1e-9) {
     throw ConfigError("--expect " + name + ": a " + step.dump() + " mm grid, this study's is " +
-                      short_number(s.info.step_mm) +
+                      short_number(info.step_mm) +
                       " mm; fix: a reference written by a study of the same grid");
   }
   const Json& ix = field(ref, {"grid", "ix"}, name);
   const Json& iy = field(ref, {"grid", "iy"}, name);
-  const Json want_ix = {s.info.ix_min, s.info.ix_max}, want_iy = {s.info.iy_min, s.info.iy_max};
+  const Json want_ix = {info.ix_min, info.ix_max}, want_iy = {info.iy_min, info.iy_max};
   if (ix != want_ix || iy != want_iy) {
     throw ConfigError("--expect " + name + ": cells ix " + ix.dump() + ", iy " + iy.dump() +
                       ", this study's ix " + want_ix.dump() + ", iy " + want_iy.dump() +
                       "; fix: a reference written by a study of the same grid");
+  }
+}
+
+Json parse_reference(const std::string& reference_text, const std::string& reference) {
+  try {
+    return Json::parse(reference_text);
+  } catch (const Json::exception& e) {
+    throw ConfigError("--expect " + reference + ": not JSON (" + printable(e.what(), 120) +
+                      "); fix: give the summary.json a `grid` study wrote");
   }
 }
 
@@ -72,16 +81,15 @@ int StudyVerdict::failures() const {
   return n;
 }
 
+void check_reference(const std::string& reference_text, const std::string& reference,
+                     const StudyInfo& info) {
+  check_same_grid(info, parse_reference(reference_text, reference), reference);
+}
+
 StudyVerdict judge_study(const StudySummary& s, const std::string& reference_text,
                          const std::string& reference, int tolerance_cells) {
-  Json ref;
-  try {
-    ref = Json::parse(reference_text);
-  } catch (const Json::exception& e) {
-    throw ConfigError("--expect " + reference + ": not JSON (" + printable(e.what(), 120) +
-                      "); fix: give the summary.json a `grid` study wrote");
-  }
-  check_same_grid(s, ref, reference);
+  const Json ref = parse_reference(reference_text, reference);
+  check_same_grid(s.info, ref, reference);
   StudyVerdict v;
   v.reference = reference;
   v.tolerance_cells = tolerance_cells;

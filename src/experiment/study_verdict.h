@@ -28,6 +28,11 @@ struct StudyVerdict {
   int failures() const;
 };
 
+// Before a study: refuses (ConfigError naming `reference`) a reference that is not a grid study's
+// summary.json or describes another grid than `info`'s.
+void check_reference(const std::string& reference_text, const std::string& reference,
+                     const StudyInfo& info);
+
 // Judges `summary` against the summary.json text `reference_text` (read from `reference`).
 // Throws ConfigError naming `reference` when it is not a grid study's summary or describes
 // another grid (step or extents): comparing areas across grids would measure the grid.

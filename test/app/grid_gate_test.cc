@@ -78,6 +78,16 @@ TEST(GridGate, AMissingReferenceOrAnExistingReportIsRefusedBeforeAnyTrial) {
   EXPECT_EQ(missing.code, 2) << missing.err;
   EXPECT_NE(missing.err.find("--expect"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir + "/trials.csv"));
+  // a reference of another grid is refused before the first trial, not after the study
+  const std::string other = rg::testing::test_temp_path("_other.json");
+  write(other,
+        "{\"grid\": {\"step_mm\": 12.5, \"ix\": [-1, 0], \"iy\": [0, 0]}, "
+        "\"controllers\": {\"full\": {\"successes\": 1, \"bounded\": true}}}");
+  const CliResult another = run_cli(two_cell_study(dir) + " --expect " + other);
+  EXPECT_EQ(another.code, 2) << another.err;
+  EXPECT_NE(another.err.find("a 12.5 mm grid, this study's is 50 mm"), std::string::npos)
+      << another.err;
+  EXPECT_FALSE(fs::exists(dir + "/trials.csv"));
   const std::string report = rg::testing::test_temp_path("_exists.xml");
   write(report, "keep me\n");
   const CliResult exists = run_cli(two_cell_study(dir) + " --junit " + report);
