@@ -2,7 +2,9 @@
 // The controllers of Sec. V-A in one table: each one's name, the reflexes it runs (by name), its
 // nominal open hand (Fig. 3), how the figures draw it and its Fig. 6 area. Every list of
 // controllers, every name lookup and every per-controller constant reads this table, so a
-// variant is a row here (and its ControllerKind).
+// variant is one row: the paper's three below, or one more added with add_controller (an
+// ablation such as "contour following alone"), which every study, scenario key and figure then
+// knows by its name.
 
 #include <array>
 #include <string>
@@ -17,7 +19,7 @@ namespace rg {
 enum class NominalPose { kObjectWidth, kWide };
 
 struct ControllerSpec {
-  ControllerKind kind;
+  ControllerKind kind;  // add_controller assigns it
   const char* name;
   ReflexSwitches reflexes;
   NominalPose pose;
@@ -26,8 +28,8 @@ struct ControllerSpec {
   double paper_area_mm2;              // Fig. 6 [mm^2]; 0: not in the paper
 };
 
-// In the paper's left-to-right order: a controller's rank is its index.
-inline constexpr std::array<ControllerSpec, 3> kControllerTable{{
+// The paper's three in its left-to-right order; a controller's rank is its index in the table.
+inline constexpr std::array<ControllerSpec, 3> kPaperControllers{{
     // Sec. V-A: "a simple closing maneuver without any feedback"
     {ControllerKind::kBaseline,
      "baseline",
@@ -62,6 +64,13 @@ inline constexpr std::array<ControllerSpec, 3> kControllerTable{{
      {0.20, 0.62, 0.20},
      17500.0},
 }};
+
+// Every controller: the paper's three, then the added ones in the order they were added.
+const std::vector<ControllerSpec>& controller_table();
+// Adds `spec` as the table's next row and returns the kind it was given. Its name must be new and
+// [a-z0-9_]+ (it names files, columns and keys); throws ConfigError otherwise. Call it at start-up,
+// before a scenario is loaded or a study runs: lookups do not lock.
+ControllerKind add_controller(ControllerSpec spec);
 
 const ControllerSpec& controller_spec(ControllerKind kind);
 // The row named `name`, or null.

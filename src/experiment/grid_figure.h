@@ -26,9 +26,9 @@ struct Rgb {
 constexpr Rgb rgb_of(const std::array<double, 3>& c) { return {c[0], c[1], c[2]}; }
 
 // the controllers' colours are their rows' (control/controller_table.h)
-inline constexpr Rgb kBaselineSetColour = rgb_of(kControllerTable[0].set_colour);
-inline constexpr Rgb kPartialExtraColour = rgb_of(kControllerTable[1].set_colour);
-inline constexpr Rgb kFullExtraColour = rgb_of(kControllerTable[2].set_colour);
+inline constexpr Rgb kBaselineSetColour = rgb_of(kPaperControllers[0].set_colour);
+inline constexpr Rgb kPartialExtraColour = rgb_of(kPaperControllers[1].set_colour);
+inline constexpr Rgb kFullExtraColour = rgb_of(kPaperControllers[2].set_colour);
 inline constexpr Rgb kNominalColour{0.30, 0.30, 0.30};
 inline constexpr Rgb kFailureColour{1.0, 1.0, 1.0};
 inline constexpr Rgb kFingerBaseColour{0.85, 0.10, 0.10};

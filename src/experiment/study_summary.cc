@@ -281,7 +281,7 @@ nlohmann::ordered_json summary_to_json(const StudySummary& s) {
     paper_inc[a.key] = a.paper_pct;
   }
   Json& paper_area = j["paper"]["area_mm2"];
-  for (const ControllerSpec& c : kControllerTable) paper_area[c.name] = c.paper_area_mm2;
+  for (const ControllerSpec& c : kPaperControllers) paper_area[c.name] = c.paper_area_mm2;
   j["model_files"] = model_files_to_json(info.model_files);
   return j;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <type_traits>
@@ -137,15 +138,25 @@ class SectionKeys {
   // `allowed` empty: any string
   template <class Member>
   void text(const char* name, Member field, std::vector<std::string> allowed, const char* doc) {
-    const std::string alternatives = alternatives_text(allowed);
+    text_from(
+        name, field, [allowed] { return allowed; }, doc);
+  }
+
+  // the allowed values read when a value is checked, not when the schema was built: the
+  // controller table can grow after it (control/controller_table.h, add_controller)
+  template <class Member>
+  void text_from(const char* name, Member field, std::function<std::vector<std::string>()> allowed,
+                 const char* doc) {
+    const std::vector<std::string> now = allowed();
     add(
-        name, "", describe(doc, "", allowed.empty() ? "" : " (" + alternatives + ")"),
-        [field, allowed, alternatives](Section& s, const YAML::Node& n) {
+        name, "", describe(doc, "", now.empty() ? "" : " (" + alternatives_text(now) + ")"),
+        [field, allowed](Section& s, const YAML::Node& n) {
           if (!n.IsScalar()) throw ConfigError("expected a string");
           const std::string v = n.Scalar();
-          if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-            throw ConfigError("unknown value '" + printable(v) + "' (expected " + alternatives +
-                              ")");
+          const std::vector<std::string> values = allowed();
+          if (!values.empty() && std::find(values.begin(), values.end(), v) == values.end()) {
+            throw ConfigError("unknown value '" + printable(v) + "' (expected " +
+                              alternatives_text(values) + ")");
           }
           s.*field = v;
         },
@@ -208,12 +219,21 @@ class SectionKeys {
   // `allowed` (when not empty)
   template <class Member>
   void list(const char* name, Member field, std::vector<std::string> allowed, const char* doc) {
+    list_from(
+        name, field, [allowed] { return allowed; }, doc);
+  }
+
+  // as above, `allowed` read when a value is checked (see text)
+  template <class Member>
+  void list_from(const char* name, Member field, std::function<std::vector<std::string>()> allowed,
+                 const char* doc) {
+    const std::vector<std::string> now = allowed();
     add(
         name, "",
         describe(doc, "",
-                 allowed.empty() ? " (comma-separated)"
-                                 : " (comma-separated, each " + alternatives_text(allowed) + ")"),
-        [field, allowed](Section& s, const YAML::Node& n) { s.*field = to_list(n, allowed); },
+                 now.empty() ? " (comma-separated)"
+                             : " (comma-separated, each " + alternatives_text(now) + ")"),
+        [field, allowed](Section& s, const YAML::Node& n) { s.*field = to_list(n, allowed()); },
         [field](const Section& s, YAML::Emitter& e) { e << join_list(s.*field); });
   }
 
@@ -361,7 +381,7 @@ void finger_keys(Keys& k) {
 
 void controller_keys(Keys& k) {
   SectionKeys<ControllerConfig> s(k, "controller", RG_SECTION(controller));
-  s.text("kind", &ControllerConfig::kind, controller_names(), "which controller `run` uses");
+  s.text_from("kind", &ControllerConfig::kind, controller_names, "which controller `run` uses");
 }
 
 void reflex_keys(Keys& k) {
@@ -484,7 +504,7 @@ void grid_keys(Keys& k) {
             "[min, max] object offset along world x the grid spans");
   s.numbers("y_range", &C::y_range, "m", {-1, 1},
             "[min, max] object offset along world y the grid spans");
-  s.list("controllers", &C::controllers, controller_names(), "controllers of the study");
+  s.list_from("controllers", &C::controllers, controller_names, "controllers of the study");
 }
 
 void clutter_keys(Keys& k) {

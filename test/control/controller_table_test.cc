@@ -15,13 +15,13 @@ namespace {
 
 TEST(ControllerTable, EveryKindHasOneRowAndNamesAreUnique) {
   std::set<std::string> names;
-  for (const ControllerSpec& c : kControllerTable) {
+  for (const ControllerSpec& c : controller_table()) {
     EXPECT_TRUE(names.insert(c.name).second) << c.name;
     EXPECT_EQ(&controller_spec(c.kind), &c) << c.name;
     EXPECT_EQ(controller_kind(c.name), c.kind);
     EXPECT_STREQ(to_string(c.kind), c.name);
   }
-  EXPECT_EQ(names.size(), kControllerTable.size());
+  EXPECT_EQ(names.size(), controller_table().size());
   EXPECT_EQ(controller_names(), (std::vector<std::string>{"baseline", "partial", "full"}));
   EXPECT_THROW(controller_kind("fuller"), ConfigError);
   EXPECT_EQ(find_controller("fuller"), nullptr);
@@ -42,7 +42,7 @@ TEST(ControllerTable, ThePapersControllersAreItsRows) {
   // the paper's left-to-right order; a name not in the table sorts after it
   EXPECT_LT(controller_rank("baseline"), controller_rank("partial"));
   EXPECT_LT(controller_rank("partial"), controller_rank("full"));
-  EXPECT_EQ(controller_rank("other"), static_cast<int>(kControllerTable.size()));
+  EXPECT_EQ(controller_rank("other"), static_cast<int>(controller_table().size()));
   EXPECT_DOUBLE_EQ(controller_spec(ControllerKind::kPartial).paper_area_mm2, 14530.0);
 }
 
