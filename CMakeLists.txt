@@ -154,24 +154,28 @@ if(RG_BUILD_TESTS)
     set(RG_TEST_BINARIES ${RG_TEST_BINARIES} ${name} PARENT_SCOPE)
   endfunction()
 
-  # core/ and control/ alone (the property test runs the scenario's controllers: experiment)
+  # a test binary per library (docs/design.md, "Layers"): it links only what its folders may use
+  # core/ and control/ alone
   file(GLOB RG_TESTS_CONTROL CONFIGURE_DEPENDS test/core/*_test.cc test/control/*_test.cc)
-  list(REMOVE_ITEM RG_TESTS_CONTROL
-       ${CMAKE_CURRENT_SOURCE_DIR}/test/control/controller_property_test.cc)
   rg_add_tests(tests_control SOURCES ${RG_TESTS_CONTROL} LIBS rg_control)
 
   file(GLOB RG_TESTS_SIM CONFIGURE_DEPENDS test/scenario/*_test.cc test/wire/*_test.cc
        test/sim/*_test.cc)
   rg_add_tests(tests_sim NEEDS_CLI SOURCES ${RG_TESTS_SIM} LIBS rg_sim)
 
-  # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
-  file(GLOB RG_TESTS_HW CONFIGURE_DEPENDS test/hw/*_test.cc test/fuzz/*_test.cc test/fuzz/*_fuzz.cc)
+  file(GLOB RG_TESTS_HW CONFIGURE_DEPENDS test/hw/*_test.cc)
   rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_hw)
 
-  file(GLOB RG_TESTS_EXPERIMENT CONFIGURE_DEPENDS test/experiment/*_test.cc test/render/*_test.cc
-       test/vision/*_test.cc)
-  list(APPEND RG_TESTS_EXPERIMENT
-       ${CMAKE_CURRENT_SOURCE_DIR}/test/control/controller_property_test.cc)
+  # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
+  # (the loader, the wire codecs and hw/'s UDP framing)
+  file(GLOB RG_TESTS_FUZZ CONFIGURE_DEPENDS test/fuzz/*_test.cc test/fuzz/*_fuzz.cc)
+  rg_add_tests(tests_fuzz SOURCES ${RG_TESTS_FUZZ} LIBS rg_hw)
+
+  # render/ (rg_render); the video and viewer tests replay a trial (rg_sim's experiment)
+  file(GLOB RG_TESTS_RENDER CONFIGURE_DEPENDS test/render/*_test.cc)
+  rg_add_tests(tests_render NEEDS_CLI SOURCES ${RG_TESTS_RENDER} LIBS rg_render)
+
+  file(GLOB RG_TESTS_EXPERIMENT CONFIGURE_DEPENDS test/experiment/*_test.cc)
   rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_clutter rg_hw)
 
   # the command line from outside: only the executable

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/error.h"
-#include "emulated_robot.h"
 #include "hw/hw_check.h"
+#include "support/emulated_robot.h"
 #include "support/fake_transport.h"
 
 namespace rg::hw {

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "emulated_robot.h"
+#include "support/emulated_robot.h"
 
 namespace rg::hw {
 namespace {

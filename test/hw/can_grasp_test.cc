@@ -17,7 +17,6 @@
 #include <optional>
 #include <thread>
 
-#include "emulated_robot.h"
 #include "experiment/grasp_run.h"
 #include "hw/can_backend.h"
 #include "hw/can_run.h"
@@ -25,6 +24,7 @@
 #include "hw/socket_io.h"
 #include "hw/udp_transport.h"
 #include "scenario/scenario_loader.h"
+#include "support/emulated_robot.h"
 #include "support/sim_clock.h"
 
 namespace rg::hw {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "emulated_robot.h"
+#include "support/emulated_robot.h"
 
 namespace rg::hw {
 namespace {

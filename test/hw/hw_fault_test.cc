@@ -13,8 +13,8 @@
 #include <cmath>
 #include <string>
 
-#include "emulated_robot.h"
 #include "hw/socket_io.h"
+#include "support/emulated_robot.h"
 
 namespace rg::hw {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "emulated_robot.h"
 #include "hw/stop_signal.h"
+#include "support/emulated_robot.h"
 
 namespace rg::hw {
 namespace {
