@@ -68,65 +68,67 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # the derivative-free optimiser of `reflexgrasp tune` (Debian libnlopt-cxx-dev)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
-# where the CLI and tests find models/ and scenarios/ when run from the build tree.
 set(RG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# one library per layer (or a few adjacent layers) keeps the include rules of docs/design.md
-# ("Layers", checked by scripts/check-layers.sh) visible to the linker: core/ and control/ never
-# link MuJoCo.
-file(GLOB RG_CORE_SRC CONFIGURE_DEPENDS src/core/*.cc src/control/*.cc)
-add_library(rg_control STATIC ${RG_CORE_SRC})
-target_include_directories(rg_control PUBLIC src)
-target_link_libraries(rg_control PUBLIC Eigen3::Eigen)
+# One library per layer of docs/design.md ("Layers"), each linking only the layers its folder may
+# include, so the linker enforces what scripts/check-layers.sh checks in the sources: core/,
+# control/, wire/ and scenario/ never link MuJoCo, and the CAN backend (rg_hw) links no MuJoCo,
+# cairo, NLopt or GL (ctest `hw_links_no_simulation` reads its link line).
+function(rg_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} STATIC ${L_SOURCES})
+  target_include_directories(${name} PUBLIC src)
+  target_link_libraries(${name} PUBLIC ${L_LIBS})
+endfunction()
+
+file(GLOB RG_CORE_SRC CONFIGURE_DEPENDS src/core/*.cc)
+rg_layer(rg_core SOURCES ${RG_CORE_SRC} LIBS Threads::Threads)
+# where the CLI and tests find models/ and scenarios/ when run from the build tree
+target_compile_definitions(rg_core PUBLIC RG_SOURCE_DIR="${RG_SOURCE_DIR}")
+
+file(GLOB RG_CONTROL_SRC CONFIGURE_DEPENDS src/control/*.cc)
+rg_layer(rg_control SOURCES ${RG_CONTROL_SRC} LIBS rg_core Eigen3::Eigen)
 
 # the pure CAN codecs and config (no I/O, no linux/can.h): below rg_sim and rg_hw, so the
 # simulation's sim.wire_codecs option quantizes with the very code the hardware backend sends
 file(GLOB RG_WIRE_SRC CONFIGURE_DEPENDS src/wire/*.cc)
-add_library(rg_wire STATIC ${RG_WIRE_SRC})
-target_link_libraries(rg_wire PUBLIC rg_control)
+rg_layer(rg_wire SOURCES ${RG_WIRE_SRC} LIBS rg_core)
 
-file(GLOB RG_SIM_SRC CONFIGURE_DEPENDS src/scenario/*.cc src/sim/*.cc src/experiment/*.cc)
-# the clutter study renders its camera images: it sits above rg_render (below)
-file(GLOB RG_CLUTTER_SRC CONFIGURE_DEPENDS src/experiment/clutter_*.cc)
-list(REMOVE_ITEM RG_SIM_SRC ${RG_CLUTTER_SRC})
-add_library(rg_sim STATIC ${RG_SIM_SRC})
-target_link_libraries(rg_sim PUBLIC rg_control rg_wire mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
-                                     PkgConfig::CAIRO PkgConfig::NLOPT Threads::Threads)
-target_compile_definitions(rg_sim PUBLIC RG_SOURCE_DIR="${RG_SOURCE_DIR}")
+file(GLOB RG_SCENARIO_SRC CONFIGURE_DEPENDS src/scenario/*.cc)
+rg_layer(rg_scenario SOURCES ${RG_SCENARIO_SRC} LIBS rg_control rg_wire yaml-cpp)
 
-# offscreen rendering and the RGB-D camera: the only layer that needs GL (OSMesa by default)
+file(GLOB RG_SIM_SRC CONFIGURE_DEPENDS src/sim/*.cc)
+rg_layer(rg_sim SOURCES ${RG_SIM_SRC} LIBS rg_scenario rg_wire mujoco::mujoco)
+
+# offscreen rendering and the RGB-D camera: the only layers that need GL (OSMesa by default)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 # the live viewer's window (reflexgrasp view); it needs a display only when it runs
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-file(GLOB RG_RENDER_SRC CONFIGURE_DEPENDS src/render/*.cc src/vision/*.cc)
-if(RG_RENDER_SRC)
-  add_library(rg_render STATIC ${RG_RENDER_SRC})
-  # EGL needs no link line: it is loaded at run time when selected (src/render/gl_context.h)
-  target_link_libraries(rg_render PUBLIC rg_sim PkgConfig::OSMESA PkgConfig::PNG PkgConfig::GLFW
-                                       ${CMAKE_DL_LIBS})
-else()
-  add_library(rg_render INTERFACE)
-  target_link_libraries(rg_render INTERFACE rg_sim)
-endif()
+file(GLOB RG_RENDER_SRC CONFIGURE_DEPENDS src/render/*.cc)
+# EGL needs no link line: it is loaded at run time when selected (src/render/gl_context.h)
+rg_layer(rg_render SOURCES ${RG_RENDER_SRC} LIBS rg_sim PkgConfig::CAIRO PkgConfig::OSMESA PkgConfig::PNG
+         PkgConfig::GLFW ${CMAKE_DL_LIBS})
+file(GLOB RG_VISION_SRC CONFIGURE_DEPENDS src/vision/*.cc)
+rg_layer(rg_vision SOURCES ${RG_VISION_SRC} LIBS rg_render)
 
-add_library(rg_clutter STATIC ${RG_CLUTTER_SRC})
-target_link_libraries(rg_clutter PUBLIC rg_render)
+# trials, studies, their results and figures (cairo, as the strip chart of render), `tune`'s
+# optimiser (NLopt)
+file(GLOB RG_EXPERIMENT_SRC CONFIGURE_DEPENDS src/experiment/*.cc)
+rg_layer(rg_experiment SOURCES ${RG_EXPERIMENT_SRC} LIBS rg_vision rg_wire
+         nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::NLOPT)
 
-# the hardware backend: the only code that includes linux/can.h
+# the hardware backend: the only code that includes linux/can.h; the emulator (the robot's side,
+# played by the simulation) sits above rg_sim in a library of its own
 file(GLOB RG_HW_SRC CONFIGURE_DEPENDS hw/*.cc)
-if(RG_HW_SRC)
-  add_library(rg_hw STATIC ${RG_HW_SRC})
-  target_include_directories(rg_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(rg_hw PUBLIC rg_wire rg_sim)
-else()
-  add_library(rg_hw INTERFACE)
-  target_link_libraries(rg_hw INTERFACE rg_sim)
-endif()
+list(REMOVE_ITEM RG_HW_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hw/emulator.cc)
+rg_layer(rg_hw SOURCES ${RG_HW_SRC} LIBS rg_scenario rg_wire)
+target_include_directories(rg_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rg_layer(rg_emulator SOURCES hw/emulator.cc LIBS rg_hw rg_sim)
 
 file(GLOB RG_APP_SRC CONFIGURE_DEPENDS src/app/*.cc)
 add_executable(reflexgrasp ${RG_APP_SRC})
-target_link_libraries(reflexgrasp PRIVATE rg_clutter rg_hw CLI11::CLI11)
+target_link_libraries(reflexgrasp PRIVATE rg_experiment rg_emulator CLI11::CLI11)
 # every command includes CLI11: two batches keep both cores of a first build busy
 set_target_properties(reflexgrasp PROPERTIES UNITY_BUILD_BATCH_SIZE 7)
 
@@ -164,24 +166,32 @@ if(RG_BUILD_TESTS)
   rg_add_tests(tests_sim NEEDS_CLI SOURCES ${RG_TESTS_SIM} LIBS rg_sim)
 
   file(GLOB RG_TESTS_HW CONFIGURE_DEPENDS test/hw/*_test.cc)
-  rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_hw)
+  rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_emulator rg_experiment)
 
   # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
   # (the loader, the wire codecs and hw/'s UDP framing)
   file(GLOB RG_TESTS_FUZZ CONFIGURE_DEPENDS test/fuzz/*_test.cc test/fuzz/*_fuzz.cc)
   rg_add_tests(tests_fuzz SOURCES ${RG_TESTS_FUZZ} LIBS rg_hw)
 
-  # render/ (rg_render); the video and viewer tests replay a trial (rg_sim's experiment)
+  # render/; the video and viewer tests replay a trial (experiment)
   file(GLOB RG_TESTS_RENDER CONFIGURE_DEPENDS test/render/*_test.cc)
-  rg_add_tests(tests_render NEEDS_CLI SOURCES ${RG_TESTS_RENDER} LIBS rg_render)
+  rg_add_tests(tests_render NEEDS_CLI SOURCES ${RG_TESTS_RENDER} LIBS rg_render rg_experiment)
 
   file(GLOB RG_TESTS_EXPERIMENT CONFIGURE_DEPENDS test/experiment/*_test.cc)
-  rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_clutter rg_hw)
+  rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_experiment rg_hw)
 
   # the command line from outside: only the executable
   file(GLOB RG_TESTS_APP CONFIGURE_DEPENDS test/app/*_test.cc test/cli/*_test.cc)
   rg_add_tests(tests_app NEEDS_CLI SOURCES ${RG_TESTS_APP} LIBS)
   target_compile_definitions(tests_app PRIVATE RG_SOURCE_DIR="${RG_SOURCE_DIR}")
+
+  # a program of rg_hw alone, whose link line ctest reads (scripts/check-links.sh)
+  add_executable(hw_link_probe test/hw/hw_link_probe.cc)
+  target_link_libraries(hw_link_probe PRIVATE rg_hw)
+  target_link_options(hw_link_probe PRIVATE -Wl,--no-as-needed)
+  add_test(NAME hw_links_no_simulation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-links.sh
+                                               $<TARGET_FILE:hw_link_probe>)
+  set(RG_TEST_BINARIES ${RG_TEST_BINARIES} hw_link_probe)
 
   add_custom_target(reflexgrasp_tests DEPENDS ${RG_TEST_BINARIES})
   # the include rules of docs/design.md ("Layers"), and no file naming a path outside the repository

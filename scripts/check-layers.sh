@@ -4,6 +4,7 @@
 # the file (a glob such as `hw/emulator.*`), else the row of its folder; it may include its own
 # folder and the folders its row lists. Prints one line per broken rule (file:line, what it
 # includes, what its row allows) and exits 1; exits 0 when every include keeps to the table.
+# Then MuJoCo's API (mj_*, mjModel, mjtNum, mjJNT_*) outside the folders that may read a model.
 # Run by ctest (test layer_includes); the argument is the repository (default: this one's).
 set -euo pipefail
 root="$(cd "${1:-$(dirname "$0")/..}" && pwd)"
@@ -18,6 +19,7 @@ fi
 
 # the files to check, one per line, after the table; every file of the repository first, so an
 # include can be resolved without a file system call per line
+broken=0
 list_files | awk -v table="$table" '
 function globre(p) {  # a row pattern as an anchored regex: * is any name part, no /
   gsub(/\./, "\\.", p); gsub(/\*/, "[^/]*", p); return "^" p "$"
@@ -89,4 +91,19 @@ END {
     close(file)
   }
   exit broken
-}'
+}' || broken=1
+
+# MuJoCo's API only where the table lets a folder include src/sim/ and it reads the model itself:
+# an include seen through another header (app's `info` once used mjModel via sim/scene_builder.h)
+# is no include line, so the calls are looked for
+mujoco_api='\bmj[a-z]*_[a-zA-Z0-9]+|\bmjt[A-Z][a-zA-Z]*|\bmj(Model|Data|Vfs)\b|\bmj[A-Z]{2,}_'
+mujoco_allowed='^(src/(sim|render|experiment)|bench|test/(sim|render|experiment|support))/|^hw/emulator\.'
+while IFS= read -r file; do
+  [[ "$file" =~ \.(cc|h)$ ]] || continue
+  [[ "$file" =~ $mujoco_allowed ]] && continue
+  while IFS=: read -r ln text; do
+    echo "$file:$ln: calls MuJoCo's API ($(echo "$text" | grep -oE "$mujoco_api" | head -1)); fix: ask src/sim/ for it (docs/design.md, \"Layers\")"
+    broken=1
+  done < <(grep -nE "$mujoco_api" "$file" || true)
+done < <(list_files | grep -E '^(src|hw|test|bench)/')
+exit "$broken"
