@@ -155,185 +155,297 @@ StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
   return info;
 }
 
-GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
-  const std::vector<std::string> controllers =
-      o.controllers.empty() ? s.grid.controllers : o.controllers;
-  if (controllers.empty()) throw ConfigError("grid.controllers: no controller to run");
-  // the study's fixed order: baseline, partial, full (so shards and single runs agree)
-  std::vector<std::string> ordered = controllers;
-  std::stable_sort(ordered.begin(), ordered.end(), controller_order_less);
+namespace {
+
+// The controllers of a study in its fixed order (baseline, partial, full, then any added ones), so
+// shards and single runs agree.
+struct StudyControllers {
+  std::vector<std::string> names;
   std::vector<ControllerKind> kinds;
-  for (const auto& c : ordered) kinds.push_back(controller_kind(c));
+};
+
+StudyControllers study_controllers(const Scenario& s, const GridStudyOptions& o) {
+  StudyControllers c;
+  c.names = o.controllers.empty() ? s.grid.controllers : o.controllers;
+  if (c.names.empty()) throw ConfigError("grid.controllers: no controller to run");
+  std::stable_sort(c.names.begin(), c.names.end(), controller_order_less);
   const std::string flag = o.controllers.empty() ? "grid.controllers" : "--controllers";
-  for (std::size_t i = 0; i < ordered.size(); ++i) {
-    if (i > 0 && ordered[i] == ordered[i - 1]) {
-      throw ConfigError(flag + ": controller '" + ordered[i] +
+  for (std::size_t i = 0; i < c.names.size(); ++i) {
+    if (i > 0 && c.names[i] == c.names[i - 1]) {
+      throw ConfigError(flag + ": controller '" + c.names[i] +
                         "' is named twice; fix: name each controller once");
     }
+    c.kinds.push_back(controller_kind(c.names[i]));
   }
-  check_study_size(s.grid, ordered.size(), o.allow_large);
+  return c;
+}
+
+void check_study_options(const Scenario& s, const GridStudyOptions& o, std::size_t controllers) {
+  check_study_size(s.grid, controllers, o.allow_large);
   if (o.adaptive && o.shard_count > 1) {
     throw ConfigError(
         "--adaptive with --shard: an adaptive sweep's next cells depend on the "
         "outcomes of the last, so it cannot be split; fix: drop one of the two");
   }
-  const GridCells cells(s.grid);
-  StudyInfo info = grid_study_info(s, o.scenario_name, ordered);
+}
 
-  // validate then claim: nothing is written until the first trial is
-  StudyDirectory study(o.out_dir, scenario_to_yaml(s), info);
-  const std::string csv = (std::filesystem::path(o.out_dir) / "trials.csv").string();
-  std::set<std::pair<std::string, int>> finished;
-  // (controller, cell) -> success of the rows already there: a resumed adaptive sweep grows from
-  // them
-  std::map<std::pair<std::string, std::size_t>, bool> resumed_success;
-  for (const TrialRecord& r : study.rows()) {
-    finished.insert({r.controller, r.cell});
-    resumed_success[{r.controller, static_cast<std::size_t>(r.cell)}] = r.success;
+// The rows trials.csv already holds: not run again; a resumed adaptive sweep grows from them.
+struct ResumedTrials {
+  std::set<std::pair<std::string, int>> finished;               // (controller, cell)
+  std::map<std::pair<std::string, std::size_t>, bool> success;  // (controller, cell) -> success
+  bool has(const std::string& controller, int cell) const {
+    return finished.count({controller, cell}) != 0;
   }
-  std::map<std::size_t, bool> succeeded;  // trial index -> success, of the trials run now
+};
 
-  // The study's trials in their fixed order are (controller k, cell c) at index k * cells + c;
-  // this shard's are the indices shard_index + m * shard_count, made from m when a worker takes
-  // it, so nothing is allocated per trial before the first one runs.
-  const std::size_t n_cells = cells.size();
-  const std::size_t n_all = kinds.size() * n_cells;
-  const auto shard_index = static_cast<std::size_t>(o.shard_index);
-  const auto shard_count = static_cast<std::size_t>(o.shard_count);
-  const std::size_t n_mine = n_all > shard_index ? (n_all - shard_index - 1) / shard_count + 1 : 0;
-  std::size_t resumed_mine = 0;
-  for (const auto& [controller, cell] : finished) {
-    const auto k = std::find(ordered.begin(), ordered.end(), controller) - ordered.begin();
+ResumedTrials resumed_trials(const std::vector<TrialRecord>& rows) {
+  ResumedTrials r;
+  for (const TrialRecord& row : rows) {
+    r.finished.insert({row.controller, row.cell});
+    r.success[{row.controller, static_cast<std::size_t>(row.cell)}] = row.success;
+  }
+  return r;
+}
+
+// The study's trials in their fixed order are (controller k, cell c) at index k * cells + c; a
+// shard's are the indices shard_index + m * shard_count, made from m when a worker takes it, so
+// nothing is allocated per trial before the first one runs.
+struct ShardSlice {
+  std::size_t index = 0, count = 1;
+  std::size_t mine = 0;     // this shard's trials
+  std::size_t resumed = 0;  // of them, found in trials.csv
+  std::size_t study_index(std::size_t m) const { return index + m * count; }
+};
+
+ShardSlice shard_slice(const GridStudyOptions& o, const StudyControllers& c, std::size_t n_cells,
+                       const ResumedTrials& resumed) {
+  ShardSlice slice;
+  slice.index = static_cast<std::size_t>(o.shard_index);
+  slice.count = static_cast<std::size_t>(o.shard_count);
+  const std::size_t n_all = c.kinds.size() * n_cells;
+  slice.mine = n_all > slice.index ? (n_all - slice.index - 1) / slice.count + 1 : 0;
+  for (const auto& [controller, cell] : resumed.finished) {
+    const auto k = std::find(c.names.begin(), c.names.end(), controller) - c.names.begin();
     const std::size_t index =
         static_cast<std::size_t>(k) * n_cells + static_cast<std::size_t>(cell);
-    resumed_mine += k < static_cast<long>(ordered.size()) && index % shard_count == shard_index;
+    slice.resumed += k < static_cast<long>(c.names.size()) && index % slice.count == slice.index;
   }
+  return slice;
+}
 
-  GridStudyReport report;
-  report.trials_resumed = static_cast<int>(finished.size());
-  const ModelPtr model = build_model(s, &info.model_files);
-  const GraspTrialRunner runner(model.get(), s);
-  std::unique_ptr<TrialCsvWriter> writer;  // opened with the claim, at the first row
-  // workers take a batch's trials in order; finished rows wait in `pending` (an empty entry for
-  // a trial found in trials.csv) until every earlier one is written, so trials.csv has the same
-  // order for any number of jobs. The exhaustive sweep is one batch (this shard's trials), the
-  // adaptive sweep one batch per wave.
-  std::mutex mutex;
-  double simulated = 0.0;
-  int trials_run = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto run_batch = [&](std::size_t n_batch, const std::function<std::size_t(std::size_t)>& index_of,
-                       ProgressBar& progress) {
-    std::atomic<std::size_t> next{0};
-    std::map<std::size_t, std::optional<TrialRecord>> pending;
-    std::size_t next_to_write = 0;
-    std::exception_ptr failure;
-    auto work = [&] {
-      StartClearance clearance(model.get(), s, runner.start_q());
-      for (std::size_t m = next++; m < n_batch; m = next++) {
-        const std::size_t index = index_of(m);
-        const std::size_t k = index / n_cells;
-        const GridCellSpec cell = cells.at(index % n_cells);
-        std::optional<TrialRecord> row;
-        double trial_simulated = 0.0;
-        if (!finished.count({ordered[k], cell.cell})) {
-          try {
-            // a cell whose object starts inside the hand is not a trial: a row, not run
-            TrialResult result = clearance.inside_hand(kinds[k], {cell.dx, cell.dy})
-                                     ? inside_hand_result(kinds[k], cell, runner)
-                                     : runner.run(kinds[k], {cell.dx, cell.dy},
-                                                  trial_seed(s.seed, kinds[k], cell.cell));
-            result.record.cell = cell.cell;
-            result.record.ix = cell.ix;
-            result.record.iy = cell.iy;
-            trial_simulated = result.simulated;
-            row = std::move(result.record);
-          } catch (...) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!failure) failure = std::current_exception();
-            next = n_batch;
-            return;
-          }
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        simulated += trial_simulated;
-        trials_run += row.has_value();
-        const bool ran = row.has_value();
-        // only the adaptive sweep reads outcomes back: an exhaustive study keeps nothing per trial
-        if (ran && o.adaptive) succeeded[index] = row->success;
-        pending.emplace(m, std::move(row));
-        while (!pending.empty() && pending.begin()->first == next_to_write) {
-          if (pending.begin()->second) {
-            if (!writer) {
-              study.claim();
-              writer = std::make_unique<TrialCsvWriter>(o.out_dir);
-            }
-            writer->append(*pending.begin()->second);
-          }
-          pending.erase(pending.begin());
-          ++next_to_write;
-        }
-        if (ran) progress.advance(1, ordered[k]);
-      }
-    };
+ProgressBar::Mode progress_mode(const GridStudyOptions& o) {
+  return o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent;
+}
+
+// Runs batches of a study's trials on `jobs` threads. Workers take a batch's trials in order;
+// finished rows wait in `pending` (an empty entry for a trial found in trials.csv) until every
+// earlier one is written, so trials.csv has the same order for any number of jobs. The
+// exhaustive sweep is one batch (this shard's trials), the adaptive sweep one batch per wave.
+class TrialBatches {
+ public:
+  TrialBatches(const Scenario& s, const GridStudyOptions& o, const GridCells& cells,
+               const StudyControllers& controllers, const ResumedTrials& resumed,
+               StudyDirectory& study, const mjModel* model)
+      : s_(s),
+        o_(o),
+        cells_(cells),
+        controllers_(controllers),
+        resumed_(resumed),
+        study_(study),
+        model_(model),
+        runner_(model, s) {}
+
+  void run(std::size_t n_batch, const std::function<std::size_t(std::size_t)>& index_of,
+           ProgressBar& progress) {
+    Batch batch(n_batch, index_of, progress);
     // any failure of a worker (a trial, claiming the directory, appending a row) ends the batch
     // and is rethrown on the calling thread: an exception escaping a thread aborts the process
     auto worker = [&] {
       try {
-        work();
+        work(batch);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = n_batch;
+        fail(batch);
       }
     };
     std::vector<std::thread> threads;
-    for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
+    for (int j = 0; j < std::max(1, o_.jobs); ++j) threads.emplace_back(worker);
     for (auto& th : threads) th.join();
     progress.finish();
-    if (failure) std::rethrow_exception(failure);
+    if (batch.failure) std::rethrow_exception(batch.failure);
+  }
+
+  // the success of a trial run now (only the adaptive sweep keeps them), else of the resumed row
+  bool succeeded(std::size_t index) const {
+    const auto it = succeeded_.find(index);
+    if (it != succeeded_.end()) return it->second;
+    const std::size_t n = cells_.size();
+    return resumed_.success.at({controllers_.names[index / n], index % n});
+  }
+  int trials_run() const { return trials_run_; }
+  double simulated() const { return simulated_; }
+
+ private:
+  struct Batch {
+    Batch(std::size_t n, const std::function<std::size_t(std::size_t)>& index, ProgressBar& bar)
+        : size(n), index_of(index), progress(bar) {}
+    std::size_t size;
+    const std::function<std::size_t(std::size_t)>& index_of;
+    ProgressBar& progress;
+    std::atomic<std::size_t> next{0};
+    std::map<std::size_t, std::optional<TrialRecord>> pending;
+    std::size_t next_to_write = 0;
+    std::exception_ptr failure;
   };
-  if (!o.adaptive) {
-    ProgressBar progress(n_mine, o.progress_label, resumed_mine, stderr,
-                         o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
-    run_batch(
-        n_mine, [&](std::size_t m) { return shard_index + m * shard_count; }, progress);
-  } else {
-    // one flood per controller; a wave runs every controller's next cells as one batch
-    std::vector<AdaptiveFlood> floods;
-    for (std::size_t k = 0; k < kinds.size(); ++k) floods.emplace_back(cells);
-    for (int wave = 1;; ++wave) {
-      std::vector<std::size_t> batch;
-      for (std::size_t k = 0; k < floods.size(); ++k) {
-        for (std::size_t c : floods[k].next_wave()) batch.push_back(k * n_cells + c);
+
+  void work(Batch& b) {
+    StartClearance clearance(model_, s_, runner_.start_q());
+    for (std::size_t m = b.next++; m < b.size; m = b.next++) {
+      const std::size_t index = b.index_of(m);
+      std::optional<TrialResult> result;
+      try {
+        result = run_trial(clearance, index);
+      } catch (...) {
+        fail(b);
+        return;
       }
-      if (batch.empty()) break;
-      std::size_t known = 0;
-      for (std::size_t index : batch) {
-        known += finished.count({ordered[index / n_cells], static_cast<int>(index % n_cells)});
-      }
-      ProgressBar progress(batch.size(), o.progress_label + " wave " + std::to_string(wave), known,
-                           stderr,
-                           o.progress ? ProgressBar::Mode::kAuto : ProgressBar::Mode::kSilent);
-      run_batch(
-          batch.size(), [&](std::size_t m) { return batch[m]; }, progress);
-      for (std::size_t index : batch) {
-        const std::size_t k = index / n_cells, c = index % n_cells;
-        const auto it = succeeded.find(index);
-        floods[k].record(c,
-                         it != succeeded.end() ? it->second : resumed_success.at({ordered[k], c}));
-      }
+      commit(b, m, index, std::move(result));
     }
+  }
+
+  // the trial at `index`, or nothing when trials.csv has it; a cell whose object starts inside
+  // the hand is not a trial: a row, not run
+  std::optional<TrialResult> run_trial(StartClearance& clearance, std::size_t index) const {
+    const std::size_t k = index / cells_.size();
+    const GridCellSpec cell = cells_.at(index % cells_.size());
+    if (resumed_.has(controllers_.names[k], cell.cell)) return std::nullopt;
+    const ControllerKind kind = controllers_.kinds[k];
+    TrialResult result =
+        clearance.inside_hand(kind, {cell.dx, cell.dy})
+            ? inside_hand_result(kind, cell, runner_)
+            : runner_.run(kind, {cell.dx, cell.dy}, trial_seed(s_.seed, kind, cell.cell));
+    result.record.cell = cell.cell;
+    result.record.ix = cell.ix;
+    result.record.iy = cell.iy;
+    return result;
+  }
+
+  // rows are appended in the batch's order; the directory is claimed at the first row
+  void commit(Batch& b, std::size_t m, std::size_t index, std::optional<TrialResult> result) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool ran = result.has_value();
+    if (ran) {
+      simulated_ += result->simulated;
+      ++trials_run_;
+      if (o_.adaptive) succeeded_[index] = result->record.success;
+    }
+    b.pending.emplace(m,
+                      ran ? std::optional<TrialRecord>(std::move(result->record)) : std::nullopt);
+    while (!b.pending.empty() && b.pending.begin()->first == b.next_to_write) {
+      if (b.pending.begin()->second) {
+        if (!writer_) {
+          study_.claim();
+          writer_ = std::make_unique<TrialCsvWriter>(o_.out_dir);
+        }
+        writer_->append(*b.pending.begin()->second);
+      }
+      b.pending.erase(b.pending.begin());
+      ++b.next_to_write;
+    }
+    if (ran) b.progress.advance(1, controllers_.names[index / cells_.size()]);
+  }
+
+  void fail(Batch& b) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!b.failure) b.failure = std::current_exception();
+    b.next = b.size;
+  }
+
+  const Scenario& s_;
+  const GridStudyOptions& o_;
+  const GridCells& cells_;
+  const StudyControllers& controllers_;
+  const ResumedTrials& resumed_;
+  StudyDirectory& study_;
+  const mjModel* model_;
+  const GraspTrialRunner runner_;
+  std::mutex mutex_;
+  std::unique_ptr<TrialCsvWriter> writer_;  // opened with the claim, at the first row
+  std::map<std::size_t, bool> succeeded_;   // trial index -> success, of the trials run now
+  double simulated_ = 0.0;
+  int trials_run_ = 0;
+};
+
+void run_exhaustive(TrialBatches& batches, const ShardSlice& slice, const GridStudyOptions& o) {
+  ProgressBar progress(slice.mine, o.progress_label, slice.resumed, stderr, progress_mode(o));
+  batches.run(
+      slice.mine, [&](std::size_t m) { return slice.study_index(m); }, progress);
+}
+
+// one flood per controller; a wave runs every controller's next cells as one batch
+std::vector<GridStudyReport::AdaptiveCount> run_adaptive(TrialBatches& batches,
+                                                         const GridCells& cells,
+                                                         const StudyControllers& c,
+                                                         const ResumedTrials& resumed,
+                                                         const GridStudyOptions& o) {
+  const std::size_t n_cells = cells.size();
+  std::vector<AdaptiveFlood> floods;
+  for (std::size_t k = 0; k < c.kinds.size(); ++k) floods.emplace_back(cells);
+  for (int wave = 1;; ++wave) {
+    std::vector<std::size_t> batch;
     for (std::size_t k = 0; k < floods.size(); ++k) {
-      report.adaptive.push_back({ordered[k], floods[k].evaluated(), n_cells, floods[k].waves()});
+      for (std::size_t cell : floods[k].next_wave()) batch.push_back(k * n_cells + cell);
     }
+    if (batch.empty()) break;
+    std::size_t known = 0;
+    for (std::size_t index : batch) {
+      known += resumed.has(c.names[index / n_cells], static_cast<int>(index % n_cells));
+    }
+    ProgressBar progress(batch.size(), o.progress_label + " wave " + std::to_string(wave), known,
+                         stderr, progress_mode(o));
+    batches.run(
+        batch.size(), [&](std::size_t m) { return batch[m]; }, progress);
+    for (std::size_t index : batch) {
+      floods[index / n_cells].record(index % n_cells, batches.succeeded(index));
+    }
+  }
+  std::vector<GridStudyReport::AdaptiveCount> coverage;
+  for (std::size_t k = 0; k < floods.size(); ++k) {
+    coverage.push_back({c.names[k], floods[k].evaluated(), n_cells, floods[k].waves()});
+  }
+  return coverage;
+}
+
+}  // namespace
+
+// The stages of a study: which controllers and cells, what trials.csv already has, this shard's
+// trials, then the trials (every cell, or the adaptive waves), then the summary and the figure.
+GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
+  const StudyControllers controllers = study_controllers(s, o);
+  check_study_options(s, o, controllers.names.size());
+  const GridCells cells(s.grid);
+  StudyInfo info = grid_study_info(s, o.scenario_name, controllers.names);
+
+  // validate then claim: nothing is written until the first trial is
+  StudyDirectory study(o.out_dir, scenario_to_yaml(s), info);
+  const ResumedTrials resumed = resumed_trials(study.rows());
+  const ShardSlice slice = shard_slice(o, controllers, cells.size(), resumed);
+
+  GridStudyReport report;
+  report.trials_resumed = static_cast<int>(resumed.finished.size());
+  const ModelPtr model = build_model(s, &info.model_files);
+  TrialBatches batches(s, o, cells, controllers, resumed, study, model.get());
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.adaptive) {
+    report.adaptive = run_adaptive(batches, cells, controllers, resumed, o);
+  } else {
+    run_exhaustive(batches, slice, o);
   }
   study.claim();  // no trial left to run: the outputs still belong to this study
 
-  report.trials_run = trials_run;
+  report.trials_run = batches.trials_run();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report.simulated_s = simulated;
-
+  report.simulated_s = batches.simulated();
+  const std::string csv = (std::filesystem::path(o.out_dir) / "trials.csv").string();
   report.summary = summarize_study(read_trials_csv(csv), info);
   write_study_outputs(report.summary, s, o.out_dir);
   return report;
