@@ -109,10 +109,11 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
     last_p_[motor] = reply.p;
     have_p_[motor] = true;
     // the torque field wraps the same way (no clamp in pack_reply): +22 N m on a +-21.84 drive
-    // reads -21.69; a wrapped value is no measurement, so it is a fault like a wrapped position
+    // reads -21.69; a wrapped value is no measurement, so it is a fault like a wrapped position.
+    // A jump to a value no torque the drive can apply wraps to is a step (reply_torque_wrapped).
     const double t = reply.torque_field();
-    const double t_half = 0.5 * (m.ranges.t_reply.max - m.ranges.t_reply.min);
-    if (have_p_[motor] && std::isfinite(last_t_[motor]) && std::abs(t - last_t_[motor]) > t_half) {
+    if (have_p_[motor] && std::isfinite(last_t_[motor]) &&
+        reply_torque_wrapped(last_t_[motor], t, m)) {
       ++wraps_.drive_torque;
       char buf[220];
       std::snprintf(buf, sizeof(buf),

@@ -140,4 +140,14 @@ MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m) {
   return r;
 }
 
+bool reply_torque_wrapped(double last, double now, const MotorConfig& m) {
+  const Range& field = m.ranges.t_reply;
+  const double span = field.max - field.min;
+  if (!(std::abs(now - last) > 0.5 * span)) return false;
+  // past the top the reading lands low (now < last), past the bottom high
+  const double implied = now < last ? now + span : now - span;
+  const double reachable = kCurrentOvershoot * m.flash.i_max * m.flash.kt * m.flash.gr;
+  return std::abs(implied) <= reachable;
+}
+
 }  // namespace rg::hw

@@ -10,8 +10,8 @@
 
 #include "core/joint_command.h"
 #include "core/joint_layout.h"
-#include "scenario/scenario.h"
 #include "wire/gripper_codec.h"
+#include "wire/hw_config.h"
 #include "wire/mit_motor_codec.h"
 
 namespace rg::hw {
@@ -85,6 +85,15 @@ struct JointReading {
   double voltage_margin = std::numeric_limits<double>::quiet_NaN();
 };
 JointReading reply_to_joint(const MotorReply& r, const MotorConfig& m);
+
+// Whether a drive's reply torque field going from `last` to `now` [N m, shaft] is a wrap (the
+// firmware packs without a clamp: +22 N m on a +-21.84 N m field reads -21.69) rather than a
+// step. A wrap jumps by more than half the field and implies a true torque past its end that the
+// drive can apply: the current loop follows i_q_des, which field_weaken() holds within +-I_MAX
+// (bgkatz/motorcontrol, foc.c), so |torque| <= kCurrentOvershoot * I_MAX*KT*GR. A larger
+// implied torque is a real step (a late command after the host stalled moves the setpoint on).
+inline constexpr double kCurrentOvershoot = 1.1;
+bool reply_torque_wrapped(double last, double now, const MotorConfig& m);
 MotorReply joint_to_reply(const JointReading& j, const MotorConfig& m);
 
 }  // namespace rg::hw

@@ -264,5 +264,24 @@ TEST(CanBackendFake, AWrappedBoardTorqueIsCountedAndDoesNotStopTheRobot) {
       << b.report();
 }
 
+TEST(CanBackendFake, ATorqueStepNoCurrentCanWrapToIsAMeasurement) {
+  // the step a loaded host gave j2 (CanCli.RunAgainstTheEmulatorInAnotherProcess): a late command
+  // moved the setpoint on and the drive's torque followed; as a wrap it would be -29.6 N m, past
+  // what its 40 A can make, so the robot goes on
+  FakeRobot robot(fast_config());
+  CanBackend& b = robot.backend();
+  b.configure();
+  b.activate();
+  RobotState state;
+  SensorFrame sensors;
+  HoldStill controller;
+  for (double t : {-9.77, 14.06, 14.0}) {
+    robot.tau[1] = t;
+    ASSERT_EQ(b.read(state, sensors), Status::kOk) << b.fault();
+    ASSERT_EQ(b.write(controller.update(state, sensors, Goal{})), Status::kOk) << b.fault();
+  }
+  EXPECT_EQ(b.wraps().drive_torque, 0u);
+}
+
 }  // namespace
 }  // namespace rg::hw
