@@ -112,11 +112,17 @@ rg_layer(rg_render SOURCES ${RG_RENDER_SRC} LIBS rg_sim PkgConfig::CAIRO PkgConf
 file(GLOB RG_VISION_SRC CONFIGURE_DEPENDS src/vision/*.cc)
 rg_layer(rg_vision SOURCES ${RG_VISION_SRC} LIBS rg_render)
 
-# trials, studies, their results and figures (cairo, as the strip chart of render), `tune`'s
-# optimiser (NLopt)
-file(GLOB RG_EXPERIMENT_SRC CONFIGURE_DEPENDS src/experiment/*.cc)
-rg_layer(rg_experiment SOURCES ${RG_EXPERIMENT_SRC} LIBS rg_vision rg_wire
-         nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::NLOPT)
+# one grasp trial and its outcome (no GL)
+file(GLOB RG_TRIAL_SRC CONFIGURE_DEPENDS src/trial/*.cc)
+rg_layer(rg_trial SOURCES ${RG_TRIAL_SRC} LIBS rg_sim rg_wire)
+# what studies write: trials.csv, summary.json, the figures (cairo), the verdict and CI reports
+file(GLOB RG_RESULTS_SRC CONFIGURE_DEPENDS src/results/*.cc)
+rg_layer(rg_results SOURCES ${RG_RESULTS_SRC} LIBS rg_trial nlohmann_json::nlohmann_json
+         PkgConfig::CAIRO)
+# the grid and clutter studies (the clutter planner's camera: render and vision) and the sweeps
+# of grid studies (`tune`'s optimiser: NLopt)
+file(GLOB RG_STUDY_SRC CONFIGURE_DEPENDS src/study/*.cc)
+rg_layer(rg_study SOURCES ${RG_STUDY_SRC} LIBS rg_results rg_vision PkgConfig::NLOPT)
 
 # the hardware backend: the only code that includes linux/can.h; the emulator (the robot's side,
 # played by the simulation) sits above rg_sim in a library of its own
@@ -128,7 +134,7 @@ rg_layer(rg_emulator SOURCES hw/emulator.cc LIBS rg_hw rg_sim)
 
 file(GLOB RG_APP_SRC CONFIGURE_DEPENDS src/app/*.cc)
 add_executable(reflexgrasp ${RG_APP_SRC})
-target_link_libraries(reflexgrasp PRIVATE rg_experiment rg_emulator CLI11::CLI11)
+target_link_libraries(reflexgrasp PRIVATE rg_study rg_emulator CLI11::CLI11)
 # every command includes CLI11: two batches keep both cores of a first build busy
 set_target_properties(reflexgrasp PROPERTIES UNITY_BUILD_BATCH_SIZE 7)
 
@@ -166,7 +172,7 @@ if(RG_BUILD_TESTS)
   rg_add_tests(tests_sim NEEDS_CLI SOURCES ${RG_TESTS_SIM} LIBS rg_sim)
 
   file(GLOB RG_TESTS_HW CONFIGURE_DEPENDS test/hw/*_test.cc)
-  rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_emulator rg_experiment)
+  rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_emulator rg_study)
 
   # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
   # (the loader, the wire codecs and hw/'s UDP framing)
@@ -175,10 +181,10 @@ if(RG_BUILD_TESTS)
 
   # render/; the video and viewer tests replay a trial (experiment)
   file(GLOB RG_TESTS_RENDER CONFIGURE_DEPENDS test/render/*_test.cc)
-  rg_add_tests(tests_render NEEDS_CLI SOURCES ${RG_TESTS_RENDER} LIBS rg_render rg_experiment)
+  rg_add_tests(tests_render NEEDS_CLI SOURCES ${RG_TESTS_RENDER} LIBS rg_render rg_study)
 
   file(GLOB RG_TESTS_EXPERIMENT CONFIGURE_DEPENDS test/experiment/*_test.cc)
-  rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_experiment rg_hw)
+  rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_study rg_hw)
 
   # the command line from outside: only the executable
   file(GLOB RG_TESTS_APP CONFIGURE_DEPENDS test/app/*_test.cc test/cli/*_test.cc)

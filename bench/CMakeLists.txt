@@ -4,7 +4,7 @@ file(GLOB RG_BENCH_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 foreach(src ${RG_BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rg_experiment rg_hw benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE rg_study rg_hw benchmark::benchmark)
 endforeach()
 
 # every benchmark runs once in ctest, so they always build and run (no timing is asserted)

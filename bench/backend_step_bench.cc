@@ -22,9 +22,9 @@
 #include <utility>
 #include <vector>
 
-#include "experiment/grasp_trial.h"
 #include "scenario/scenario_loader.h"
 #include "sim/scene_builder.h"
+#include "trial/grasp_trial.h"
 
 namespace rg {
 namespace {

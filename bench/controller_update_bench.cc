@@ -14,10 +14,10 @@
 #include <new>
 #include <vector>
 
-#include "experiment/controller_factory.h"
-#include "experiment/grasp_trial.h"
 #include "scenario/scenario_loader.h"
 #include "sim/scene_builder.h"
+#include "trial/controller_factory.h"
+#include "trial/grasp_trial.h"
 
 namespace {
 std::atomic<bool> g_counting{false};

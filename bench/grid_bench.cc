@@ -5,10 +5,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "experiment/grasp_trial.h"
 #include "scenario/scenario_loader.h"
 #include "sim/contact_prefilter.h"
 #include "sim/scene_builder.h"
+#include "trial/grasp_trial.h"
 
 namespace rg {
 namespace {

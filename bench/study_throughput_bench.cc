@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <string>
 
-#include "experiment/grid_study.h"
-#include "experiment/peak_memory.h"
+#include "results/peak_memory.h"
 #include "scenario/scenario_loader.h"
+#include "study/grid_study.h"
 
 namespace rg {
 namespace {

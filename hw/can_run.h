@@ -2,7 +2,7 @@
 // `reflexgrasp run --backend=can`: the reflex controller's loop on the real robot (or the
 // emulator), with the real-time set-up and the end-of-run report that only hardware has. What is
 // commanded (controller and goal) comes from the caller, decided from the scenario
-// (experiment/grasp_run.h reflex_run_plan), as for the simulated run.
+// (trial/grasp_run.h reflex_run_plan), as for the simulated run.
 
 #include <cstdio>
 #include <string>

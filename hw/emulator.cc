@@ -34,7 +34,7 @@ Emulator::Emulator(const Scenario& scenario, const CanConfig& config, Transport&
   Scenario s = scenario;
   s.rates.controller_hz = 1.0 / model_->opt.timestep;
   sim_ = std::make_unique<SimBackend>(model_.get(), s, s.seed);
-  // the simulated trial's start (experiment/grasp_trial.cc): the object displaced by
+  // the simulated trial's start (trial/grasp_trial.cc): the object displaced by
   // object.offset from the nominal location, the arm at home facing the approach, the hand open
   // in the scenario controller's nominal pose (the board starts limp, so it is not held there)
   sim_->place_object("object", s.task.target_xy[0] + s.object.offset[0],

@@ -1,6 +1,6 @@
 # Autonomous clutter clearing (Sec. V-B, Table II): the vision planner takes one RGB-D image,
 # picks the closest detection and hands its target to the full reflex controller, which puts the
-# object in the bin; the shelf is refilled as the paper's person did. The scene is the paper's:
+# object in the bin; a cleared shelf is set up again, as the paper's person did. The scene is the paper's:
 # one object of each kind of Fig. 5b on the shelf, apart from each other (denser clutter:
 # --set clutter.count=6 --set clutter.pool_per_kind=3 --set clutter.touch_probability=0.7
 # --set clutter.min_gap=0.003), the grasps starting ~35 cm from the objects.
@@ -35,7 +35,10 @@ task:
   transport_blend: 0.25
 clutter:
   count: 5
-  refill_below: 3
+  # the shelf is cleared, then set up again: every kind is tried about as often, as in Table II
+  # (16-26 attempts each). Topping it up below 3 left the bowl at the back untried while the
+  # closest-first planner took each refilled front object: can 36, bowl 12 (docs/clutter.md)
+  refill_below: 1
   pool_per_kind: 2
   kinds: apple,coffee,cup,can,bowl
   region_x: [0.44, 0.62]

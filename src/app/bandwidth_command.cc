@@ -1,12 +1,12 @@
 // `reflexgrasp bandwidth`: success area per controller against loop rate, sensor rate and
-// sensing latency (experiment/bandwidth_study.h).
+// sensing latency (study/bandwidth_study.h).
 
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
-#include "experiment/bandwidth_study.h"
 #include "scenario/scenario_loader.h"
+#include "study/bandwidth_study.h"
 
 namespace rg::app {
 

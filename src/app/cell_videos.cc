@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
-#include "experiment/cell_replay.h"
-#include "experiment/trial_csv.h"
-#include "experiment/video_cells.h"
 #include "render/controller_overlay.h"
+#include "results/trial_csv.h"
+#include "results/video_cells.h"
 #include "sim/sim_backend.h"
+#include "study/cell_replay.h"
 
 namespace rg::app {
 

@@ -1,5 +1,5 @@
 #pragma once
-// `grid --videos K`: after a study, videos of K chosen trials (experiment/video_cells.h) in
+// `grid --videos K`: after a study, videos of K chosen trials (results/video_cells.h) in
 // DIR/videos/, each the trial replayed from DIR exactly as `run --from` replays it, in the
 // scene+hand layout.
 

@@ -2,8 +2,8 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "experiment/clutter_study.h"
 #include "scenario/scenario_loader.h"
+#include "study/clutter_study.h"
 
 namespace rg::app {
 

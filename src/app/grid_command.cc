@@ -9,12 +9,12 @@
 #include "app/commands.h"
 #include "core/atomic_file.h"
 #include "core/input_file.h"
-#include "experiment/ci_report.h"
-#include "experiment/grid_study.h"
-#include "experiment/results_dir.h"
-#include "experiment/study_verdict.h"
 #include "render/gl_context.h"
+#include "results/ci_report.h"
+#include "results/results_dir.h"
+#include "results/study_verdict.h"
 #include "scenario/scenario_loader.h"
+#include "study/grid_study.h"
 
 namespace rg::app {
 

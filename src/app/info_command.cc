@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "experiment/results_dir.h"
+#include "results/results_dir.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_schema.h"
 #include "sim/data_paths.h"

@@ -1,5 +1,5 @@
 // `reflexgrasp prob`: the grid study repeated under seeded variation, a success probability per
-// cell and an expected area per controller (experiment/probability_study.h).
+// cell and an expected area per controller (study/probability_study.h).
 
 #include <cstdio>
 #include <memory>
@@ -7,8 +7,8 @@
 
 #include "app/commands.h"
 #include "core/error.h"
-#include "experiment/probability_study.h"
 #include "scenario/scenario_loader.h"
+#include "study/probability_study.h"
 
 namespace rg::app {
 namespace {

@@ -7,14 +7,14 @@
 #include "app/commands.h"
 #include "control/grasp_controller_config.h"
 #include "core/error.h"
-#include "experiment/cell_replay.h"
-#include "experiment/grasp_run.h"
-#include "experiment/results_dir.h"
-#include "experiment/trial_csv.h"
 #include "render/controller_overlay.h"
 #include "render/video_recorder.h"
+#include "results/results_dir.h"
+#include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
 #include "sim/sim_backend.h"
+#include "study/cell_replay.h"
+#include "trial/grasp_run.h"
 
 namespace rg::app {
 namespace {

@@ -5,14 +5,14 @@
 #include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "core/output_path.h"
-#include "experiment/cell_replay.h"
-#include "experiment/grasp_run.h"
-#include "experiment/results_dir.h"
-#include "experiment/trial_csv.h"
 #include "hw/can_run.h"
 #include "render/controller_overlay.h"
 #include "render/video_recorder.h"
+#include "results/results_dir.h"
+#include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "study/cell_replay.h"
+#include "trial/grasp_run.h"
 
 namespace rg::app {
 

@@ -1,12 +1,12 @@
 // `reflexgrasp tune`: Table I optimised for a controller's success area with NLopt, the best
-// written as a scenario file (experiment/tune_study.h).
+// written as a scenario file (study/tune_study.h).
 
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
-#include "experiment/tune_study.h"
 #include "scenario/scenario_loader.h"
+#include "study/tune_study.h"
 
 namespace rg::app {
 

@@ -1,6 +1,6 @@
 #pragma once
 // What one reflex run on any backend commands: the controller and the goal, decided once from
-// the scenario by the caller (src/experiment/grasp_run.h), so that the simulation and the robot
+// the scenario by the caller (src/trial/grasp_run.h), so that the simulation and the robot
 // run the very same thing and the hardware side needs neither the experiment layer nor a model.
 
 #include <string>

@@ -1,7 +1,7 @@
 // The adaptive sweep's flood on hand-made success sets: it runs exactly the set 8-connected to
 // the nominal cell plus its closing ring, never an island, and stays inside the grid.
 
-#include "experiment/adaptive_sweep.h"
+#include "study/adaptive_sweep.h"
 
 #include <gtest/gtest.h>
 

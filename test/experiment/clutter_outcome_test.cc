@@ -1,4 +1,4 @@
-#include "experiment/clutter_outcome.h"
+#include "study/clutter_outcome.h"
 
 #include <gtest/gtest.h>
 

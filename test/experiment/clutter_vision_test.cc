@@ -8,12 +8,12 @@
 #include <memory>
 
 #include "control/arm_ik.h"
-#include "experiment/clutter_planner.h"
-#include "experiment/clutter_scene.h"
 #include "render/gl_context.h"
 #include "scenario/scenario_loader.h"
 #include "sim/data_paths.h"
 #include "sim/sim_backend.h"
+#include "study/clutter_planner.h"
+#include "study/clutter_scene.h"
 #include "vision/simulated_detector.h"
 
 namespace rg {

@@ -1,6 +1,6 @@
 // The intervals of the success-probability study against textbook values.
 
-#include "experiment/confidence_interval.h"
+#include "results/confidence_interval.h"
 
 #include <gtest/gtest.h>
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "experiment/grasp_trial.h"
 #include "scenario/scenario_loader.h"
 #include "sim/contact_prefilter.h"
 #include "sim/scene_builder.h"
+#include "trial/grasp_trial.h"
 
 namespace rg {
 namespace {

@@ -13,11 +13,11 @@
 
 #include "control/arm_ik.h"
 #include "control/grasp_controller.h"
-#include "experiment/controller_factory.h"
 #include "hw/command_limiter.h"
 #include "scenario/scenario_loader.h"
 #include "support/allocation_counter.h"
 #include "support/lab_drives.h"
+#include "trial/controller_factory.h"
 #include "wire/can_config.h"
 
 namespace rg {

@@ -17,12 +17,12 @@
 
 #include "control/controller_table.h"
 #include "core/error.h"
-#include "experiment/controller_factory.h"
-#include "experiment/grid_study.h"
-#include "experiment/trial_csv.h"
+#include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "study/grid_study.h"
 #include "support/file_text.h"
 #include "support/temp_dir.h"
+#include "trial/controller_factory.h"
 
 namespace rg {
 namespace {

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment/grasp_trial.h"
 #include "scenario/scenario_loader.h"
+#include "trial/grasp_trial.h"
 
 namespace rg {
 namespace {

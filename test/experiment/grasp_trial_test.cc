@@ -1,4 +1,4 @@
-#include "experiment/grasp_trial.h"
+#include "trial/grasp_trial.h"
 
 #include <gtest/gtest.h>
 

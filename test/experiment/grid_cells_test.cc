@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "experiment/grid_study.h"
+#include "study/grid_study.h"
 #include "support/allocation_counter.h"
 
 namespace rg {

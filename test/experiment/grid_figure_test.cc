@@ -1,4 +1,4 @@
-#include "experiment/grid_figure.h"
+#include "results/grid_figure.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>

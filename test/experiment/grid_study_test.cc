@@ -3,7 +3,7 @@
 // summary numbers that trials.csv reproduces, identical results for any --jobs, and a resume
 // that neither loses nor repeats a trial.
 
-#include "experiment/grid_study.h"
+#include "study/grid_study.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "experiment/study_verdict.h"
-#include "experiment/trial_csv.h"
+#include "results/study_verdict.h"
+#include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
 #include "support/file_text.h"
 #include "support/temp_dir.h"

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "experiment/study_summary.h"
+#include "results/study_summary.h"
 
 namespace rg::testing {
 

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "experiment/trial_csv.h"
+#include "results/trial_csv.h"
 #include "support/cli_runner.h"
 #include "support/file_text.h"
 #include "support/temp_dir.h"

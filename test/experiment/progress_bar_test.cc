@@ -1,4 +1,4 @@
-#include "experiment/progress_bar.h"
+#include "results/progress_bar.h"
 
 #include <gtest/gtest.h>
 

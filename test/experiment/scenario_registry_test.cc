@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "experiment/controller_factory.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_schema.h"
 #include "support/cli_runner.h"
 #include "support/scenario_error.h"
+#include "trial/controller_factory.h"
 
 namespace rg {
 namespace {

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "experiment/grid_study.h"
-#include "experiment/trial_csv.h"
+#include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "study/grid_study.h"
 #include "support/temp_dir.h"
 
 namespace rg {

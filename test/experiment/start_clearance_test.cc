@@ -1,10 +1,10 @@
-#include "experiment/start_clearance.h"
+#include "trial/start_clearance.h"
 
 #include <gtest/gtest.h>
 
-#include "experiment/grasp_trial.h"
 #include "scenario/scenario_loader.h"
 #include "sim/scene_builder.h"
+#include "trial/grasp_trial.h"
 
 namespace rg {
 namespace {

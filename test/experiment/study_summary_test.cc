@@ -1,4 +1,4 @@
-#include "experiment/study_summary.h"
+#include "results/study_summary.h"
 
 #include <gtest/gtest.h>
 

@@ -3,13 +3,13 @@
 // controller) when one moves beyond it or a bounded set reaches the border, and refuses a
 // reference of another grid; the JUnit and Markdown reports carry the same checks.
 
-#include "experiment/study_verdict.h"
+#include "results/study_verdict.h"
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "experiment/ci_report.h"
 #include "nested_rows.h"
+#include "results/ci_report.h"
 
 namespace rg {
 namespace {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "control/arm_ik.h"
-#include "experiment/grasp_trial.h"
 #include "sim/sim_backend.h"
+#include "trial/grasp_trial.h"
 
 namespace rg {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiment/trial_classification.h"
+#include "trial/trial_classification.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "experiment/trial_csv.h"
+#include "results/trial_csv.h"
 
 #include <gtest/gtest.h>
 

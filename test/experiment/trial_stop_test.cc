@@ -1,7 +1,7 @@
 // The early-stop rule of a grasp trial: each stop only where no later event could change the
 // outcome the record would get.
 
-#include "experiment/trial_stop.h"
+#include "trial/trial_stop.h"
 
 #include <gtest/gtest.h>
 

@@ -17,7 +17,6 @@
 #include <optional>
 #include <thread>
 
-#include "experiment/grasp_run.h"
 #include "hw/can_backend.h"
 #include "hw/can_run.h"
 #include "hw/emulator.h"
@@ -26,6 +25,7 @@
 #include "scenario/scenario_loader.h"
 #include "support/emulated_robot.h"
 #include "support/sim_clock.h"
+#include "trial/grasp_run.h"
 
 namespace rg::hw {
 namespace {

@@ -9,13 +9,13 @@
 #include <filesystem>
 #include <string>
 
-#include "experiment/grasp_run.h"
-#include "experiment/trial_csv.h"
 #include "render/video_recorder.h"
+#include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
 #include "sim/sim_backend.h"
 #include "support/file_text.h"
 #include "support/temp_dir.h"
+#include "trial/grasp_run.h"
 
 namespace rg {
 namespace {

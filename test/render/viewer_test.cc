@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/video_cells.h"
+#include "results/video_cells.h"
 #include "support/cli_runner.h"
 #include "support/xvfb.h"
 

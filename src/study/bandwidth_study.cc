@@ -1,0 +1,197 @@
+#include "study/bandwidth_study.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+#include "results/line_figure.h"
+#include "scenario/scenario_loader.h"
+#include "study/study_sweep.h"
+
+namespace rg {
+namespace {
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+struct Axis {
+  const char* key;  // bandwidth.json / csv name
+  const char* unit;
+  const char* prefix;  // variant name prefix
+  const std::vector<double>* values;
+  double nominal;  // the scenario's own value (latency: 0 added)
+};
+
+Scenario variant_scenario(const Scenario& s, const std::string& axis, double v) {
+  Scenario out = s;
+  if (axis == "controller_hz") out.rates.controller_hz = v;
+  if (axis == "sensor_hz") out.rates.sensor_hz = v;
+  if (axis == "latency_ms") {
+    // sensing latency: the ToF rays and the fingertip force/contact sensors alike
+    out.sensors.tof_latency += v * 1e-3;
+    out.sensors.force_latency += v * 1e-3;
+  }
+  // through the key registry: a variant its own loader would refuse is never run or written
+  char value[32];
+  std::snprintf(value, sizeof value, "%g", v);
+  check_loadable(out, "--" +
+                          std::string(axis == "controller_hz" ? "controller-rates"
+                                      : axis == "sensor_hz"   ? "sensor-rates"
+                                                              : "latencies") +
+                          " " + value);
+  return out;
+}
+
+void write_outputs(const BandwidthReport& r, const Scenario& s, const BandwidthOptions& o) {
+  const std::string dir = o.grid.out_dir;
+  std::ostringstream csv;
+  csv << "axis,value,variant,controller,cells,successes,area_mm2\n";
+  nlohmann::ordered_json json;
+  json["scenario"] = o.grid.scenario_name;
+  json["step_mm"] = s.grid.step * 1e3;
+  json["nominal"] = {{"controller_hz", s.rates.controller_hz},
+                     {"sensor_hz", s.rates.sensor_hz},
+                     {"tof_latency_ms", s.sensors.tof_latency * 1e3},
+                     {"force_latency_ms", s.sensors.force_latency * 1e3}};
+  json["latency_applies_to"] = "sensors.tof_latency and sensors.force_latency";
+  nlohmann::ordered_json axes = nlohmann::ordered_json::object();
+  for (const BandwidthPoint& p : r.points) {
+    nlohmann::ordered_json areas = nlohmann::ordered_json::object();
+    for (const ControllerSummary& c : p.summary.controllers) {
+      csv << p.axis << "," << g(p.value) << "," << p.variant << "," << c.name << "," << c.trials
+          << "," << c.successes << "," << g(c.area_mm2) << "\n";
+      areas[c.name] = c.area_mm2;
+    }
+    axes[p.axis].push_back({{"value", p.value}, {"variant", p.variant}, {"area_mm2", areas}});
+  }
+  json["axes"] = axes;
+  write_file_atomically((std::filesystem::path(dir) / "bandwidth.csv").string(), csv.str());
+  write_file_atomically((std::filesystem::path(dir) / "bandwidth.json").string(),
+                        json.dump(2) + "\n");
+
+  LineFigure fig;
+  fig.title = "Success area against bandwidth (" + g(s.grid.step * 1e3) + " mm grid, " +
+              o.grid.scenario_name + ")";
+  fig.y_label = "success area [mm\u00b2]";
+  const std::map<std::string, std::pair<std::string, bool>> labels = {
+      {"controller_hz", {"reflex loop rate [Hz]", true}},
+      {"sensor_hz", {"sensor rate [Hz]", true}},
+      {"latency_ms", {"added sensing latency [ms]", false}}};
+  for (const char* axis : {"controller_hz", "sensor_hz", "latency_ms"}) {
+    LinePanel panel;
+    panel.x_label = labels.at(axis).first;
+    panel.log_x = labels.at(axis).second;
+    panel.title = std::string(axis == std::string("controller_hz") ? "loop rate"
+                              : axis == std::string("sensor_hz")   ? "sensor rate"
+                                                                   : "latency");
+    panel.marker_x = axis == std::string("controller_hz") ? s.rates.controller_hz
+                     : axis == std::string("sensor_hz")   ? s.rates.sensor_hz
+                                                          : 0.0;
+    std::map<std::string, LineSeries> series;
+    std::vector<std::string> order;
+    for (const BandwidthPoint& p : r.points) {
+      if (p.axis != axis) continue;
+      panel.x_ticks.push_back(p.value);
+      for (const ControllerSummary& c : p.summary.controllers) {
+        if (!series.count(c.name)) {
+          order.push_back(c.name);
+          series[c.name] = {c.name, controller_line_colour(c.name), {}};
+        }
+        series[c.name].points.push_back({p.value, c.area_mm2});
+      }
+    }
+    for (const auto& name : order) panel.series.push_back(series[name]);
+    fig.panels.push_back(panel);
+  }
+  write_line_figure(fig, dir, "bandwidth");
+}
+
+}  // namespace
+
+BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o) {
+  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kBandwidth);
+  const std::vector<Axis> axes = {
+      {"controller_hz", "Hz", "controller_", &o.controller_hz, s.rates.controller_hz},
+      {"sensor_hz", "Hz", "sensor_", &o.sensor_hz, s.rates.sensor_hz},
+      {"latency_ms", "ms", "latency_", &o.latency_ms, 0.0}};
+  // every variant is built (and validated) before the first trial runs
+  std::vector<SweepVariant> variants = {{"nominal", s}};
+  struct Planned {
+    std::string axis;
+    double value;
+    std::string variant;
+  };
+  std::vector<Planned> planned;
+  for (const Axis& a : axes) {
+    const std::string flag = a.key == std::string("controller_hz") ? "--controller-rates"
+                             : a.key == std::string("sensor_hz")   ? "--sensor-rates"
+                                                                   : "--latencies";
+    if (a.values->empty()) throw ConfigError(flag + ": no value; fix: e.g. " + flag + " 100,300");
+    for (double v : *a.values) {
+      if (!std::isfinite(v) || v < 0 || (a.unit == std::string("Hz") && v <= 0)) {
+        throw ConfigError(flag + " " + g(v) + ": must be " +
+                          (a.unit == std::string("Hz") ? "positive" : "0 or more") +
+                          "; fix: e.g. " + flag +
+                          (a.unit == std::string("Hz") ? " 100,300" : " 0,10"));
+      }
+      if (std::abs(v - a.nominal) < 1e-9) {
+        planned.push_back({a.key, v, "nominal"});
+        continue;
+      }
+      const std::string name = a.prefix + g(v) + a.unit;
+      bool seen = false;
+      for (const auto& var : variants) seen = seen || var.name == name;
+      if (!seen) variants.push_back({name, variant_scenario(s, a.key, v)});
+      planned.push_back({a.key, v, name});
+    }
+  }
+  // the nominal point runs only when some axis has it
+  bool nominal_used = false;
+  for (const auto& p : planned) nominal_used = nominal_used || p.variant == "nominal";
+  if (!nominal_used) variants.erase(variants.begin());
+
+  BandwidthReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const SweepVariant& v : variants) {
+    const GridStudyReport r = run_sweep_variant(v, o.grid);
+    report.variants.emplace_back(v.name, r.summary);
+    report.trials_run += r.trials_run;
+    report.trials_resumed += r.trials_resumed;
+    report.simulated_s += r.simulated_s;
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const Planned& p : planned) {
+    for (const auto& [name, summary] : report.variants) {
+      if (name == p.variant) report.points.push_back({p.axis, p.value, p.variant, summary});
+    }
+  }
+  write_outputs(report, s, o);
+  return report;
+}
+
+void print_bandwidth_table(std::FILE* out, const BandwidthReport& r) {
+  std::fprintf(out, "%-14s %8s  %-18s", "axis", "value", "variant");
+  if (!r.points.empty()) {
+    for (const ControllerSummary& c : r.points[0].summary.controllers) {
+      std::fprintf(out, " %12s", (c.name + " mm2").c_str());
+    }
+  }
+  std::fprintf(out, "\n");
+  for (const BandwidthPoint& p : r.points) {
+    std::fprintf(out, "%-14s %8s  %-18s", p.axis.c_str(), g(p.value).c_str(), p.variant.c_str());
+    for (const ControllerSummary& c : p.summary.controllers) {
+      std::fprintf(out, " %12.1f", c.area_mm2);
+    }
+    std::fprintf(out, "\n");
+  }
+}
+
+}  // namespace rg

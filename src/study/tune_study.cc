@@ -1,0 +1,312 @@
+#include "study/tune_study.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <nlopt.hpp>
+#include <sstream>
+
+#include "control/grasp_controller_config.h"
+#include "core/error.h"
+#include "results/line_figure.h"
+#include "results/study_summary.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_schema.h"
+#include "study/study_sweep.h"
+
+namespace rg {
+namespace {
+
+std::string g4(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.4g", v);
+  return buf;
+}
+
+double value_of(const Scenario& s, const ScenarioKey& key) {
+  YAML::Emitter e;
+  key.emit(s, e);
+  return std::stod(e.c_str());
+}
+
+std::string area_text(double mm2) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f", mm2);
+  return buf;
+}
+
+bool is_stiffness(const std::string& key) { return key.rfind("reflex.k_", 0) == 0; }
+
+std::vector<TuneParam> make_params(const Scenario& s, const TuneOptions& o) {
+  if (!(o.range_factor > 1.0 && o.range_factor <= 100.0)) {
+    throw ConfigError("--range-factor " + g4(o.range_factor) +
+                      ": expected above 1 and at most 100; fix: e.g. --range-factor 2");
+  }
+  const std::vector<std::string>& keys = o.params.empty() ? table_one_keys() : o.params;
+  std::vector<TuneParam> out;
+  for (const std::string& name : keys) {
+    const ScenarioKey* key = find_scenario_key(name);
+    if (key == nullptr || std::isnan(key->min)) {
+      throw ConfigError("--params " + printable(name) +
+                        ": not a number key of the scenario; fix: a key `reflexgrasp keys` lists "
+                        "with a range, e.g. reflex.d_near");
+    }
+    // the controller's own parameters only: any other key (grid.step, task.*, object.*) changes
+    // the yardstick, the trials the area is measured on, not the controller
+    if (name.rfind("reflex.", 0) != 0 && name.rfind("grasp.", 0) != 0) {
+      throw ConfigError("--params " + printable(name) +
+                        ": not a parameter of the controller (reflex.*, grasp.*); tuning it would "
+                        "change the trials the area is measured on; fix: name reflex.* or "
+                        "grasp.* keys");
+    }
+    for (const TuneParam& p : out) {
+      if (p.key == name) throw ConfigError("--params " + name + ": named twice; fix: name it once");
+    }
+    const double v = value_of(s, *key);
+    if (!(v > 0)) {
+      throw ConfigError("--params " + name + ": its value is " + g4(v) +
+                        "; fix: tune only keys with a positive value (the search is in log scale)");
+    }
+    const double f = is_stiffness(name) ? 10.0 : o.range_factor;
+    TuneParam p{name, v, std::max(key->min, v / f), std::min(key->max, v * f)};
+    if (!(p.hi > p.lo)) {
+      throw ConfigError("--params " + name + ": no room to search inside its range; fix: drop it");
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+// normalized coordinate in [0, 1] <-> value, log scale, rounded to 4 significant digits
+double to_value(const TuneParam& p, double x) {
+  const double v =
+      std::exp(std::log(p.lo) + std::clamp(x, 0.0, 1.0) * (std::log(p.hi) - std::log(p.lo)));
+  return std::stod(g4(v));
+}
+double to_unit(const TuneParam& p, double v) {
+  return std::clamp((std::log(v) - std::log(p.lo)) / (std::log(p.hi) - std::log(p.lo)), 0.0, 1.0);
+}
+
+Scenario with_values(const Scenario& s, const std::vector<TuneParam>& params,
+                     const std::vector<double>& values) {
+  std::vector<std::string> sets;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    sets.push_back(params[i].key + "=" + g4(values[i]));
+  return with_overrides(s, sets, "tune");
+}
+
+void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
+                   const std::string& header) {
+  const std::filesystem::path dir(o.grid.out_dir);
+  std::ostringstream csv;
+  csv << "eval,variant,area_mm2,successes";
+  for (const auto& p : r.params) csv << "," << p.key;
+  csv << "\n";
+  for (std::size_t i = 0; i < r.evals.size(); ++i) {
+    const TuneEval& e = r.evals[i];
+    csv << i << "," << e.variant << "," << area_text(e.area_mm2) << "," << e.successes;
+    for (double v : e.values) csv << "," << g4(v);
+    csv << "\n";
+  }
+  write_file_atomically((dir / "tune.csv").string(), csv.str());
+
+  nlohmann::ordered_json j;
+  j["scenario"] = o.grid.scenario_name;
+  j["controller"] = o.controller;
+  j["algorithm"] = o.algorithm;
+  j["budget_trials"] = o.budget;
+  j["trials_per_eval"] = r.trials_per_eval;
+  j["evals"] = r.evals.size();
+  j["stop_reason"] = r.stop_reason;
+  j["tuning_step_mm"] = s.grid.step * 1e3;
+  j["start_area_mm2"] = r.evals.front().area_mm2;
+  j["best_eval"] = r.best;
+  j["best_area_mm2"] = r.evals[r.best].area_mm2;
+  nlohmann::ordered_json ps = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const TuneParam& p = r.params[i];
+    ps.push_back({{"key", p.key},
+                  {"start", p.start},
+                  {"lo", std::stod(g4(p.lo))},
+                  {"hi", std::stod(g4(p.hi))},
+                  {"best", r.evals[r.best].values[i]}});
+  }
+  j["params"] = ps;
+  write_file_atomically((dir / "tune.json").string(), j.dump(2) + "\n");
+
+  // the best as a scenario `grid` runs: the input scenario, its own grid step, tuned values
+  Scenario best = with_values(s, r.params, r.evals[r.best].values);
+  best.grid.step = o.output_step;
+  best.controller.kind = o.controller;
+  write_file_atomically((dir / "tuned.yaml").string(), header + scenario_to_yaml(best));
+
+  LineFigure fig;
+  fig.title =
+      "Tuning " + o.controller + " (" + o.algorithm + ", " + g4(s.grid.step * 1e3) + " mm grid)";
+  fig.y_label = "success area [mm\u00b2]";
+  fig.width_px = 900;
+  LinePanel panel;
+  panel.title = "area per evaluation";
+  panel.x_label = "evaluation";
+  LineSeries each{"evaluated", controller_line_colour("partial"), {}};
+  LineSeries best_so_far{"best so far", controller_line_colour(o.controller), {}};
+  double top = -1;
+  for (std::size_t i = 0; i < r.evals.size(); ++i) {
+    each.points.push_back({static_cast<double>(i), r.evals[i].area_mm2});
+    top = std::max(top, r.evals[i].area_mm2);
+    best_so_far.points.push_back({static_cast<double>(i), top});
+  }
+  const int n = static_cast<int>(r.evals.size());
+  for (int t = 0; t < n; t += std::max(1, n / 8)) panel.x_ticks.push_back(t);
+  panel.series = {each, best_so_far};
+  fig.panels = {panel};
+  write_line_figure(fig, dir.string(), "tune");
+}
+
+}  // namespace
+
+const std::vector<std::string>& table_one_keys() {
+  static const std::vector<std::string> keys = {
+      "reflex.d_out_thresh", "reflex.d_fwd_thresh", "reflex.d_in_thresh", "reflex.d_in_des",
+      "reflex.k_out",        "reflex.k_fwd",        "reflex.k_in",        "reflex.d_near",
+      "reflex.d_far",        "reflex.d_occlude",    "reflex.gamma_a_deg", "reflex.r_power",
+      "reflex.gamma_v",      "reflex.gamma_f",      "reflex.t_fail"};
+  return keys;
+}
+
+TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
+  const std::vector<TuneParam> params = make_params(s, o);
+  const int n = static_cast<int>(params.size());
+  nlopt::algorithm algorithm;
+  if (o.algorithm == "bobyqa") {
+    algorithm = nlopt::LN_BOBYQA;
+    if (n < 2) {
+      throw ConfigError(
+          "--params: BOBYQA needs at least 2 parameters; fix: name another or use "
+          "--algorithm crs2");
+    }
+  } else if (o.algorithm == "crs2") {
+    algorithm = nlopt::GN_CRS2_LM;
+  } else {
+    throw ConfigError("--algorithm " + printable(o.algorithm) + ": unknown; fix: bobyqa or crs2");
+  }
+  controller_kind(o.controller);  // an unknown name is refused here
+  const int cells = static_cast<int>(GridCells(s.grid).size());
+  const int max_evals = o.budget / std::max(1, cells);
+  if (max_evals < 1) {
+    throw ConfigError("--budget " + std::to_string(o.budget) + ": one evaluation is " +
+                      std::to_string(cells) + " trials (the grid's cells); fix: --budget " +
+                      std::to_string(cells) + " or more");
+  }
+  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kTune);
+  std::vector<double> start;
+  for (const TuneParam& p : params) start.push_back(std::stod(g4(p.start)));
+  with_values(s, params, start);  // validated before the first trial
+
+  TuneReport report;
+  report.params = params;
+  report.trials_per_eval = cells;
+  GridStudyOptions grid = o.grid;
+  grid.controllers = {o.controller};
+  grid.out_dir = (std::filesystem::path(o.grid.out_dir) / "evals").string();
+  std::map<std::string, std::size_t> cache;  // rounded values -> eval
+  std::exception_ptr failure;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  auto evaluate = [&](const std::vector<double>& values) -> double {
+    std::string key;
+    for (double v : values) key += g4(v) + ",";
+    if (auto it = cache.find(key); it != cache.end()) return report.evals[it->second].area_mm2;
+    if (static_cast<int>(report.evals.size()) >= max_evals) throw nlopt::forced_stop();
+    char name[32];
+    std::snprintf(name, sizeof(name), "eval_%03zu", report.evals.size());
+    const GridStudyReport g = run_sweep_variant({name, with_values(s, params, values)}, grid);
+    const ControllerSummary& c = g.summary.controllers.front();
+    report.evals.push_back({name, values, c.area_mm2, c.successes});
+    report.trials_run += g.trials_run;
+    report.trials_resumed += g.trials_resumed;
+    cache[key] = report.evals.size() - 1;
+    // only a strictly larger area replaces the best: ties keep the earlier (Table I first)
+    if (c.area_mm2 > report.evals[report.best].area_mm2) {
+      report.best = static_cast<int>(report.evals.size()) - 1;
+    }
+    return c.area_mm2;
+  };
+  evaluate(start);  // the scenario's own values: the reference every result is compared to
+
+  nlopt::srand(s.seed);  // CRS2's random population, fixed by the scenario's seed
+  nlopt::opt opt(algorithm, static_cast<unsigned>(n));
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_maxeval(50 * max_evals + 100);  // the budget is counted in evaluate(); a safety net
+  opt.set_xtol_abs(1e-3);
+  if (algorithm == nlopt::LN_BOBYQA) opt.set_initial_step(0.25);
+  struct Context {
+    const std::vector<TuneParam>* params;
+    decltype(evaluate)* eval;
+    std::exception_ptr* failure;
+  } context{&params, &evaluate, &failure};
+  opt.set_max_objective(
+      [](unsigned dims, const double* x, double*, void* data) -> double {
+        auto* c = static_cast<Context*>(data);
+        std::vector<double> values;
+        for (unsigned i = 0; i < dims; ++i) values.push_back(to_value((*c->params)[i], x[i]));
+        try {
+          return (*c->eval)(values);
+        } catch (const nlopt::forced_stop&) {
+          throw;
+        } catch (...) {
+          // NLopt would turn it into a bare "nlopt failure": keep it and stop
+          *c->failure = std::current_exception();
+          throw nlopt::forced_stop();
+        }
+      },
+      &context);
+  std::vector<double> x;
+  for (std::size_t i = 0; i < params.size(); ++i) x.push_back(to_unit(params[i], start[i]));
+  double best_value = 0.0;
+  try {
+    const nlopt::result result = opt.optimize(x, best_value);
+    report.stop_reason = result == nlopt::MAXEVAL_REACHED ? "maxeval" : "converged";
+  } catch (const nlopt::forced_stop&) {
+    report.stop_reason = "budget";
+  } catch (const nlopt::roundoff_limited&) {
+    report.stop_reason = "roundoff_limited";
+  }
+  if (failure) std::rethrow_exception(failure);
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::string header = "# reflexgrasp tune: " + o.controller + " controller, " + o.algorithm +
+                       ", " + std::to_string(report.evals.size()) + " evaluations on the " +
+                       g4(s.grid.step * 1e3) + " mm grid of " + o.grid.scenario_name + "\n" +
+                       "# area " + area_text(report.evals[report.best].area_mm2) + " mm2 (start " +
+                       area_text(report.evals.front().area_mm2) +
+                       " mm2); every other key as given\n";
+  write_outputs(report, s, o, header);
+  return report;
+}
+
+void print_tune_report(std::FILE* out, const TuneReport& r) {
+  const TuneEval& best = r.evals[r.best];
+  const TuneEval& start = r.evals.front();
+  std::fprintf(out, "%zu evaluations of %d trials (stop: %s); best eval %d\n", r.evals.size(),
+               r.trials_per_eval, r.stop_reason.c_str(), r.best);
+  std::fprintf(out, "area: start %.1f mm2, best %.1f mm2 (%+.1f%%)\n", start.area_mm2,
+               best.area_mm2,
+               start.area_mm2 > 0 ? (best.area_mm2 / start.area_mm2 - 1) * 100 : 0.0);
+  std::fprintf(out, "%-22s %10s %10s %10s %10s\n", "key", "start", "best", "lo", "hi");
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const TuneParam& p = r.params[i];
+    std::fprintf(out, "%-22s %10.4g %10.4g %10.4g %10.4g\n", p.key.c_str(), p.start, best.values[i],
+                 p.lo, p.hi);
+  }
+}
+
+}  // namespace rg
