@@ -101,6 +101,215 @@ std::string range_text(Range r) {
   return buf;
 }
 
+// The check's stages, in the order the robot needs them: the buses, the board woken first, each
+// drive pinged, the board's state frames awaited and judged, then the wiring (frames on the
+// wrong bus). Each stage adds its report lines; the first mismatch found is the one to act on.
+class HwCheck {
+ public:
+  HwCheck(const BusPair& buses, const CanConfig& config, const Progress& progress)
+      : buses_(buses),
+        config_(config),
+        progress_(progress),
+        ids_(config.gripper.ids),
+        g_(config.gripper.ranges) {}
+
+  HwCheckResult run() {
+    open_buses();
+    wake_board();
+    for (int i = 0; i < kArmJoints; ++i) check_drive(i);
+    const BoardFrames frames = await_board();
+    report_board(frames);
+    judge_board(frames);
+    check_wiring();
+    return r_;
+  }
+
+ private:
+  // what the board sent after its mode frame
+  struct BoardFrames {
+    int joints = -1, sensors = -1;  // lengths, or -1: none
+    bool joints_fd = false, sensors_fd = false;
+    double joints_after = 0.0;  // [s] after the mode frame
+    double startup_wait = 0.0;  // [s] how long it was given
+    bool have_raw = false;
+    GripperSensors raw;
+  };
+
+  void note(const std::string& m) {
+    if (r_.mismatch.empty()) r_.mismatch = m;
+  }
+
+  void open_buses() {
+    // both buses let the other's ids through, so a device on the wrong bus is heard
+    buses_.for_each([&](Transport& bus) {
+      bus.set_filter({config_.master_id, ids_.joint_state, ids_.sensors});
+    });
+    if (buses_.shared()) {
+      r_.report += "bus " + buses_.arm->name() + ": the drives and the gripper board\n";
+    } else {
+      r_.report += "buses: the drives on " + buses_.arm->name() + ", the gripper board on " +
+                   buses_.board->name() + "\n";
+    }
+  }
+
+  // the board first, as the backend's configure(): eb563df is silent until a mode frame and then
+  // sets up its Dynamixels for seconds (hw/README.md "Power-up"); the limp command before it is
+  // what its joint PD starts with
+  void wake_board() {
+    board_since_ = monotonic_now();
+    for (const CanFrame& c : encode_gripper_command(ids_, GripperCommand{}, JointTarget{}, g_)) {
+      buses_.board->send(c);
+    }
+    buses_.board->send(encode_board_mode(ids_, BoardMode::kCurrentControl));
+  }
+
+  // exit-motor-mode: a harmless ping, a drive in its menu stays there and replies
+  void check_drive(int i) {
+    const MotorConfig& m = config_.motors[i];
+    buses_.arm->send(encode_motor_special(m.id, MotorFrameKind::kExit));
+    CanFrame f;
+    const int len = await_frame(
+        buses_, *buses_.arm, config_.answer_timeout,
+        [&](const CanFrame& c) {
+          return c.id == config_.master_id && motor_reply_id(c) == int(m.id);
+        },
+        f, config_, wrong_);
+    const int want = reply_length(m.firmware);
+    char line[400];
+    std::snprintf(line, sizeof(line),
+                  "%s: firmware %s (%d-byte replies), p %s rad, v %s rad/s, kp %s, kd %s, "
+                  "t %s N m (reply %s; I_MAX %g A, KT %g N m/A, GR %g); seen: %s\n",
+                  device_name(config_, i).c_str(), to_string(m.firmware), want,
+                  range_text(m.ranges.p).c_str(), range_text(m.ranges.v).c_str(),
+                  range_text(m.ranges.kp).c_str(), range_text(m.ranges.kd).c_str(),
+                  range_text(m.ranges.t).c_str(), range_text(m.ranges.t_reply).c_str(),
+                  m.flash.i_max, m.flash.kt, m.flash.gr,
+                  len < 0 ? "no reply" : reply_text(f, m).c_str());
+    r_.report += line;
+    if (len < 0) {
+      note(device_name(config_, i) + " did not answer within " +
+           std::to_string(static_cast<int>(config_.answer_timeout * 1e3)) +
+           " ms; fix: check its power, wiring and CAN id (hw/README.md \"Bring-up\")");
+    } else if (len != want) {
+      note(device_name(config_, i) + " replies with " + std::to_string(len) +
+           " bytes but hw.drive_firmware names " + to_string(m.firmware) + " (" +
+           std::to_string(want) + " bytes); fix: set j" + std::to_string(i + 1) +
+           "'s version to the firmware it runs (6 bytes: 90061ee or 63b3d11, 7: 08bfade)");
+    }
+  }
+
+  BoardFrames await_board() {
+    BoardFrames b;
+    CanFrame f;
+    b.startup_wait = board_startup_timeout(config_);
+    auto is_joints = [&](const CanFrame& c) { return c.id == ids_.joint_state; };
+    b.joints =
+        await_frame(buses_, *buses_.board, board_since_ + config_.answer_timeout - monotonic_now(),
+                    is_joints, f, config_, wrong_);
+    if (b.joints < 0) {
+      if (progress_) {
+        char buf[240];
+        std::snprintf(buf, sizeof(buf),
+                      "%s: waiting up to %.1f s for the gripper board's start-up (mode frame "
+                      "sent; eb563df sets up its Dynamixels for about %.1f s before it streams)",
+                      buses_.board->name().c_str(), b.startup_wait, config_.gripper.startup);
+        progress_(buf);
+      }
+      b.joints = await_frame(buses_, *buses_.board, board_since_ + b.startup_wait - monotonic_now(),
+                             is_joints, f, config_, wrong_);
+    }
+    b.joints_after = monotonic_now() - board_since_;
+    b.joints_fd = b.joints >= 0 && f.fd();
+    // the sensor frame follows the joint state on the same timer tick
+    b.sensors = await_frame(
+        buses_, *buses_.board, config_.answer_timeout + 2.0 / config_.gripper.state_hz,
+        [&](const CanFrame& c) { return c.id == ids_.sensors; }, f, config_, wrong_);
+    b.sensors_fd = b.sensors >= 0 && f.fd();
+    DecodeStats unused;
+    b.have_raw = b.sensors == kBoardFrameBytes && b.sensors_fd &&
+                 decode_gripper_sensors(f, ids_, g_, b.raw, unused) == DecodeResult::kOk;
+    return b;
+  }
+
+  void report_board(const BoardFrames& b) {
+    const std::string joints =
+        b.joints < 0 ? "none" : std::to_string(b.joints) + (b.joints_fd ? " FD" : "");
+    const std::string sensors =
+        b.sensors < 0 ? "none" : std::to_string(b.sensors) + (b.sensors_fd ? " FD" : "");
+    const std::string streaming =
+        b.joints < 0 ? ""
+                     : " (streaming " + seconds_text(b.joints_after) + " after the mode frame)";
+    char line[600];
+    std::snprintf(line, sizeof(line),
+                  "gripper board: firmware eb563df, commands on %u/%u, mode on %u, state on %u and "
+                  "%u (FD, 48 bytes), p %s rad, v %s rad/s, kp %s, kd %s, t %s N m, wrist bus %s; "
+                  "seen: joints %s, sensors %s%s\n",
+                  unsigned(ids_.left_command), unsigned(ids_.right_command), unsigned(ids_.mode),
+                  unsigned(ids_.joint_state), unsigned(ids_.sensors), range_text(g_.p).c_str(),
+                  range_text(g_.v).c_str(), range_text(g_.kp).c_str(), range_text(g_.kd).c_str(),
+                  range_text(g_.t).c_str(), config_.gripper.wrist_bus ? "on" : "off",
+                  joints.c_str(), sensors.c_str(), streaming.c_str());
+    r_.report += line;
+    if (b.have_raw) r_.report += "gripper board sensors: " + extras_text(b.raw) + "\n";
+  }
+
+  void judge_board(const BoardFrames& b) {
+    const std::string js = std::to_string(ids_.joint_state), ss = std::to_string(ids_.sensors);
+    if (b.joints < 0 && b.sensors < 0) {
+      note("gripper board (CAN id " + js + ") sent no state frame (ids " + js + ", " + ss +
+           ") within " + seconds_text(b.startup_wait) + " of its mode frame (id " +
+           std::to_string(ids_.mode) +
+           "); fix: check its power, wiring and FD bit rates (1 and 5 Mbit/s), and that it runs "
+           "eb563df, which streams only after the mode frame and its Dynamixel start-up "
+           "(hw.board_startup; hw/README.md \"Bring-up\")");
+    } else if (b.joints < 0 || b.sensors < 0) {
+      note(std::string("gripper board sent ") +
+           (b.joints < 0 ? "sensor frames (id " + ss + ") but no joint state (id " + js + ")"
+                         : "its joint state (id " + js + ") but no sensor frame (id " + ss + ")") +
+           "; fix: eb563df sends both on every tick of its state timer: check that it runs that "
+           "version (hw/README.md \"Bring-up\")");
+    } else if (b.joints != kBoardFrameBytes || !b.joints_fd || b.sensors != kBoardFrameBytes ||
+               !b.sensors_fd) {
+      note("gripper board: its state frames on ids " + js + " and " + ss +
+           " are not the FD 48-byte frames eb563df sends; fix: flash "
+           "that version, or check that the board's interface is up with fd on (hw/README.md)");
+    }
+  }
+
+  // what is still pending: a board joined to the arm's bus has sent its state there by now
+  void check_wiring() {
+    CanFrame f;
+    await_frame(
+        buses_, *buses_.arm, 0.0, [](const CanFrame&) { return false; }, f, config_, wrong_);
+    if (wrong_.board_on_arm + wrong_.drives_on_board == 0) return;
+    char line[400];
+    std::snprintf(line, sizeof(line),
+                  "wrong bus: %d gripper board frames on the arm bus %s, %d drive replies on the "
+                  "board bus %s\n",
+                  wrong_.board_on_arm, buses_.arm->name().c_str(), wrong_.drives_on_board,
+                  buses_.board->name().c_str());
+    r_.report += line;
+    // it explains every silence above, so it is the line to act on
+    const bool board_on_arm = wrong_.board_on_arm > 0;
+    r_.mismatch =
+        std::string(board_on_arm ? "gripper board heard on the arm bus "
+                                 : "drive replies heard on the board bus ") +
+        (board_on_arm ? buses_.arm->name() : buses_.board->name()) +
+        ": the buses are joined or swapped; fix: wire the drives and the board to separate "
+        "interfaces and give the board's to --board-iface/--board-transport (hw/README.md "
+        "\"Buses and ids\")";
+  }
+
+  const BusPair& buses_;
+  const CanConfig& config_;
+  const Progress& progress_;
+  const BoardIds& ids_;
+  const GripperRanges& g_;
+  HwCheckResult r_;
+  Misrouted wrong_;
+  double board_since_ = 0.0;
+};
+
 }  // namespace
 
 HwCheckResult hw_check(Transport& transport, const CanConfig& config, const Progress& progress) {
@@ -109,155 +318,7 @@ HwCheckResult hw_check(Transport& transport, const CanConfig& config, const Prog
 
 HwCheckResult hw_check(const BusPair& buses, const CanConfig& config, const Progress& progress) {
   check_can_config(config);
-  HwCheckResult r;
-  const BoardIds& ids = config.gripper.ids;
-  const GripperRanges& g = config.gripper.ranges;
-  // both buses let the other's ids through, so a device on the wrong bus is heard
-  buses.for_each([&](Transport& bus) {
-    bus.set_filter({config.master_id, ids.joint_state, ids.sensors});
-  });
-  auto note = [&](const std::string& m) {
-    if (r.mismatch.empty()) r.mismatch = m;
-  };
-  if (buses.shared()) {
-    r.report += "bus ";
-    r.report += buses.arm->name() + ": the drives and the gripper board\n";
-  } else {
-    r.report += "buses: the drives on ";
-    r.report += buses.arm->name() + ", the gripper board on " + buses.board->name() + "\n";
-  }
-  // the board first, as the backend's configure(): eb563df is silent until a mode frame and then
-  // sets up its Dynamixels for seconds (hw/README.md "Power-up"); the limp command before it is
-  // what its joint PD starts with
-  const double board_since = monotonic_now();
-  for (const CanFrame& c : encode_gripper_command(ids, GripperCommand{}, JointTarget{}, g)) {
-    buses.board->send(c);
-  }
-  buses.board->send(encode_board_mode(ids, BoardMode::kCurrentControl));
-  Misrouted wrong;
-  for (int i = 0; i < kArmJoints; ++i) {
-    const MotorConfig& m = config.motors[i];
-    // exit-motor-mode: a harmless ping, a drive in its menu stays there and replies
-    buses.arm->send(encode_motor_special(m.id, MotorFrameKind::kExit));
-    CanFrame f;
-    const int len = await_frame(
-        buses, *buses.arm, config.answer_timeout,
-        [&](const CanFrame& c) {
-          return c.id == config.master_id && motor_reply_id(c) == int(m.id);
-        },
-        f, config, wrong);
-    const int want = reply_length(m.firmware);
-    char line[400];
-    std::snprintf(line, sizeof(line),
-                  "%s: firmware %s (%d-byte replies), p %s rad, v %s rad/s, kp %s, kd %s, "
-                  "t %s N m (reply %s; I_MAX %g A, KT %g N m/A, GR %g); seen: %s\n",
-                  device_name(config, i).c_str(), to_string(m.firmware), want,
-                  range_text(m.ranges.p).c_str(), range_text(m.ranges.v).c_str(),
-                  range_text(m.ranges.kp).c_str(), range_text(m.ranges.kd).c_str(),
-                  range_text(m.ranges.t).c_str(), range_text(m.ranges.t_reply).c_str(),
-                  m.flash.i_max, m.flash.kt, m.flash.gr,
-                  len < 0 ? "no reply" : reply_text(f, m).c_str());
-    r.report += line;
-    if (len < 0) {
-      note(device_name(config, i) + " did not answer within " +
-           std::to_string(static_cast<int>(config.answer_timeout * 1e3)) +
-           " ms; fix: check its power, wiring and CAN id (hw/README.md \"Bring-up\")");
-    } else if (len != want) {
-      note(device_name(config, i) + " replies with " + std::to_string(len) +
-           " bytes but hw.drive_firmware names " + to_string(m.firmware) + " (" +
-           std::to_string(want) + " bytes); fix: set j" + std::to_string(i + 1) +
-           "'s version to the firmware it runs (6 bytes: 90061ee or 63b3d11, 7: 08bfade)");
-    }
-  }
-  CanFrame f;
-  const double startup_wait = board_startup_timeout(config);
-  auto is_joints = [&](const CanFrame& c) { return c.id == ids.joint_state; };
-  int joints =
-      await_frame(buses, *buses.board, board_since + config.answer_timeout - monotonic_now(),
-                  is_joints, f, config, wrong);
-  if (joints < 0) {
-    if (progress) {
-      char buf[240];
-      std::snprintf(buf, sizeof(buf),
-                    "%s: waiting up to %.1f s for the gripper board's start-up (mode frame sent; "
-                    "eb563df sets up its Dynamixels for about %.1f s before it streams)",
-                    buses.board->name().c_str(), startup_wait, config.gripper.startup);
-      progress(buf);
-    }
-    joints = await_frame(buses, *buses.board, board_since + startup_wait - monotonic_now(),
-                         is_joints, f, config, wrong);
-  }
-  const double joints_after = monotonic_now() - board_since;
-  const bool joints_fd = joints >= 0 && f.fd();
-  // the sensor frame follows the joint state on the same timer tick
-  const int sensors = await_frame(
-      buses, *buses.board, config.answer_timeout + 2.0 / config.gripper.state_hz,
-      [&](const CanFrame& c) { return c.id == ids.sensors; }, f, config, wrong);
-  const bool sensors_fd = sensors >= 0 && f.fd();
-  GripperSensors raw;
-  DecodeStats unused;
-  const bool have_raw = sensors == kBoardFrameBytes && sensors_fd &&
-                        decode_gripper_sensors(f, ids, g, raw, unused) == DecodeResult::kOk;
-  char line[600];
-  std::snprintf(
-      line, sizeof(line),
-      "gripper board: firmware eb563df, commands on %u/%u, mode on %u, state on %u and "
-      "%u (FD, 48 bytes), p %s rad, v %s rad/s, kp %s, kd %s, t %s N m, wrist bus %s; "
-      "seen: joints %s, sensors %s%s\n",
-      unsigned(ids.left_command), unsigned(ids.right_command), unsigned(ids.mode),
-      unsigned(ids.joint_state), unsigned(ids.sensors), range_text(g.p).c_str(),
-      range_text(g.v).c_str(), range_text(g.kp).c_str(), range_text(g.kd).c_str(),
-      range_text(g.t).c_str(), config.gripper.wrist_bus ? "on" : "off",
-      joints < 0 ? "none" : (std::to_string(joints) + (joints_fd ? " FD" : "")).c_str(),
-      sensors < 0 ? "none" : (std::to_string(sensors) + (sensors_fd ? " FD" : "")).c_str(),
-      joints < 0
-          ? ""
-          : (" (streaming " + seconds_text(joints_after) + " after the mode frame)").c_str());
-  r.report += line;
-  if (have_raw) r.report += "gripper board sensors: " + extras_text(raw) + "\n";
-  if (joints < 0 && sensors < 0) {
-    note("gripper board (CAN id " + std::to_string(ids.joint_state) +
-         ") sent no state frame (ids " + std::to_string(ids.joint_state) + ", " +
-         std::to_string(ids.sensors) + ") within " + seconds_text(startup_wait) +
-         " of its mode frame (id " + std::to_string(ids.mode) +
-         "); fix: check its power, wiring and FD bit rates (1 and 5 Mbit/s), and that it runs "
-         "eb563df, which streams only after the mode frame and its Dynamixel start-up "
-         "(hw.board_startup; hw/README.md \"Bring-up\")");
-  } else if (joints < 0 || sensors < 0) {
-    note(std::string("gripper board sent ") +
-         (joints < 0 ? "sensor frames (id " + std::to_string(ids.sensors) +
-                           ") but no joint state (id " + std::to_string(ids.joint_state) + ")"
-                     : "its joint state (id " + std::to_string(ids.joint_state) +
-                           ") but no sensor frame (id " + std::to_string(ids.sensors) + ")") +
-         "; fix: eb563df sends both on every tick of its state timer: check that it runs that "
-         "version (hw/README.md \"Bring-up\")");
-  } else if (joints != kBoardFrameBytes || !joints_fd || sensors != kBoardFrameBytes ||
-             !sensors_fd) {
-    note("gripper board: its state frames on ids " + std::to_string(ids.joint_state) + " and " +
-         std::to_string(ids.sensors) +
-         " are not the FD 48-byte frames eb563df sends; fix: flash "
-         "that version, or check that the board's interface is up with fd on (hw/README.md)");
-  }
-  // what is still pending: a board joined to the arm's bus has sent its state there by now
-  await_frame(
-      buses, *buses.arm, 0.0, [](const CanFrame&) { return false; }, f, config, wrong);
-  if (wrong.board_on_arm + wrong.drives_on_board > 0) {
-    std::snprintf(line, sizeof(line),
-                  "wrong bus: %d gripper board frames on the arm bus %s, %d drive replies on the "
-                  "board bus %s\n",
-                  wrong.board_on_arm, buses.arm->name().c_str(), wrong.drives_on_board,
-                  buses.board->name().c_str());
-    r.report += line;
-    // it explains every silence above, so it is the line to act on
-    r.mismatch =
-        std::string(wrong.board_on_arm > 0 ? "gripper board heard on the arm bus "
-                                           : "drive replies heard on the board bus ") +
-        (wrong.board_on_arm > 0 ? buses.arm->name() : buses.board->name()) +
-        ": the buses are joined or swapped; fix: wire the drives and the board to separate "
-        "interfaces and give the board's to --board-iface/--board-transport (hw/README.md "
-        "\"Buses and ids\")";
-  }
-  return r;
+  return HwCheck(buses, config, progress).run();
 }
 
 }  // namespace rg::hw

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/sweep_body.h"
 #include "scenario/scenario_loader.h"
 #include "study/bandwidth_study.h"
 
@@ -36,22 +37,16 @@ void add_bandwidth_command(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1e6));
   cmd->callback([args, &exit_code] {
-    Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
-    s.grid.step = args->sweep.step;
+    const Scenario s = sweep_scenario(args->scenario, args->sweep.step);
     BandwidthOptions o = args->study;
-    o.grid.scenario_name = args->scenario.scenario;
-    o.grid.controllers = split_list(args->sweep.controllers, "--controllers");
-    o.grid.jobs = args->sweep.jobs;
-    o.grid.out_dir = args->sweep.out;
-    o.grid.progress = !args->sweep.quiet;
+    o.grid = sweep_grid_options(args->scenario, args->sweep.controllers, args->sweep.jobs,
+                                args->sweep.out, args->sweep.quiet);
     const BandwidthReport report = run_bandwidth_study(s, o);
     print_bandwidth_table(stdout, report);
-    std::printf("speed: %d trials in %.1f s wall (%d resumed), %d jobs\n", report.trials_run,
-                report.wall_s, report.trials_resumed, o.grid.jobs);
-    std::printf(
-        "wrote %s/{bandwidth.csv,bandwidth.json,bandwidth.png,bandwidth.svg} and one grid "
-        "study per variant\n",
-        o.grid.out_dir.c_str());
+    print_sweep_footer(report.trials_run, report.wall_s, report.trials_resumed, o.grid.jobs,
+                       o.grid.out_dir,
+                       "{bandwidth.csv,bandwidth.json,bandwidth.png,bandwidth.svg} and one grid "
+                       "study per variant");
     exit_code = 0;
   });
 }

@@ -4,6 +4,7 @@
 // escapes to main(), which prints it as one line and exits with 2.
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,19 @@ void add_sweep_options(CLI::App* cmd, SweepArgs& args, const std::string& defaul
 // model's scene file (resolved as the model builder does; "" when it does not resolve).
 std::vector<std::string> scenario_inputs(const std::string& scenario_path,
                                          const std::string& model_scene);
+// --transport, --iface, --board-transport, --board-iface: the drives' bus and the gripper board's
+// own (empty: the drives'), for the side that listens (`emulate`, the robot) or the side that
+// connects (`hw-check`, `run --backend=can`); `prefix` starts each help line (run's
+// "--backend=can: "). The four options, in that order.
+enum class BusSide { kRobot, kController };
+struct BusFields {
+  std::string* transport;
+  std::string* iface;
+  std::string* board_transport;
+  std::string* board_iface;
+};
+std::array<CLI::Option*, 4> add_bus_options(CLI::App* cmd, const BusFields& fields, BusSide side,
+                                            const std::string& prefix = "");
 // "a, b,c" -> {a, b, c} (scenario/list_value.h); a bad entry is a ConfigError naming `flag`
 std::vector<std::string> split_list(const std::string& text, const std::string& flag);
 

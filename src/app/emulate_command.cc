@@ -114,15 +114,8 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "emulate", "play the robot's CAN side (MIT drives, gripper board) from the simulation");
   add_scenario_options(cmd, args->scenario, true);
-  cmd->add_option("--transport", args->transport,
-                  "udp:HOST:PORT to listen on, HOST a numeric IPv4 address (udp+resolve:NAME:PORT "
-                  "looks a name up), or can:IFACE");
-  cmd->add_option("--iface", args->iface, "SocketCAN interface, e.g. vcan0");
-  cmd->add_option("--board-transport", args->board_transport,
-                  "the gripper board's own bus, udp:HOST:PORT or can:IFACE (default: the "
-                  "drives' bus)");
-  cmd->add_option("--board-iface", args->board_iface,
-                  "the gripper board's own SocketCAN interface, e.g. vcan1");
+  add_bus_options(cmd, {&args->transport, &args->iface, &args->board_transport, &args->board_iface},
+                  BusSide::kRobot);
   cmd->add_option("--duration", args->duration,
                   "stop after this many seconds (default: until Ctrl-C)")
       ->check(CLI::Range(0.0, 1e7));

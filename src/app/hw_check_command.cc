@@ -54,13 +54,8 @@ void add_hw_check_command(CLI::App& app, int& exit_code) {
       "mismatch");
   add_scenario_options(cmd, args->scenario, true);
   cmd->add_option("--backend", args->backend, "can (the only one with devices to check)");
-  cmd->add_option("--transport", args->transport, "udp:HOST:PORT (the emulator) or can:IFACE");
-  cmd->add_option("--iface", args->iface, "SocketCAN interface, e.g. can0");
-  cmd->add_option("--board-transport", args->board_transport,
-                  "the gripper board's own bus, udp:HOST:PORT or can:IFACE (default: the "
-                  "drives' bus)");
-  cmd->add_option("--board-iface", args->board_iface,
-                  "the gripper board's own SocketCAN interface, e.g. can1");
+  add_bus_options(cmd, {&args->transport, &args->iface, &args->board_transport, &args->board_iface},
+                  BusSide::kController);
   cmd->callback([args, &exit_code] { exit_code = run_hw_check(*args); });
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/sweep_body.h"
 #include "core/error.h"
 #include "scenario/scenario_loader.h"
 #include "study/probability_study.h"
@@ -57,24 +58,18 @@ void add_prob_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--surface-friction", args->surface_friction,
                   "scene.surface_friction drawn per repeat in LO:HI (default 0.3:0.5)");
   cmd->callback([args, &exit_code] {
-    Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
-    s.grid.step = args->sweep.step;
+    const Scenario s = sweep_scenario(args->scenario, args->sweep.step);
     ProbabilityOptions o = args->study;
     o.finger_friction = parse_range(args->friction, "--friction");
     o.surface_friction = parse_range(args->surface_friction, "--surface-friction");
-    o.grid.scenario_name = args->scenario.scenario;
-    o.grid.controllers = split_list(args->sweep.controllers, "--controllers");
-    o.grid.jobs = args->sweep.jobs;
-    o.grid.out_dir = args->sweep.out;
-    o.grid.progress = !args->sweep.quiet;
+    o.grid = sweep_grid_options(args->scenario, args->sweep.controllers, args->sweep.jobs,
+                                args->sweep.out, args->sweep.quiet);
     const ProbabilityReport report = run_probability_study(s, o);
     print_probability_table(stdout, report);
-    std::printf("speed: %d trials in %.1f s wall (%d resumed), %d jobs\n", report.trials_run,
-                report.wall_s, report.trials_resumed, o.grid.jobs);
-    std::printf(
-        "wrote %s/{prob_cells.csv,prob_summary.json,prob.png,prob.svg} and "
-        "repeat_RR/ per repeat\n",
-        o.grid.out_dir.c_str());
+    print_sweep_footer(report.trials_run, report.wall_s, report.trials_resumed, o.grid.jobs,
+                       o.grid.out_dir,
+                       "{prob_cells.csv,prob_summary.json,prob.png,prob.svg} and repeat_RR/ per "
+                       "repeat");
     exit_code = 0;
   });
 }

@@ -134,19 +134,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "replay one trial of the grid study in DIR (its scenario.yaml) exactly");
   cmd->add_option("--cell", args->cell, "--from: the cell, IX,IY as in trials.csv's ix, iy");
   cmd->add_option("--controller", args->controller, "--from: baseline | partial | full");
-  auto* transport =
-      cmd->add_option("--transport", args->can.transport,
-                      "--backend=can: udp:HOST:PORT of the emulator (HOST numeric IPv4; "
-                      "udp+resolve:NAME:PORT looks a name up)");
-  auto* iface =
-      cmd->add_option("--iface", args->can.iface, "--backend=can: SocketCAN interface, e.g. can0");
-  auto* board_transport = cmd->add_option(
-      "--board-transport", args->can.board_transport,
-      "--backend=can: the gripper board's own bus, udp:HOST:PORT or can:IFACE (default: the "
-      "drives' bus)");
-  auto* board_iface =
-      cmd->add_option("--board-iface", args->can.board_iface,
-                      "--backend=can: the gripper board's own SocketCAN interface, e.g. can1");
+  const std::array<CLI::Option*, 4> bus = add_bus_options(
+      cmd,
+      {&args->can.transport, &args->can.iface, &args->can.board_transport, &args->can.board_iface},
+      BusSide::kController, "--backend=can: ");
   auto* realtime =
       cmd->add_option("--realtime", args->can.realtime, "--backend=can: mlockall + SCHED_FIFO")
           ->check(CLI::IsMember({"enforce", "ignore"}));
@@ -168,11 +159,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "deterministic, so a difference is a bug). --set and --scenario are refused with --from\n"
       "(the study's scenario is what is replayed). Exit 1 also for a simulation fault, as\n"
       "without --from.");
-  cmd->callback([args, &exit_code, transport, iface, board_transport, board_iface, realtime,
-                 watchdog, records] {
+  cmd->callback([args, &exit_code, bus, realtime, watchdog, records] {
     // an option of the CAN backend with the sim backend would be ignored without a word
-    for (const CLI::Option* o :
-         {transport, iface, board_transport, board_iface, realtime, watchdog, records}) {
+    for (const CLI::Option* o : {bus[0], bus[1], bus[2], bus[3], realtime, watchdog, records}) {
       if (o->count() > 0 && args->backend != "can") {
         throw ConfigError(o->get_name() + ": only with --backend=can; fix: add --backend=can or " +
                           "drop " + o->get_name());

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/sweep_body.h"
 #include "scenario/scenario_loader.h"
 #include "study/tune_study.h"
 
@@ -45,19 +46,15 @@ void add_tune_command(CLI::App& app, int& exit_code) {
   cmd->callback([args, &exit_code] {
     Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
     TuneOptions o = args->study;
-    o.output_step = s.grid.step;
+    o.output_step = s.grid.step;  // tuned.yaml keeps the scenario's own grid
     s.grid.step = args->step;
     o.params = split_list(args->params, "--params");
-    o.grid.scenario_name = args->scenario.scenario;
-    o.grid.jobs = args->jobs;
-    o.grid.out_dir = args->out;
-    o.grid.progress = !args->quiet;
+    o.grid = sweep_grid_options(args->scenario, "", args->jobs, args->out, args->quiet);
     const TuneReport report = run_tune_study(s, o);
     print_tune_report(stdout, report);
-    std::printf("speed: %d trials in %.1f s wall (%d resumed), %d jobs\n", report.trials_run,
-                report.wall_s, report.trials_resumed, o.grid.jobs);
-    std::printf("wrote %s/{tuned.yaml,tune.csv,tune.json,tune.png,tune.svg} and evals/\n",
-                o.grid.out_dir.c_str());
+    print_sweep_footer(report.trials_run, report.wall_s, report.trials_resumed, o.grid.jobs,
+                       o.grid.out_dir,
+                       "{tuned.yaml,tune.csv,tune.json,tune.png,tune.svg} and evals/");
     exit_code = 0;
   });
 }

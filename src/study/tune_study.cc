@@ -181,78 +181,90 @@ const std::vector<std::string>& table_one_keys() {
   return keys;
 }
 
-TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
-  const std::vector<TuneParam> params = make_params(s, o);
-  const int n = static_cast<int>(params.size());
-  nlopt::algorithm algorithm;
+namespace {
+
+nlopt::algorithm tune_algorithm(const TuneOptions& o, int params) {
   if (o.algorithm == "bobyqa") {
-    algorithm = nlopt::LN_BOBYQA;
-    if (n < 2) {
+    if (params < 2) {
       throw ConfigError(
           "--params: BOBYQA needs at least 2 parameters; fix: name another or use "
           "--algorithm crs2");
     }
-  } else if (o.algorithm == "crs2") {
-    algorithm = nlopt::GN_CRS2_LM;
-  } else {
-    throw ConfigError("--algorithm " + printable(o.algorithm) + ": unknown; fix: bobyqa or crs2");
+    return nlopt::LN_BOBYQA;
   }
-  controller_kind(o.controller);  // an unknown name is refused here
-  const int cells = static_cast<int>(GridCells(s.grid).size());
+  if (o.algorithm == "crs2") return nlopt::GN_CRS2_LM;
+  throw ConfigError("--algorithm " + printable(o.algorithm) + ": unknown; fix: bobyqa or crs2");
+}
+
+// how many grid studies the trial budget pays for (each is one trial per cell)
+int evaluations_in_budget(const TuneOptions& o, int cells) {
   const int max_evals = o.budget / std::max(1, cells);
   if (max_evals < 1) {
     throw ConfigError("--budget " + std::to_string(o.budget) + ": one evaluation is " +
                       std::to_string(cells) + " trials (the grid's cells); fix: --budget " +
                       std::to_string(cells) + " or more");
   }
-  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kTune);
-  std::vector<double> start;
-  for (const TuneParam& p : params) start.push_back(std::stod(g4(p.start)));
-  with_values(s, params, start);  // validated before the first trial
+  return max_evals;
+}
 
-  TuneReport report;
-  report.params = params;
-  report.trials_per_eval = cells;
-  GridStudyOptions grid = o.grid;
-  grid.controllers = {o.controller};
-  grid.out_dir = (std::filesystem::path(o.grid.out_dir) / "evals").string();
-  std::map<std::string, std::size_t> cache;  // rounded values -> eval
-  std::exception_ptr failure;
-  const auto t0 = std::chrono::steady_clock::now();
+// One evaluation is one grid study of the controller with the parameters' values; a repeated
+// point (to 4 digits) is answered from the cache, and the budget ends the search.
+class TuneEvaluator {
+ public:
+  TuneEvaluator(const Scenario& s, const TuneOptions& o, const std::vector<TuneParam>& params,
+                int max_evals, TuneReport& report)
+      : s_(s), params_(params), max_evals_(max_evals), report_(report), grid_(o.grid) {
+    grid_.controllers = {o.controller};
+    grid_.out_dir = (std::filesystem::path(o.grid.out_dir) / "evals").string();
+  }
 
-  auto evaluate = [&](const std::vector<double>& values) -> double {
+  double operator()(const std::vector<double>& values) {
     std::string key;
     for (double v : values) key += g4(v) + ",";
-    if (auto it = cache.find(key); it != cache.end()) return report.evals[it->second].area_mm2;
-    if (static_cast<int>(report.evals.size()) >= max_evals) throw nlopt::forced_stop();
+    if (auto it = cache_.find(key); it != cache_.end()) return report_.evals[it->second].area_mm2;
+    if (static_cast<int>(report_.evals.size()) >= max_evals_) throw nlopt::forced_stop();
     char name[32];
-    std::snprintf(name, sizeof(name), "eval_%03zu", report.evals.size());
-    const GridStudyReport g = run_sweep_variant({name, with_values(s, params, values)}, grid);
+    std::snprintf(name, sizeof(name), "eval_%03zu", report_.evals.size());
+    const GridStudyReport g = run_sweep_variant({name, with_values(s_, params_, values)}, grid_);
     const ControllerSummary& c = g.summary.controllers.front();
-    report.evals.push_back({name, values, c.area_mm2, c.successes});
-    report.trials_run += g.trials_run;
-    report.trials_resumed += g.trials_resumed;
-    cache[key] = report.evals.size() - 1;
+    report_.evals.push_back({name, values, c.area_mm2, c.successes});
+    report_.trials_run += g.trials_run;
+    report_.trials_resumed += g.trials_resumed;
+    cache_[key] = report_.evals.size() - 1;
     // only a strictly larger area replaces the best: ties keep the earlier (Table I first)
-    if (c.area_mm2 > report.evals[report.best].area_mm2) {
-      report.best = static_cast<int>(report.evals.size()) - 1;
+    if (c.area_mm2 > report_.evals[report_.best].area_mm2) {
+      report_.best = static_cast<int>(report_.evals.size()) - 1;
     }
     return c.area_mm2;
-  };
-  evaluate(start);  // the scenario's own values: the reference every result is compared to
+  }
 
-  nlopt::srand(s.seed);  // CRS2's random population, fixed by the scenario's seed
-  nlopt::opt opt(algorithm, static_cast<unsigned>(n));
+ private:
+  const Scenario& s_;
+  const std::vector<TuneParam>& params_;
+  const int max_evals_;
+  TuneReport& report_;
+  GridStudyOptions grid_;
+  std::map<std::string, std::size_t> cache_;  // rounded values -> eval
+};
+
+// NLopt over the unit cube from `start`; the reason it stopped. An evaluation's own error
+// (not NLopt's bare "nlopt failure") is rethrown.
+std::string optimize(nlopt::algorithm algorithm, const std::vector<TuneParam>& params,
+                     const std::vector<double>& start, int max_evals, std::uint64_t seed,
+                     TuneEvaluator& evaluate) {
+  const auto n = static_cast<unsigned>(params.size());
+  nlopt::srand(seed);  // CRS2's random population, fixed by the scenario's seed
+  nlopt::opt opt(algorithm, n);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
-  opt.set_maxeval(50 * max_evals + 100);  // the budget is counted in evaluate(); a safety net
+  opt.set_maxeval(50 * max_evals + 100);  // the budget is counted by the evaluator; a safety net
   opt.set_xtol_abs(1e-3);
   if (algorithm == nlopt::LN_BOBYQA) opt.set_initial_step(0.25);
   struct Context {
     const std::vector<TuneParam>* params;
-    decltype(evaluate)* eval;
-    std::exception_ptr* failure;
-  } context{&params, &evaluate, &failure};
+    TuneEvaluator* eval;
+    std::exception_ptr failure;
+  } context{&params, &evaluate, nullptr};
   opt.set_max_objective(
       [](unsigned dims, const double* x, double*, void* data) -> double {
         auto* c = static_cast<Context*>(data);
@@ -264,7 +276,7 @@ TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
           throw;
         } catch (...) {
           // NLopt would turn it into a bare "nlopt failure": keep it and stop
-          *c->failure = std::current_exception();
+          c->failure = std::current_exception();
           throw nlopt::forced_stop();
         }
       },
@@ -272,24 +284,50 @@ TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
   std::vector<double> x;
   for (std::size_t i = 0; i < params.size(); ++i) x.push_back(to_unit(params[i], start[i]));
   double best_value = 0.0;
+  std::string reason;
   try {
-    const nlopt::result result = opt.optimize(x, best_value);
-    report.stop_reason = result == nlopt::MAXEVAL_REACHED ? "maxeval" : "converged";
+    reason = opt.optimize(x, best_value) == nlopt::MAXEVAL_REACHED ? "maxeval" : "converged";
   } catch (const nlopt::forced_stop&) {
-    report.stop_reason = "budget";
+    reason = "budget";
   } catch (const nlopt::roundoff_limited&) {
-    report.stop_reason = "roundoff_limited";
+    reason = "roundoff_limited";
   }
-  if (failure) std::rethrow_exception(failure);
-  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (context.failure) std::rethrow_exception(context.failure);
+  return reason;
+}
 
-  std::string header = "# reflexgrasp tune: " + o.controller + " controller, " + o.algorithm +
-                       ", " + std::to_string(report.evals.size()) + " evaluations on the " +
-                       g4(s.grid.step * 1e3) + " mm grid of " + o.grid.scenario_name + "\n" +
-                       "# area " + area_text(report.evals[report.best].area_mm2) + " mm2 (start " +
-                       area_text(report.evals.front().area_mm2) +
-                       " mm2); every other key as given\n";
-  write_outputs(report, s, o, header);
+std::string tune_header(const TuneReport& report, const Scenario& s, const TuneOptions& o) {
+  return "# reflexgrasp tune: " + o.controller + " controller, " + o.algorithm + ", " +
+         std::to_string(report.evals.size()) + " evaluations on the " + g4(s.grid.step * 1e3) +
+         " mm grid of " + o.grid.scenario_name + "\n" + "# area " +
+         area_text(report.evals[report.best].area_mm2) + " mm2 (start " +
+         area_text(report.evals.front().area_mm2) + " mm2); every other key as given\n";
+}
+
+}  // namespace
+
+// The stages of a tune: its parameters, algorithm and budget checked, the start (the scenario's
+// own values) evaluated as the reference, the search, then the outputs.
+TuneReport run_tune_study(const Scenario& s, const TuneOptions& o) {
+  const std::vector<TuneParam> params = make_params(s, o);
+  const nlopt::algorithm algorithm = tune_algorithm(o, static_cast<int>(params.size()));
+  controller_kind(o.controller);  // an unknown name is refused here
+  const int cells = static_cast<int>(GridCells(s.grid).size());
+  const int max_evals = evaluations_in_budget(o, cells);
+  check_sweep_dir(o.grid.out_dir, "--out", ResultsKind::kTune);
+  std::vector<double> start;
+  for (const TuneParam& p : params) start.push_back(std::stod(g4(p.start)));
+  with_values(s, params, start);  // validated before the first trial
+
+  TuneReport report;
+  report.params = params;
+  report.trials_per_eval = cells;
+  const auto t0 = std::chrono::steady_clock::now();
+  TuneEvaluator evaluate(s, o, params, max_evals, report);
+  evaluate(start);  // the scenario's own values: the reference every result is compared to
+  report.stop_reason = optimize(algorithm, params, start, max_evals, s.seed, evaluate);
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_outputs(report, s, o, tune_header(report, s, o));
   return report;
 }
 
