@@ -69,70 +69,9 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   const GripperConfig& gc = config_.gripper;
   const bool drive_frame = f.id == config_.master_id;
   const bool board_frame = f.id == gc.ids.joint_state || f.id == gc.ids.sensors;
-  // with two buses a device speaks on its own only: anything else is a wiring fault or another
-  // controller, counted and never used
-  if (!buses_.shared() &&
-      ((drive_frame && &from != buses_.arm) || (board_frame && &from != buses_.board))) {
-    ++wrong_bus_;
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "%s frame (id %u, %s) on the %s bus %s",
-                  drive_frame ? "drive reply" : "gripper board", static_cast<unsigned>(f.id),
-                  f.fd() ? "FD" : "CAN 2.0", drive_frame ? "board" : "arm", from.name().c_str());
-    last_wrong_bus_ = buf;
-    return;
-  }
+  if (on_wrong_bus(f, from, drive_frame, board_frame)) return;
   if (drive_frame) {
-    const int id = motor_reply_id(f);
-    int motor = -1;
-    for (int i = 0; i < kArmJoints; ++i) {
-      if (static_cast<int>(config_.motors[i].id) == id) motor = i;
-    }
-    const MotorConfig& m = config_.motors[motor < 0 ? 0 : motor];
-    MotorReply reply;
-    if (decode_motor_reply(f, config_.master_id, motor < 0 ? -1 : id, m.ranges, reply, decode_) !=
-        DecodeResult::kOk) {
-      return;
-    }
-    // the drive does not clamp: past +-P_MAX its position wraps to the other end (13 rad reads
-    // as -12.0); consecutive replies differ by far less than half the range unless it wrapped
-    const double half = 0.5 * (m.ranges.p.max - m.ranges.p.min);
-    const bool p_wrapped = have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half;
-    wraps_.position += p_wrapped;
-    if (p_wrapped && pending_fault_.empty()) {
-      char buf[200];
-      std::snprintf(buf, sizeof(buf),
-                    "%s: position wrapped (%.3f -> %.3f rad at the shaft): it is past the "
-                    "drive's P_MIN..P_MAX of +-%.1f rad",
-                    device_name(config_, motor).c_str(), last_p_[motor], reply.p, half);
-      pending_fault_ = buf;
-    }
-    last_p_[motor] = reply.p;
-    have_p_[motor] = true;
-    // the torque field wraps the same way (no clamp in pack_reply): +22 N m on a +-21.84 drive
-    // reads -21.69; a wrapped value is no measurement, so it is a fault like a wrapped position.
-    // A jump to a value no torque the drive can apply wraps to is a step (reply_torque_wrapped).
-    const double t = reply.torque_field();
-    if (have_p_[motor] && std::isfinite(last_t_[motor]) &&
-        reply_torque_wrapped(last_t_[motor], t, m)) {
-      ++wraps_.drive_torque;
-      char buf[220];
-      std::snprintf(buf, sizeof(buf),
-                    "%s: reply torque wrapped (%.2f -> %.2f N m at the shaft): past the drive's "
-                    "%.2f..%.2f N m field",
-                    device_name(config_, motor).c_str(), last_t_[motor], t, m.ranges.t_reply.min,
-                    m.ranges.t_reply.max);
-      if (pending_fault_.empty()) pending_fault_ = buf;
-    }
-    last_t_[motor] = t;
-    drive_replies_[motor] = reply;
-    if (phase_ == Phase::kActive) {
-      // matched against the requests once the drain is done (match_replies)
-      replies_.receive(motor, reply, rx.stamp, use_reply());
-      return;
-    }
-    arm_[motor] = reply_to_joint(reply, m);
-    last_reply_[motor] = rx.stamp;
-    watchdog_.feed(motor, rx.stamp);
+    handle_drive_reply(rx);
   } else if (f.id == gc.ids.joint_state) {
     GripperJoints s;
     if (decode_gripper_joints(f, gc.ids, gc.ranges, s, decode_) != DecodeResult::kOk) return;
@@ -148,6 +87,83 @@ void CanBackend::handle(const RxFrame& rx, const Transport& from) {
   } else {
     decode_.record(DecodeResult::kWrongId);
   }
+}
+
+// with two buses a device speaks on its own only: anything else is a wiring fault or another
+// controller, counted and never used
+bool CanBackend::on_wrong_bus(const CanFrame& f, const Transport& from, bool drive_frame,
+                              bool board_frame) {
+  if (!buses_.shared() &&
+      ((drive_frame && &from != buses_.arm) || (board_frame && &from != buses_.board))) {
+    ++wrong_bus_;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "%s frame (id %u, %s) on the %s bus %s",
+                  drive_frame ? "drive reply" : "gripper board", static_cast<unsigned>(f.id),
+                  f.fd() ? "FD" : "CAN 2.0", drive_frame ? "board" : "arm", from.name().c_str());
+    last_wrong_bus_ = buf;
+    return true;
+  }
+  return false;
+}
+
+void CanBackend::handle_drive_reply(const RxFrame& rx) {
+  const CanFrame& f = rx.frame;
+  const int id = motor_reply_id(f);
+  int motor = -1;
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (static_cast<int>(config_.motors[i].id) == id) motor = i;
+  }
+  const MotorConfig& m = config_.motors[motor < 0 ? 0 : motor];
+  MotorReply reply;
+  if (decode_motor_reply(f, config_.master_id, motor < 0 ? -1 : id, m.ranges, reply, decode_) !=
+      DecodeResult::kOk) {
+    return;
+  }
+  check_wraps(motor, reply, m);
+  drive_replies_[motor] = reply;
+  if (phase_ == Phase::kActive) {
+    // matched against the requests once the drain is done (match_replies)
+    replies_.receive(motor, reply, rx.stamp, use_reply());
+    return;
+  }
+  arm_[motor] = reply_to_joint(reply, m);
+  last_reply_[motor] = rx.stamp;
+  watchdog_.feed(motor, rx.stamp);
+}
+
+// a wrapped position or reply torque is no measurement: the first one found is the fault
+void CanBackend::check_wraps(int motor, const MotorReply& reply, const MotorConfig& m) {
+  // the drive does not clamp: past +-P_MAX its position wraps to the other end (13 rad reads
+  // as -12.0); consecutive replies differ by far less than half the range unless it wrapped
+  const double half = 0.5 * (m.ranges.p.max - m.ranges.p.min);
+  const bool p_wrapped = have_p_[motor] && std::abs(reply.p - last_p_[motor]) > half;
+  wraps_.position += p_wrapped;
+  if (p_wrapped && pending_fault_.empty()) {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: position wrapped (%.3f -> %.3f rad at the shaft): it is past the "
+                  "drive's P_MIN..P_MAX of +-%.1f rad",
+                  device_name(config_, motor).c_str(), last_p_[motor], reply.p, half);
+    pending_fault_ = buf;
+  }
+  last_p_[motor] = reply.p;
+  have_p_[motor] = true;
+  // the torque field wraps the same way (no clamp in pack_reply): +22 N m on a +-21.84 drive
+  // reads -21.69; a wrapped value is no measurement, so it is a fault like a wrapped position.
+  // A jump to a value no torque the drive can apply wraps to is a step (reply_torque_wrapped).
+  const double t = reply.torque_field();
+  if (have_p_[motor] && std::isfinite(last_t_[motor]) &&
+      reply_torque_wrapped(last_t_[motor], t, m)) {
+    ++wraps_.drive_torque;
+    char buf[220];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: reply torque wrapped (%.2f -> %.2f N m at the shaft): past the drive's "
+                  "%.2f..%.2f N m field",
+                  device_name(config_, motor).c_str(), last_t_[motor], t, m.ranges.t_reply.min,
+                  m.ranges.t_reply.max);
+    if (pending_fault_.empty()) pending_fault_ = buf;
+  }
+  last_t_[motor] = t;
 }
 
 void CanBackend::count_board_torque_wraps(const GripperJoints& s) {

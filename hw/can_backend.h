@@ -94,6 +94,9 @@ class CanBackend final : public Backend {
   // Drains both buses; the bus that failed, or null.
   const Transport* drain();
   void handle(const RxFrame& rx, const Transport& from);
+  bool on_wrong_bus(const CanFrame& f, const Transport& from, bool drive_frame, bool board_frame);
+  void handle_drive_reply(const RxFrame& rx);
+  void check_wraps(int motor, const MotorReply& reply, const MotorConfig& m);
   // In the loop the drives' replies are matched to the requests (hw/reply_matcher.h).
   void match_replies();
   // A board joint torque that jumped by more than half its field wrapped: counted.
