@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "bench/private_temp_dir.h"
 #include "control/arm_ik.h"
 #include "control/platform_geometry.h"
 #include "render/gl_context.h"
@@ -80,9 +81,10 @@ void BM_VideoFrame1280x720(benchmark::State& state) {
   OverlayState overlay_state;
   std::vector<unsigned char> rgb(1280 * 720 * 3);
   std::unique_ptr<VideoWriter> writer;
-  if (state.range(0))
-    writer = std::make_unique<VideoWriter>(
-        (std::filesystem::temp_directory_path() / "rg_render_bench.mp4").string(), 1280, 720, 30);
+  const bench::PrivateTempDir tmp("rg_render_bench_");
+  if (state.range(0)) {
+    writer = std::make_unique<VideoWriter>((tmp.path() / "frames.mp4").string(), 1280, 720, 30);
+  }
   for (auto _ : state) {
     renderer.update(scene.backend->data());
     overlay.fill_defaults(m, renderer.snapshot(), overlay_state);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/private_temp_dir.h"
 #include "results/peak_memory.h"
 #include "scenario/scenario_loader.h"
 #include "study/grid_study.h"
@@ -29,8 +30,8 @@ void BM_GridStudy(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   const Scenario s =
       load_scenario(std::string(RG_SOURCE_DIR) + "/scenarios/grid_cup.yaml", {"grid.step=0.1"});
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rg_study_throughput_" + std::to_string(jobs));
+  const bench::PrivateTempDir tmp("rg_study_throughput_");
+  const std::filesystem::path dir = tmp.path() / ("jobs_" + std::to_string(jobs));
   GridStudyOptions o;
   o.scenario_name = "scenarios/grid_cup.yaml";
   o.jobs = jobs;
