@@ -162,31 +162,37 @@ if(RG_BUILD_TESTS)
     set(RG_TEST_BINARIES ${RG_TEST_BINARIES} ${name} PARENT_SCOPE)
   endfunction()
 
-  # a test binary per library (docs/design.md, "Layers"): it links only what its folders may use
-  # core/ and control/ alone
-  file(GLOB RG_TESTS_CONTROL CONFIGURE_DEPENDS test/core/*_test.cc test/control/*_test.cc)
-  rg_add_tests(tests_control SOURCES ${RG_TESTS_CONTROL} LIBS rg_control)
-
-  file(GLOB RG_TESTS_SIM CONFIGURE_DEPENDS test/scenario/*_test.cc test/wire/*_test.cc
-       test/sim/*_test.cc)
-  rg_add_tests(tests_sim NEEDS_CLI SOURCES ${RG_TESTS_SIM} LIBS rg_sim)
-
-  file(GLOB RG_TESTS_HW CONFIGURE_DEPENDS test/hw/*_test.cc)
-  rg_add_tests(tests_hw NEEDS_CLI SOURCES ${RG_TESTS_HW} LIBS rg_emulator rg_study)
+  # a test binary per folder of test/ (docs/design.md, "Layers"), each linking only its layer and
+  # what is below it: tests_control needs neither MuJoCo nor GL
+  function(rg_add_test_folder folder)
+    cmake_parse_arguments(F "NEEDS_CLI" "" "LIBS" ${ARGN})
+    file(GLOB sources CONFIGURE_DEPENDS test/${folder}/*_test.cc)
+    if(F_NEEDS_CLI)
+      rg_add_tests(tests_${folder} NEEDS_CLI SOURCES ${sources} LIBS ${F_LIBS})
+    else()
+      rg_add_tests(tests_${folder} SOURCES ${sources} LIBS ${F_LIBS})
+    endif()
+    set(RG_TEST_BINARIES ${RG_TEST_BINARIES} PARENT_SCOPE)
+  endfunction()
+  rg_add_test_folder(core LIBS rg_core)
+  rg_add_test_folder(control LIBS rg_control)
+  rg_add_test_folder(scenario LIBS rg_scenario)
+  rg_add_test_folder(wire LIBS rg_wire rg_scenario)
+  rg_add_test_folder(sim NEEDS_CLI LIBS rg_sim)
+  # the video and viewer tests replay a trial and a study's cell
+  rg_add_test_folder(render NEEDS_CLI LIBS rg_render rg_study)
+  # controller_property_test checks the commands against hw/'s limiter
+  rg_add_test_folder(trial NEEDS_CLI LIBS rg_trial rg_hw)
+  rg_add_test_folder(results LIBS rg_results)
+  rg_add_test_folder(study NEEDS_CLI LIBS rg_study)
+  rg_add_test_folder(hw NEEDS_CLI LIBS rg_emulator rg_study)
 
   # the fuzz targets' bodies, without libFuzzer: test/fuzz/corpus_replay_test.cc replays the corpus
   # (the loader, the wire codecs and hw/'s UDP framing)
   file(GLOB RG_TESTS_FUZZ CONFIGURE_DEPENDS test/fuzz/*_test.cc test/fuzz/*_fuzz.cc)
   rg_add_tests(tests_fuzz SOURCES ${RG_TESTS_FUZZ} LIBS rg_hw)
 
-  # render/; the video and viewer tests replay a trial (experiment)
-  file(GLOB RG_TESTS_RENDER CONFIGURE_DEPENDS test/render/*_test.cc)
-  rg_add_tests(tests_render NEEDS_CLI SOURCES ${RG_TESTS_RENDER} LIBS rg_render rg_study)
-
-  file(GLOB RG_TESTS_EXPERIMENT CONFIGURE_DEPENDS test/experiment/*_test.cc)
-  rg_add_tests(tests_experiment NEEDS_CLI SOURCES ${RG_TESTS_EXPERIMENT} LIBS rg_study rg_hw)
-
-  # the command line from outside: only the executable
+  # the command line from outside (test/app, test/cli): only the executable
   file(GLOB RG_TESTS_APP CONFIGURE_DEPENDS test/app/*_test.cc test/cli/*_test.cc)
   rg_add_tests(tests_app NEEDS_CLI SOURCES ${RG_TESTS_APP} LIBS)
   target_compile_definitions(tests_app PRIVATE RG_SOURCE_DIR="${RG_SOURCE_DIR}")

@@ -95,15 +95,16 @@ END {
 
 # MuJoCo's API only where the table lets a folder include src/sim/ and it reads the model itself:
 # an include seen through another header (app's `info` once used mjModel via sim/scene_builder.h)
-# is no include line, so the calls are looked for (outside // comments)
+# is no include line, so the calls are looked for (outside string literals and // comments: a
+# warning's name in a test's text is data, not a call)
 mujoco_api='\bmj[a-z]*_[a-zA-Z0-9]+|\bmjt[A-Z][a-zA-Z]*|\bmj(Model|Data|Vfs)\b|\bmj[A-Z]{2,}_'
-mujoco_allowed='^(src/(sim|render|trial|study)|bench|test/(sim|render|experiment|support))/|^hw/emulator\.'
+mujoco_allowed='^(src/(sim|render|trial|study)|bench|test/(sim|render|trial|study|support))/|^hw/emulator\.'
 while IFS= read -r file; do
   [[ "$file" =~ \.(cc|h)$ ]] || continue
   [[ "$file" =~ $mujoco_allowed ]] && continue
   while IFS=: read -r ln text; do
     echo "$file:$ln: calls MuJoCo's API ($(echo "$text" | grep -oE "$mujoco_api" | head -1)); fix: ask src/sim/ for it (docs/design.md, \"Layers\")"
     broken=1
-  done < <(sed 's|//.*||' "$file" | grep -nE "$mujoco_api" || true)
+  done < <(sed -E 's/"([^"\\]|\\.)*"/""/g; s|//.*||' "$file" | grep -nE "$mujoco_api" || true)
 done < <(list_files | grep -E '^(src|hw|test|bench)/')
 exit "$broken"

@@ -1,7 +1,7 @@
 // The contact prefilter (sim/contact_prefilter.h) discards only pairs that cannot touch: the
 // separating-axis test on hand-made boxes, and whole simulations whose contacts, step by step,
 // are bitwise those of MuJoCo without it (a tumbling pile of every primitive on a table; a grasp
-// trial of the composed model is test/experiment/contact_prefilter_trial_test.cc).
+// trial of the composed model is test/trial/contact_prefilter_trial_test.cc).
 
 #include "sim/contact_prefilter.h"
 
