@@ -508,33 +508,63 @@ std::string CanBackend::fault_context(int silent) const {
   return out;
 }
 
+namespace {
+unsigned long long ull(std::uint64_t v) { return static_cast<unsigned long long>(v); }
+}  // namespace
+
 std::string CanBackend::report() const {
-  auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
-  char buf[512];
   std::string out = stats_.summary();
+  out += report_frames();
+  out += report_clamps();
+  out += report_replies();
+  if (special_guarded_ > 0) {
+    out += "\nspecial-frame guard: " + std::to_string(special_guarded_) +
+           " command(s) would have read as enter/exit/zero; sent with kd one code lower";
+  }
+  if (wraps_.total() > 0) {
+    char buf[256];
+    std::snprintf(buf, sizeof(buf),
+                  "\nwrapped fields: %llu (position %llu, drive torque %llu, board torque "
+                  "%llu)",
+                  ull(wraps_.total()), ull(wraps_.position), ull(wraps_.drive_torque),
+                  ull(wraps_.board_torque));
+    out += buf;
+  }
+  out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
+  if (unconfirmed_exits_ > 0) {
+    out += "; " + std::to_string(unconfirmed_exits_) + " device(s) did not confirm exit-motor-mode";
+  }
+  return out;
+}
+
+std::string CanBackend::report_frames() const {
+  char buf[512];
+  std::string out;
   buses_.for_each([&](const Transport& bus) {
     const TransportStats& t = bus.stats();
     const char* role = buses_.shared() ? "" : &bus == buses_.arm ? "arm " : "board ";
     std::snprintf(buf, sizeof(buf),
                   "\n%sbus %s: sent %llu, received %llu, corrupt %llu, bus errors %llu, send "
                   "errors %llu",
-                  role, bus.name().c_str(), u(t.sent), u(t.received), u(t.rejected),
-                  u(t.bus_errors), u(t.send_errors));
+                  role, bus.name().c_str(), ull(t.sent), ull(t.received), ull(t.rejected),
+                  ull(t.bus_errors), ull(t.send_errors));
     out += buf;
   });
   std::snprintf(buf, sizeof(buf),
                 "\nframes: %llu accepted, %llu rejected (wrong id %llu, wrong length %llu, out "
                 "of range %llu)",
-                u(decode_.accepted), u(decode_.rejected()), u(decode_.wrong_id),
-                u(decode_.wrong_length), u(decode_.out_of_range));
+                ull(decode_.accepted), ull(decode_.rejected()), ull(decode_.wrong_id),
+                ull(decode_.wrong_length), ull(decode_.out_of_range));
   out += buf;
   if (wrong_bus_ > 0) {
-    out += "; ";
-    out += std::to_string(wrong_bus_);
-    out += " on the wrong bus, dropped (last: " + last_wrong_bus_ + ")";
+    out += "; " + std::to_string(wrong_bus_) +
+           " on the wrong bus, dropped (last: " + last_wrong_bus_ + ")";
   }
-  out += "\nclamped command fields: ";
-  out += std::to_string(clamped_);
+  return out;
+}
+
+std::string CanBackend::report_clamps() const {
+  std::string out = "\nclamped command fields: " + std::to_string(clamped_);
   const char* sep = " (";
   for (int i = 0; i < kCommandJoints; ++i) {
     if (clamped_by_joint_[i] == 0) continue;
@@ -543,38 +573,25 @@ std::string CanBackend::report() const {
   }
   if (*sep == ',') out += ")";
   if (clamped_by_kind_.total() > 0) out += "; by field: " + clamp_counts_text(clamped_by_kind_);
-  const auto& missing_ = replies_.missing();
+  return out;
+}
+
+std::string CanBackend::report_replies() const {
+  const auto& missing_by_device = replies_.missing();
   const std::uint64_t wrong_motor = replies_.wrong_motor();
   std::uint64_t missing = 0;
-  for (std::uint64_t n : missing_) missing += n;
-  if (missing + wrong_motor > 0) {
-    out += "\nreplies: " + std::to_string(missing) + " missing";
-    const char* s2 = " (";
-    for (int i = 0; i < kDevices; ++i) {
-      if (missing_[i] == 0) continue;
-      out += s2 + device_name(config_, i) + " " + std::to_string(missing_[i]);
-      s2 = ", ";
-    }
-    if (*s2 == ',') out += ")";
-    out += ", " + std::to_string(wrong_motor) + " from the wrong motor";
-    if (wrong_motor > 0) out += " (last: " + replies_.last_wrong_motor() + ")";
+  for (std::uint64_t n : missing_by_device) missing += n;
+  if (missing + wrong_motor == 0) return "";
+  std::string out = "\nreplies: " + std::to_string(missing) + " missing";
+  const char* sep = " (";
+  for (int i = 0; i < kDevices; ++i) {
+    if (missing_by_device[i] == 0) continue;
+    out += sep + device_name(config_, i) + " " + std::to_string(missing_by_device[i]);
+    sep = ", ";
   }
-  if (special_guarded_ > 0) {
-    out += "\nspecial-frame guard: " + std::to_string(special_guarded_) +
-           " command(s) would have read as enter/exit/zero; sent with kd one code lower";
-  }
-  if (wraps_.total() > 0) {
-    std::snprintf(buf, sizeof(buf),
-                  "\nwrapped fields: %llu (position %llu, drive torque %llu, board torque "
-                  "%llu)",
-                  u(wraps_.total()), u(wraps_.position), u(wraps_.drive_torque),
-                  u(wraps_.board_torque));
-    out += buf;
-  }
-  out += "\nstop: " + (stop_reason_.empty() ? std::string("still active") : stop_reason_);
-  if (unconfirmed_exits_ > 0) {
-    out += "; " + std::to_string(unconfirmed_exits_) + " device(s) did not confirm exit-motor-mode";
-  }
+  if (*sep == ',') out += ")";
+  out += ", " + std::to_string(wrong_motor) + " from the wrong motor";
+  if (wrong_motor > 0) out += " (last: " + replies_.last_wrong_motor() + ")";
   return out;
 }
 

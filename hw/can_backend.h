@@ -117,6 +117,11 @@ class CanBackend final : public Backend {
   bool await_board(double since);
   // "; N frame(s) of a device of the other bus were heard ...: the buses are joined or swapped"
   std::string wrong_bus_text() const;
+  // the parts of report(): the buses and frames, the clamped fields, the missing replies ("" when
+  // none is missing)
+  std::string report_frames() const;
+  std::string report_clamps() const;
+  std::string report_replies() const;
   void send_gripper(const GripperCommand& g, const JointTarget& wrist);
   void send_config(const CanFrame& f, int device);
   void send_damping();

@@ -14,26 +14,113 @@
 #include "results/results_dir.h"
 #include "results/study_verdict.h"
 #include "scenario/scenario_loader.h"
+#include "study/grid_shards.h"
 #include "study/grid_study.h"
 
 namespace rg::app {
 
+namespace {
+
+struct GridArgs {
+  ScenarioArgs scenario;
+  std::string controllers;
+  int jobs = 1;
+  std::string out;
+  bool quiet = false;
+  std::string shard;
+  bool allow_large = false;
+  int videos = 0;
+  bool adaptive = false;
+  std::string expect, junit, summary_md;
+  int tolerance = 1;
+  bool force = false;
+};
+
+// The reference, the report paths and the GL context are checked before the first trial;
+// returns the reference's text ("" without --expect).
+std::string check_grid_inputs(const GridArgs& args, const Scenario& s) {
+  std::string reference_text;
+  if (!args.expect.empty()) {
+    reference_text = read_input_file(args.expect, "--expect");
+    const std::vector<std::string> names = args.controllers.empty()
+                                               ? s.grid.controllers
+                                               : split_list(args.controllers, "--controllers");
+    check_reference(reference_text, args.expect, grid_study_info(s, args.scenario.scenario, names));
+  }
+  std::vector<std::string> inputs = scenario_inputs(args.scenario.scenario, s.model.scene);
+  if (!args.expect.empty()) inputs.push_back(args.expect);
+  if (!args.junit.empty()) check_single_output(args.junit, "--junit", inputs, args.force);
+  if (!args.summary_md.empty()) {
+    check_single_output(args.summary_md, "--summary-md", inputs, args.force);
+  }
+  // --videos: a machine that cannot render says so before the study, not after it
+  if (args.videos > 0) {
+    const GlContext probe(select_gl_backend());
+  }
+  return reference_text;
+}
+
+GridStudyOptions grid_options(const GridArgs& args) {
+  GridStudyOptions o;
+  o.scenario_name = args.scenario.scenario;
+  o.controllers = split_list(args.controllers, "--controllers");
+  o.jobs = args.jobs;
+  o.out_dir = args.out;
+  o.progress = !args.quiet;
+  o.allow_large = args.allow_large;
+  o.adaptive = args.adaptive;
+  if (!args.shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(args.shard);
+  return o;
+}
+
+void print_grid_report(const GridStudyReport& report, const GridStudyOptions& o) {
+  print_summary_table(stdout, report.summary);
+  print_speed_report(stdout, report, o.jobs);
+  for (const auto& a : report.adaptive) {
+    std::printf("adaptive: %s evaluated %zu of %zu cells in %d waves\n", a.controller.c_str(),
+                a.evaluated, a.cells, a.waves);
+  }
+  if (!report.adaptive.empty()) {
+    std::printf(
+        "adaptive: a success not 8-connected to the nominal cell's set is never run "
+        "(scripts/adaptive-check.sh compares with the exhaustive sweep)\n");
+  }
+  std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
+              o.out_dir.c_str());
+}
+
+// --expect's verdict and the CI reports; the exit code: 3 when an area moved, else 0
+int write_grid_verdict(const GridArgs& args, const GridStudyReport& report,
+                       const std::string& reference_text, const GridStudyOptions& o) {
+  std::optional<StudyVerdict> verdict;
+  if (!args.expect.empty()) {
+    verdict = judge_study(report.summary, reference_text, args.expect, args.tolerance);
+    print_verdict(stdout, *verdict);
+  }
+  const StudyVerdict* judged = verdict ? &*verdict : nullptr;
+  if (!args.junit.empty()) {
+    // the suite is the scenario's name ("grid.grid_cup"), not its path
+    const std::string suite = std::filesystem::path(o.scenario_name).stem().string();
+    write_file_atomically(args.junit, junit_report(report.summary, judged, suite));
+    std::printf("wrote %s\n", args.junit.c_str());
+  }
+  if (!args.summary_md.empty()) {
+    write_file_atomically(args.summary_md,
+                          markdown_summary(report.summary, judged, o.out_dir + "/grid.png"));
+    std::printf("wrote %s\n", args.summary_md.c_str());
+  }
+  if (!verdict || verdict->ok()) return 0;
+  std::fprintf(stderr,
+               "reflexgrasp: expect: %d of the areas moved beyond %d cells of %s (the lines "
+               "above); fix: find why, or keep this study's summary.json as the reference\n",
+               verdict->failures(), args.tolerance, args.expect.c_str());
+  return 3;
+}
+
+}  // namespace
+
 void add_grid_command(CLI::App& app, int& exit_code) {
-  struct Args {
-    ScenarioArgs scenario;
-    std::string controllers;
-    int jobs = 1;
-    std::string out;
-    bool quiet = false;
-    std::string shard;
-    bool allow_large = false;
-    int videos = 0;
-    bool adaptive = false;
-    std::string expect, junit, summary_md;
-    int tolerance = 1;
-    bool force = false;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<GridArgs>();
   auto* cmd = app.add_subcommand(
       "grid", "the grid success-area study (Fig. 6): every controller on every cell");
   add_scenario_options(cmd, args->scenario, true);
@@ -70,74 +157,11 @@ void add_grid_command(CLI::App& app, int& exit_code) {
                 "replace an existing --junit or --summary-md file (never a study's)");
   cmd->callback([args, &exit_code] {
     const Scenario s = load_scenario(args->scenario.scenario, args->scenario.overrides);
-    // the reference and the report paths are checked before the first trial
-    std::string reference_text;
-    if (!args->expect.empty()) {
-      reference_text = read_input_file(args->expect, "--expect");
-      const std::vector<std::string> names = args->controllers.empty()
-                                                 ? s.grid.controllers
-                                                 : split_list(args->controllers, "--controllers");
-      check_reference(reference_text, args->expect,
-                      grid_study_info(s, args->scenario.scenario, names));
-    }
-    std::vector<std::string> inputs = scenario_inputs(args->scenario.scenario, s.model.scene);
-    if (!args->expect.empty()) inputs.push_back(args->expect);
-    if (!args->junit.empty()) check_single_output(args->junit, "--junit", inputs, args->force);
-    if (!args->summary_md.empty()) {
-      check_single_output(args->summary_md, "--summary-md", inputs, args->force);
-    }
-    // --videos: a machine that cannot render says so before the study, not after it
-    if (args->videos > 0) {
-      const GlContext probe(select_gl_backend());
-    }
-    GridStudyOptions o;
-    o.scenario_name = args->scenario.scenario;
-    o.controllers = split_list(args->controllers, "--controllers");
-    o.jobs = args->jobs;
-    o.out_dir = args->out;
-    o.progress = !args->quiet;
-    o.allow_large = args->allow_large;
-    o.adaptive = args->adaptive;
-    if (!args->shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(args->shard);
+    const std::string reference_text = check_grid_inputs(*args, s);
+    const GridStudyOptions o = grid_options(*args);
     const GridStudyReport report = run_grid_study(s, o);
-    print_summary_table(stdout, report.summary);
-    print_speed_report(stdout, report, o.jobs);
-    for (const auto& a : report.adaptive) {
-      std::printf("adaptive: %s evaluated %zu of %zu cells in %d waves\n", a.controller.c_str(),
-                  a.evaluated, a.cells, a.waves);
-    }
-    if (!report.adaptive.empty()) {
-      std::printf(
-          "adaptive: a success not 8-connected to the nominal cell's set is never run "
-          "(scripts/adaptive-check.sh compares with the exhaustive sweep)\n");
-    }
-    std::printf("wrote %s/{trials.csv,summary.json,grid.png,grid.svg,scenario.yaml}\n",
-                o.out_dir.c_str());
-    exit_code = 0;
-    std::optional<StudyVerdict> verdict;
-    if (!args->expect.empty()) {
-      verdict = judge_study(report.summary, reference_text, args->expect, args->tolerance);
-      print_verdict(stdout, *verdict);
-    }
-    const StudyVerdict* judged = verdict ? &*verdict : nullptr;
-    if (!args->junit.empty()) {
-      // the suite is the scenario's name ("grid.grid_cup"), not its path
-      const std::string suite = std::filesystem::path(o.scenario_name).stem().string();
-      write_file_atomically(args->junit, junit_report(report.summary, judged, suite));
-      std::printf("wrote %s\n", args->junit.c_str());
-    }
-    if (!args->summary_md.empty()) {
-      write_file_atomically(args->summary_md,
-                            markdown_summary(report.summary, judged, o.out_dir + "/grid.png"));
-      std::printf("wrote %s\n", args->summary_md.c_str());
-    }
-    if (verdict && !verdict->ok()) {
-      std::fprintf(stderr,
-                   "reflexgrasp: expect: %d of the areas moved beyond %d cells of %s (the lines "
-                   "above); fix: find why, or keep this study's summary.json as the reference\n",
-                   verdict->failures(), args->tolerance, args->expect.c_str());
-      exit_code = 3;
-    }
+    print_grid_report(report, o);
+    exit_code = write_grid_verdict(*args, report, reference_text, o);
     if (args->videos > 0) {
       VideoOptions v;
       v.layout = Layout::kSceneHand;

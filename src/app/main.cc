@@ -79,12 +79,7 @@ std::string short_numbers(const std::string& text) {
   return out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"reflexgrasp: reflexive grasping simulation and evaluation harness"};
-  app.require_subcommand(1);
-  int exit_code = 0;
+void add_commands(CLI::App& app, int& exit_code) {
   rg::app::add_info_command(app, exit_code);
   rg::app::add_keys_command(app, exit_code);
   rg::app::add_run_command(app, exit_code);
@@ -99,20 +94,46 @@ int main(int argc, char** argv) {
   rg::app::add_prob_command(app, exit_code);
   rg::app::add_tune_command(app, exit_code);
   rg::app::apply_option_rules(app);
-  // CLI11 reads an unknown first word as "A subcommand is required": name it instead
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string names;
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      known = known || sub->get_name() == argv[1];
-      names += (names.empty() ? "" : ", ") + sub->get_name();
-    }
-    if (!known) {
-      std::fprintf(stderr, "reflexgrasp: error: unknown command '%s'; fix: one of %s\n",
-                   rg::printable(argv[1]).c_str(), names.c_str());
-      return 2;
-    }
+}
+
+// CLI11 reads an unknown first word as "A subcommand is required": name it instead
+bool refuse_unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc <= 1 || argv[1][0] == '-') return false;
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    known = known || sub->get_name() == argv[1];
+    names += (names.empty() ? "" : ", ") + sub->get_name();
   }
+  if (known) return false;
+  std::fprintf(stderr, "reflexgrasp: error: unknown command '%s'; fix: one of %s\n",
+               rg::printable(argv[1]).c_str(), names.c_str());
+  return true;
+}
+
+// one line, as for every bad input (CLI11's own report adds a second)
+int report_parse_error(const CLI::ParseError& e, int argc, char** argv) {
+  std::string what = short_numbers(e.what());
+  // a range check reached before the empty-value rule: say what was wrong first
+  const std::string empty = "Value  not in range";
+  if (const auto at = what.find(empty); at != std::string::npos) {
+    what.replace(at, empty.size(),
+                 "an empty value (give a value, or leave the option out), not in range");
+  }
+  for (char& c : what) c = c == '\n' ? ' ' : c;
+  std::fprintf(stderr, "reflexgrasp: error: %s; fix: see reflexgrasp %s --help\n",
+               rg::printable(what, 300).c_str(), argc > 1 && argv[1][0] != '-' ? argv[1] : "");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"reflexgrasp: reflexive grasping simulation and evaluation harness"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  add_commands(app, exit_code);
+  if (refuse_unknown_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -122,18 +143,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // one line, as for every bad input (CLI11's own report adds a second)
-    std::string what = short_numbers(e.what());
-    // a range check reached before the empty-value rule: say what was wrong first
-    const std::string empty = "Value  not in range";
-    if (const auto at = what.find(empty); at != std::string::npos) {
-      what.replace(at, empty.size(),
-                   "an empty value (give a value, or leave the option out), not in range");
-    }
-    for (char& c : what) c = c == '\n' ? ' ' : c;
-    std::fprintf(stderr, "reflexgrasp: error: %s; fix: see reflexgrasp %s --help\n",
-                 rg::printable(what, 300).c_str(), argc > 1 && argv[1][0] != '-' ? argv[1] : "");
-    return 2;
+    return report_parse_error(e, argc, argv);
   } catch (const rg::ConfigError& e) {
     std::fprintf(stderr, "reflexgrasp: error: %s\n", one_line(e.what()).c_str());
     return 2;

@@ -35,33 +35,18 @@ const char* to_string(ArmIkStatus status) {
 
 Eigen::Matrix3d horizontal_palm_rotation(double yaw) { return rotation_z(yaw); }
 
-ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_world,
-                         const Eigen::Matrix3d& palm_rotation, double swivel) {
-  ArmIkResult result;
-  if (!palm_world.allFinite() || !palm_rotation.allFinite() || !std::isfinite(swivel)) {
-    return result;
-  }
+namespace {
 
-  const Eigen::Vector3d s(arm.shoulder_world[0], arm.shoulder_world[1], arm.shoulder_world[2]);
-  const Eigen::Vector3d w = palm_world - palm_rotation.col(0) * arm.wrist_to_palm;
-  const Eigen::Vector3d d = w - s;
+// q1..q4 of the shoulder and elbow that put the wrist centre at S + d (|d| = dist, within
+// reach), the shoulder-elbow-wrist triangle turned by `swivel` about S-W; returns R_0_3.
+Eigen::Matrix3d shoulder_and_elbow(const ArmGeometry& arm, const Eigen::Vector3d& d, double dist,
+                                   const Eigen::Matrix3d& palm_rotation, double swivel,
+                                   ArmVector& q) {
   const double l1 = arm.upper_arm, l2 = arm.forearm;
-  const double dist = d.norm();
-  if (dist > l1 + l2 + kReachTolerance) {
-    result.status = ArmIkStatus::kTooFar;
-    return result;
-  }
-  if (dist < std::abs(l1 - l2) - kReachTolerance || dist < kVerticalEpsilon) {
-    result.status = ArmIkStatus::kTooNear;
-    return result;
-  }
-
-  ArmVector q = ArmVector::Zero();
   const double horizontal = std::hypot(d.x(), d.y());
   q[0] = horizontal > kVerticalEpsilon ? std::atan2(d.y(), d.x())
                                        : std::atan2(palm_rotation(1, 0), palm_rotation(0, 0));
   q[2] = 0.0;
-
   // planar two-link in the arm's vertical plane: elevation of W, then the elbow bend.
   const double elevation = std::atan2(d.z(), horizontal);
   const double c4 = std::clamp((dist * dist - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
@@ -79,8 +64,12 @@ ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_wor
     q[1] = std::asin(std::clamp(-r03(2, 0), -1.0, 1.0));
     q[2] = std::atan2(r03(2, 1), r03(2, 2));
   }
+  return r03;
+}
 
-  // spherical wrist: R_4_7 = Ry(q5) Rz(q6) Rx(q7).
+// q5..q7 of the spherical wrist, R_4_7 = Ry(q5) Rz(q6) Rx(q7), for the palm's rotation.
+void spherical_wrist(const Eigen::Matrix3d& r03, const Eigen::Matrix3d& palm_rotation,
+                     ArmVector& q) {
   const Eigen::Matrix3d r04 = r03 * rotation_y(q[3]);
   const Eigen::Matrix3d m = r04.transpose() * palm_rotation;
   const double c6 = std::hypot(m(0, 0), m(2, 0));
@@ -93,7 +82,31 @@ ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_wor
     q[4] = std::atan2(m(0, 2), m(2, 2));
     q[6] = 0.0;
   }
+}
 
+}  // namespace
+
+ArmIkResult solve_arm_ik(const ArmGeometry& arm, const Eigen::Vector3d& palm_world,
+                         const Eigen::Matrix3d& palm_rotation, double swivel) {
+  ArmIkResult result;
+  if (!palm_world.allFinite() || !palm_rotation.allFinite() || !std::isfinite(swivel)) {
+    return result;
+  }
+  const Eigen::Vector3d s(arm.shoulder_world[0], arm.shoulder_world[1], arm.shoulder_world[2]);
+  const Eigen::Vector3d w = palm_world - palm_rotation.col(0) * arm.wrist_to_palm;
+  const Eigen::Vector3d d = w - s;
+  const double dist = d.norm();
+  if (dist > arm.upper_arm + arm.forearm + kReachTolerance) {
+    result.status = ArmIkStatus::kTooFar;
+    return result;
+  }
+  if (dist < std::abs(arm.upper_arm - arm.forearm) - kReachTolerance || dist < kVerticalEpsilon) {
+    result.status = ArmIkStatus::kTooNear;
+    return result;
+  }
+  ArmVector q = ArmVector::Zero();
+  const Eigen::Matrix3d r03 = shoulder_and_elbow(arm, d, dist, palm_rotation, swivel, q);
+  spherical_wrist(r03, palm_rotation, q);
   result.q = q;
   for (int i = 0; i < kArmJoints; ++i) {
     if (q[i] < arm.q_min[i] - kLimitTolerance || q[i] > arm.q_max[i] + kLimitTolerance) {

@@ -34,32 +34,33 @@ FingerIkResult solve_finger_ik(const FingerGeometry& g, Finger finger, double ti
 
 namespace {
 
-// The nearest tip position the finger reaches inside its joint limits: projected Gauss-Newton on
-// the planar chain (MCP, PIP, DIP; abduction at zero), the tip position first and the preferred
-// heading as a weak secondary goal. The bounds make the problem non-convex, so it starts from the
-// clamped unconstrained solution and from a coarse grid over the joint ranges and keeps the best.
-FingerIkResult nearest_within_limits(const FingerGeometry& g, Finger finger, double tip_x,
-                                     double tip_y, double preferred) {
-  constexpr double kHeadingWeight = 1e-4;  // [m/rad]: 1 rad of heading weighs like 0.1 mm
-  constexpr double kDamping = 1e-8;
-  constexpr int kGrid =
-      5;  // starts per joint (hand.xml's +-pi/2 ranges: 4 missed the best by 3 mm)
-  auto clamp_to_limits = [&](FingerVector& q) {
-    for (int j = 0; j < kFingerJointsPerFinger; ++j)
-      q[j] = std::clamp(q[j], g.q_min[j], g.q_max[j]);
-  };
-  const Eigen::Vector2d target(tip_x, tip_y);
-  auto cost = [&](const FingerVector& q) {
-    const Eigen::Vector2d e = target - finger_forward_kinematics(g, finger, q).tip.head<2>();
-    const double h = kHeadingWeight * (preferred - finger_heading(q));
+// The tip at `target` inside the joint limits, the preferred heading a weak secondary goal.
+class LimitedTipProblem {
+ public:
+  LimitedTipProblem(const FingerGeometry& g, Finger finger, double tip_x, double tip_y,
+                    double preferred)
+      : g_(g), finger_(finger), target_(tip_x, tip_y), preferred_(preferred) {}
+
+  void clamp_to_limits(FingerVector& q) const {
+    for (int j = 0; j < kFingerJointsPerFinger; ++j) {
+      q[j] = std::clamp(q[j], g_.q_min[j], g_.q_max[j]);
+    }
+  }
+  double cost(const FingerVector& q) const {
+    const Eigen::Vector2d e = target_ - finger_forward_kinematics(g_, finger_, q).tip.head<2>();
+    const double h = kHeadingWeight * (preferred_ - finger_heading(q));
     return e.squaredNorm() + h * h;
-  };
-  auto descend = [&](FingerVector q) {
+  }
+  double miss(const FingerVector& q) const {
+    return (target_ - finger_forward_kinematics(g_, finger_, q).tip.head<2>()).norm();
+  }
+  // projected damped Gauss-Newton from q
+  FingerVector descend(FingerVector q) const {
     for (int it = 0; it < 60; ++it) {
-      const FingerFrames frames = finger_forward_kinematics(g, finger, q);
+      const FingerFrames frames = finger_forward_kinematics(g_, finger_, q);
       const FingerJacobian jac = fingertip_jacobian(frames);
       Eigen::Vector3d e;
-      e << target - frames.tip.head<2>(), kHeadingWeight * (preferred - finger_heading(q));
+      e << target_ - frames.tip.head<2>(), kHeadingWeight * (preferred_ - finger_heading(q));
       Eigen::Matrix3d j;
       j.topRows<2>() = jac.block<2, 3>(0, kMcp);
       j.row(2).setConstant(kHeadingWeight);
@@ -80,11 +81,30 @@ FingerIkResult nearest_within_limits(const FingerGeometry& g, Finger finger, dou
       q = next;
     }
     return q;
-  };
+  }
+
+ private:
+  static constexpr double kHeadingWeight = 1e-4;  // [m/rad]: 1 rad of heading weighs like 0.1 mm
+  static constexpr double kDamping = 1e-8;
+  const FingerGeometry& g_;
+  Finger finger_;
+  Eigen::Vector2d target_;
+  double preferred_;
+};
+
+// The nearest tip position the finger reaches inside its joint limits: projected Gauss-Newton on
+// the planar chain (MCP, PIP, DIP; abduction at zero). The bounds make the problem non-convex, so
+// it starts from the clamped unconstrained solution and from a coarse grid over the joint ranges
+// and keeps the best.
+FingerIkResult nearest_within_limits(const FingerGeometry& g, Finger finger, double tip_x,
+                                     double tip_y, double preferred) {
+  constexpr int kGrid =
+      5;  // starts per joint (hand.xml's +-pi/2 ranges: 4 missed the best by 3 mm)
+  const LimitedTipProblem problem(g, finger, tip_x, tip_y, preferred);
   FingerVector best = solve_finger_ik(g, finger, tip_x, tip_y, preferred).q;
-  clamp_to_limits(best);
-  best = descend(best);
-  double best_cost = cost(best);
+  problem.clamp_to_limits(best);
+  best = problem.descend(best);
+  double best_cost = problem.cost(best);
   for (int a = 0; a < kGrid; ++a) {
     for (int b = 0; b < kGrid; ++b) {
       for (int c = 0; c < kGrid; ++c) {
@@ -94,8 +114,8 @@ FingerIkResult nearest_within_limits(const FingerGeometry& g, Finger finger, dou
           const int j = kMcp + k;
           q[j] = g.q_min[j] + (idx[k] + 0.5) / kGrid * (g.q_max[j] - g.q_min[j]);
         }
-        q = descend(q);
-        const double qc = cost(q);
+        q = problem.descend(q);
+        const double qc = problem.cost(q);
         if (qc < best_cost) best_cost = qc, best = q;
       }
     }
@@ -103,7 +123,7 @@ FingerIkResult nearest_within_limits(const FingerGeometry& g, Finger finger, dou
   FingerIkResult r;
   r.q = best;
   r.reachable = false;
-  r.miss = (target - finger_forward_kinematics(g, finger, best).tip.head<2>()).norm();
+  r.miss = problem.miss(best);
   return r;
 }
 

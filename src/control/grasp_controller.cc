@@ -119,112 +119,128 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   enter(GraspPhase::kApproach, state.time);
 }
 
+double GraspController::approach_time(double distance) const {
+  return min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
+}
+
 void GraspController::plan_approach(const RobotState& state, const CartesianWaypoint& from,
                                     double time) {
-  const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
   // side: straight in along the heading; from above: straight down onto the object. The arm
   // reaches the pre-grasp by one of the TransitPath kinds (grasp_phase.h), then goes straight
   // in; the straight segment is shortened in quarters when the arm cannot follow it (the
   // pre-grasp behind a near object leaves the workspace first)
   in_transit_ = false;
-  const auto approach_time = [&](double distance) {
-    return min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
-  };
   // the fallback: the longest reachable approach whose joint transit sweeps ahead (counted)
-  JointMove sweeping;
-  ArmVector sweeping_end = ArmVector::Zero();
-  CartesianTrajectory sweeping_approach;
-  double sweeping_distance = -1.0;
+  std::optional<ApproachPlan> sweeping;
   for (int quarters = 4; quarters >= 1; --quarters) {
-    const double distance = 0.25 * quarters * config_.task.approach_distance;
-    const Eigen::Vector3d pre = from_above_
-                                    ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
-                                    : Eigen::Vector3d(palm_grasp_ - distance * axis);
-    SwivelSelector at_pre(config_.swivel);
-    const ArmIkResult pre_q = at_pre.solve(geometry_.arm, pre, goal_.approach_yaw, 0.0);
-    if (!pre_q.success) continue;
-    CartesianTrajectory approach({pre, goal_.approach_yaw});
-    approach.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
-    TrajectoryReach r;
-    const CartesianTrajectory fitted = fit_joint_speeds(
-        geometry_.arm, approach, config_.control_period, at_pre, config_.arm_speed_fraction, r);
-    if (!r.reachable) continue;
-    status_.approach_distance = distance;
+    const std::optional<ApproachPlan> plan =
+        straight_approach(0.25 * quarters * config_.task.approach_distance);
+    if (!plan) continue;
+    status_.approach_distance = plan->distance;
     // the hand may not pass the plane its tips reach at the pre-grasp before the approach
-    const Eigen::Vector3d toward = from_above_ ? Eigen::Vector3d(0, 0, -1) : axis;
-    const double plane = hand_ahead(pre_q.q, toward) + kTransitMargin;
-    // over the objects: in joint space to above the pre-grasp at the planner's clearance
-    // height, straight down to it, then the approach (the hand travels high, clear of the
-    // objects and of the bin it waited by, and comes down where nothing is)
-    if (std::isfinite(goal_.transit_clear_z) && !from_above_) {
-      // a joint move sags between its ends: the first of a few heights it clears all the way
-      for (double extra : kOverHeights) {
-        const Eigen::Vector3d up(pre.x(), pre.y(),
-                                 std::max(pre.z(), goal_.transit_clear_z + kHandBelowPalm + extra));
-        SwivelSelector at_up(config_.swivel);
-        const ArmIkResult up_q = at_up.solve(geometry_.arm, up, goal_.approach_yaw, 0.0);
-        if (!up_q.success) continue;
-        const JointMove over(geometry_.arm, to_arm_vector(state.arm_q), up_q.q,
-                             config_.arm_speed_fraction);
-        if (!joint_move_clear(over, toward, plane)) continue;
-        CartesianTrajectory down({up, goal_.approach_yaw});
-        down.add({pre, goal_.approach_yaw}, 0.0, config_.task.transport);
-        down.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
-        TrajectoryReach dr;
-        const CartesianTrajectory down_fitted = fit_joint_speeds(
-            geometry_.arm, down, config_.control_period, at_up, config_.arm_speed_fraction, dr);
-        if (!dr.reachable) continue;
-        begin_transit(over, up_q.q, down_fitted, time, TransitPath::kJointOver);
-        triggers_from_ = trajectory_t0_ + down_fitted.segment_start_time(1);
-        return;
-      }
-    }
-    const JointMove joint(geometry_.arm, to_arm_vector(state.arm_q), pre_q.q,
+    const Eigen::Vector3d toward =
+        from_above_ ? Eigen::Vector3d(0, 0, -1) : yaw_axis(goal_.approach_yaw);
+    const double plane = hand_ahead(plan->pre_q, toward) + kTransitMargin;
+    if (transit_over_objects(state, *plan, toward, plane, time)) return;
+    const JointMove joint(geometry_.arm, to_arm_vector(state.arm_q), plan->pre_q,
                           config_.arm_speed_fraction);
     // else straight there in joint space, if the hand stays behind the plane
     if (joint_move_clear(joint, toward, plane)) {
-      begin_transit(joint, pre_q.q, fitted, time, TransitPath::kJoint);
+      begin_transit(joint, plan->pre_q, plan->approach, time, TransitPath::kJoint);
       return;
     }
-    // a straight palm line from where the palm is, then the approach, no trigger before its end
-    CartesianTrajectory line(from);
-    line.add({pre, goal_.approach_yaw}, 0.0, config_.task.transport);
-    line.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
-    TrajectoryReach lr;
-    const CartesianTrajectory line_fitted =
-        fit_joint_speeds(geometry_.arm, line, config_.control_period, tracker_.swivel_selector(),
-                         config_.arm_speed_fraction, lr);
-    // (a line past the shoulder's axis swings the elbow over: a swivel jump the arm lags behind)
-    if (lr.reachable && lr.swivel_jumps == 0) {
-      trajectory_ = line_fitted;
-      trajectory_t0_ = time;
-      triggers_from_ = time + line_fitted.segment_start_time(1);
-      status_.transit = TransitPath::kLine;
-      return;
-    }
-    if (sweeping_distance < 0) {
-      sweeping = joint;
-      sweeping_end = pre_q.q;
-      sweeping_approach = fitted;
-      sweeping_distance = distance;
-    }
+    if (transit_along_palm_line(from, *plan, time)) return;
+    if (!sweeping) sweeping = plan;
   }
-  if (sweeping_distance > 0) {
-    begin_transit(sweeping, sweeping_end, sweeping_approach, time, TransitPath::kJointSweeping);
-    status_.approach_distance = sweeping_distance;
+  if (sweeping && sweeping->distance > 0) {
+    const JointMove joint(geometry_.arm, to_arm_vector(state.arm_q), sweeping->pre_q,
+                          config_.arm_speed_fraction);
+    begin_transit(joint, sweeping->pre_q, sweeping->approach, time, TransitPath::kJointSweeping);
+    status_.approach_distance = sweeping->distance;
     ++status_.plans_unreachable;
     return;
   }
+  approach_unplanned(from, time);
+}
+
+std::optional<GraspController::ApproachPlan> GraspController::straight_approach(
+    double distance) const {
+  const Eigen::Vector3d pre =
+      from_above_ ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
+                  : Eigen::Vector3d(palm_grasp_ - distance * yaw_axis(goal_.approach_yaw));
+  SwivelSelector at_pre(config_.swivel);
+  const ArmIkResult pre_q = at_pre.solve(geometry_.arm, pre, goal_.approach_yaw, 0.0);
+  if (!pre_q.success) return std::nullopt;
+  CartesianTrajectory approach({pre, goal_.approach_yaw});
+  approach.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
+  TrajectoryReach r;
+  const CartesianTrajectory fitted = fit_joint_speeds(
+      geometry_.arm, approach, config_.control_period, at_pre, config_.arm_speed_fraction, r);
+  if (!r.reachable) return std::nullopt;
+  return ApproachPlan{distance, pre, pre_q.q, fitted};
+}
+
+bool GraspController::transit_over_objects(const RobotState& state, const ApproachPlan& plan,
+                                           const Eigen::Vector3d& toward, double plane,
+                                           double time) {
+  // over the objects: in joint space to above the pre-grasp at the planner's clearance
+  // height, straight down to it, then the approach (the hand travels high, clear of the
+  // objects and of the bin it waited by, and comes down where nothing is)
+  if (!std::isfinite(goal_.transit_clear_z) || from_above_) return false;
+  // a joint move sags between its ends: the first of a few heights it clears all the way
+  for (double extra : kOverHeights) {
+    const Eigen::Vector3d up(
+        plan.pre.x(), plan.pre.y(),
+        std::max(plan.pre.z(), goal_.transit_clear_z + kHandBelowPalm + extra));
+    SwivelSelector at_up(config_.swivel);
+    const ArmIkResult up_q = at_up.solve(geometry_.arm, up, goal_.approach_yaw, 0.0);
+    if (!up_q.success) continue;
+    const JointMove over(geometry_.arm, to_arm_vector(state.arm_q), up_q.q,
+                         config_.arm_speed_fraction);
+    if (!joint_move_clear(over, toward, plane)) continue;
+    CartesianTrajectory down({up, goal_.approach_yaw});
+    down.add({plan.pre, goal_.approach_yaw}, 0.0, config_.task.transport);
+    down.add({palm_grasp_, goal_.approach_yaw}, approach_time(plan.distance));
+    TrajectoryReach dr;
+    const CartesianTrajectory down_fitted = fit_joint_speeds(
+        geometry_.arm, down, config_.control_period, at_up, config_.arm_speed_fraction, dr);
+    if (!dr.reachable) continue;
+    begin_transit(over, up_q.q, down_fitted, time, TransitPath::kJointOver);
+    triggers_from_ = trajectory_t0_ + down_fitted.segment_start_time(1);
+    return true;
+  }
+  return false;
+}
+
+bool GraspController::transit_along_palm_line(const CartesianWaypoint& from,
+                                              const ApproachPlan& plan, double time) {
+  // a straight palm line from where the palm is, then the approach, no trigger before its end
+  CartesianTrajectory line(from);
+  line.add({plan.pre, goal_.approach_yaw}, 0.0, config_.task.transport);
+  line.add({palm_grasp_, goal_.approach_yaw}, approach_time(plan.distance));
+  TrajectoryReach lr;
+  const CartesianTrajectory line_fitted =
+      fit_joint_speeds(geometry_.arm, line, config_.control_period, tracker_.swivel_selector(),
+                       config_.arm_speed_fraction, lr);
+  // (a line past the shoulder's axis swings the elbow over: a swivel jump the arm lags behind)
+  if (!lr.reachable || lr.swivel_jumps != 0) return false;
+  trajectory_ = line_fitted;
+  trajectory_t0_ = time;
+  triggers_from_ = time + line_fitted.segment_start_time(1);
+  status_.transit = TransitPath::kLine;
+  return true;
+}
+
+void GraspController::approach_unplanned(const CartesianWaypoint& from, double time) {
   // none is: run the full approach from where the palm is, its held samples counted
   const double distance = config_.task.approach_distance;
   trajectory_.reset(from);
-  trajectory_.add({from_above_ ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
-                               : Eigen::Vector3d(palm_grasp_ - distance * axis),
-                   goal_.approach_yaw},
-                  0.0, config_.task.transport);
   trajectory_.add(
-      {palm_grasp_, goal_.approach_yaw},
-      min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
+      {from_above_ ? Eigen::Vector3d(palm_grasp_ + Eigen::Vector3d(0, 0, distance))
+                   : Eigen::Vector3d(palm_grasp_ - distance * yaw_axis(goal_.approach_yaw)),
+       goal_.approach_yaw},
+      0.0, config_.task.transport);
+  trajectory_.add({palm_grasp_, goal_.approach_yaw}, approach_time(distance));
   trajectory_t0_ = time;
   status_.approach_distance = distance;
   ++status_.plans_unreachable;
@@ -758,71 +774,75 @@ void GraspController::add_force(int f, const Eigen::Vector3d& force, JointComman
 
 void GraspController::fingers(const RobotState& state, const SensorFrame& sensors,
                               JointCommand& cmd) {
-  const ReflexSwitches& on = config_.reflexes;
   for (Finger f : {kLeft, kRight}) {
-    FingerVector q_des = open_q_[f];
     switch (finger_mode_) {
-      case FingerMode::kOpenWithFields: {
-        if (from_above_) {
-          // the fields would push the open hand off the object it straddles
-          finger_pose(f, q_des, 1.0, cmd);
-          break;
-        }
-        const FingertipField field =
-            potential_field(finger_proximity(sensors, f),
-                            {-frames_[f].sensor_rotation.col(2), frames_[f].sensor_rotation.col(0),
-                             frames_[f].sensor_rotation.col(2)},
-                            config_.reflex, on.collision_avoidance, on.contour_following);
-        status_.field_active[f] = field.active;
-        if (!field.any()) {
-          finger_pose(f, q_des, 1.0, cmd);
-          break;
-        }
-        // compliant fingers that the field pushes around; DIP keeps the nominal heading
-        q_des[kDip] = finger_heading(nominal_q_[f]) - q_[f][kMcp] - q_[f][kPip];
-        finger_pose(f, q_des, config_.compliance.kp_scale, cmd);
-        const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
-        add_force(f, field.force - config_.compliance.tip_damping * v_tip, cmd);
+      case FingerMode::kOpenWithFields:
+        finger_open_with_fields(f, sensors, cmd);
         break;
-      }
       case FingerMode::kOpen:
-        finger_pose(f, q_des, 1.0, cmd);
+        finger_pose(f, open_q_[f], 1.0, cmd);
         break;
-      case FingerMode::kSqueeze: {
-        // force-controlled closing: no flexion stiffness on MCP/PIP; the tip pushes along the
-        // squeeze direction and is held by a Cartesian spring across it, so it closes on a
-        // straight line (an antipodal pinch when the object sits on that line); DIP holds the
-        // heading
-        q_des = q_[f];
-        q_des[kAbd] = 0.0;
-        q_des[kDip] = squeeze_heading_[f] - q_[f][kMcp] - q_[f][kPip];
-        finger_pose(f, q_des, 0.0, cmd);
-        const Eigen::Vector3d dir = squeeze_direction(f);
-        const Eigen::Vector3d across(-dir.y(), dir.x(), 0.0);
-        const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
-        // the hold point slides (a pull re-grasp) over the re-grasp move time
-        const double slide = min_jerk((state.time - move_t0_) / config_.grasp.regrasp_move_time);
-        const Eigen::Vector3d hold_point = squeeze_hold_[f] + slide * squeeze_slide_[f];
-        const double hold =
-            config_.grasp.hold_stiffness * (hold_point - frames_[f].tip).dot(across) -
-            config_.grasp.hold_damping * v_tip.dot(across);
-        add_force(f, config_.grasp.squeeze_force * dir + hold * across, cmd);
+      case FingerMode::kSqueeze:
+        finger_squeeze(f, state.time, cmd);
         break;
-      }
       case FingerMode::kFlexClose: {
         const double s = min_jerk((state.time - move_t0_) / config_.grasp.flex_close_time);
-        q_des = move_from_[f] + s * (move_to_[f] - move_from_[f]);
-        finger_pose(f, q_des, 1.0, cmd);
+        finger_pose(f, move_from_[f] + s * (move_to_[f] - move_from_[f]), 1.0, cmd);
         break;
       }
       case FingerMode::kMove: {
         const double s = min_jerk((state.time - move_t0_) / config_.grasp.regrasp_move_time);
-        q_des = move_from_[f] + s * (move_to_[f] - move_from_[f]);
-        finger_pose(f, q_des, 1.0, cmd);
+        finger_pose(f, move_from_[f] + s * (move_to_[f] - move_from_[f]), 1.0, cmd);
         break;
       }
     }
   }
+}
+
+void GraspController::finger_open_with_fields(Finger f, const SensorFrame& sensors,
+                                              JointCommand& cmd) {
+  FingerVector q_des = open_q_[f];
+  if (from_above_) {
+    // the fields would push the open hand off the object it straddles
+    finger_pose(f, q_des, 1.0, cmd);
+    return;
+  }
+  const ReflexSwitches& on = config_.reflexes;
+  const FingertipField field =
+      potential_field(finger_proximity(sensors, f),
+                      {-frames_[f].sensor_rotation.col(2), frames_[f].sensor_rotation.col(0),
+                       frames_[f].sensor_rotation.col(2)},
+                      config_.reflex, on.collision_avoidance, on.contour_following);
+  status_.field_active[f] = field.active;
+  if (!field.any()) {
+    finger_pose(f, q_des, 1.0, cmd);
+    return;
+  }
+  // compliant fingers that the field pushes around; DIP keeps the nominal heading
+  q_des[kDip] = finger_heading(nominal_q_[f]) - q_[f][kMcp] - q_[f][kPip];
+  finger_pose(f, q_des, config_.compliance.kp_scale, cmd);
+  const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
+  add_force(f, field.force - config_.compliance.tip_damping * v_tip, cmd);
+}
+
+void GraspController::finger_squeeze(Finger f, double time, JointCommand& cmd) {
+  // force-controlled closing: no flexion stiffness on MCP/PIP; the tip pushes along the
+  // squeeze direction and is held by a Cartesian spring across it, so it closes on a
+  // straight line (an antipodal pinch when the object sits on that line); DIP holds the
+  // heading
+  FingerVector q_des = q_[f];
+  q_des[kAbd] = 0.0;
+  q_des[kDip] = squeeze_heading_[f] - q_[f][kMcp] - q_[f][kPip];
+  finger_pose(f, q_des, 0.0, cmd);
+  const Eigen::Vector3d dir = squeeze_direction(f);
+  const Eigen::Vector3d across(-dir.y(), dir.x(), 0.0);
+  const Eigen::Vector3d v_tip = jac_[f] * qd_[f];
+  // the hold point slides (a pull re-grasp) over the re-grasp move time
+  const double slide = min_jerk((time - move_t0_) / config_.grasp.regrasp_move_time);
+  const Eigen::Vector3d hold_point = squeeze_hold_[f] + slide * squeeze_slide_[f];
+  const double hold = config_.grasp.hold_stiffness * (hold_point - frames_[f].tip).dot(across) -
+                      config_.grasp.hold_damping * v_tip.dot(across);
+  add_force(f, config_.grasp.squeeze_force * dir + hold * across, cmd);
 }
 
 }  // namespace rg

@@ -52,6 +52,22 @@ class GraspController final : public Controller {
   // over the objects when the goal gives their height, else in joint space when the hand stays
   // behind the pre-grasp's tips all the way, else along a palm line (TransitPath)
   void plan_approach(const RobotState& state, const CartesianWaypoint& from, double time);
+  // the stages of plan_approach: the straight segment of one length (nullopt when the arm
+  // cannot reach its pre-grasp or follow it); the transits that start it (false when that
+  // kind of transit is not clear or not reachable); the full approach, unplanned and counted
+  struct ApproachPlan {
+    double distance;               // [m] of the straight segment
+    Eigen::Vector3d pre;           // the pre-grasp palm position [world]
+    ArmVector pre_q;               // the arm there
+    CartesianTrajectory approach;  // pre-grasp to grasp pose, fitted to the joint speeds
+  };
+  std::optional<ApproachPlan> straight_approach(double distance) const;
+  bool transit_over_objects(const RobotState& state, const ApproachPlan& plan,
+                            const Eigen::Vector3d& toward, double plane, double time);
+  bool transit_along_palm_line(const CartesianWaypoint& from, const ApproachPlan& plan,
+                               double time);
+  void approach_unplanned(const CartesianWaypoint& from, double time);
+  double approach_time(double distance) const;  // [s] of a straight segment at approach_speed
   // true when the arm can follow trajectory_ from its start (then slowed to the joint speed
   // limit of the config); counts it in status_ otherwise
   bool check_plan();
@@ -98,6 +114,10 @@ class GraspController final : public Controller {
   void begin_retract(double time, bool failed);
   void hold_arm(double time);
   void fingers(const RobotState& state, const SensorFrame& sensors, JointCommand& cmd);
+  // the finger modes that are more than a pose: open under the potential fields (eqs. 2-5),
+  // and the force-controlled squeeze
+  void finger_open_with_fields(Finger f, const SensorFrame& sensors, JointCommand& cmd);
+  void finger_squeeze(Finger f, double time, JointCommand& cmd);
   void finger_pose(int f, const FingerVector& q_des, double kp_scale, JointCommand& cmd) const;
   void add_force(int f, const Eigen::Vector3d& force, JointCommand& cmd) const;
   Eigen::Vector3d squeeze_direction(int f) const;

@@ -111,11 +111,6 @@ void RgbdCamera::set_projection(const CameraPose& pose) {
 void RgbdCamera::capture(const mjData* d, RgbdFrame& frame) {
   const CameraIntrinsics& k = config_.intrinsics;
   const std::size_t n = static_cast<std::size_t>(k.width) * k.height;
-  rgb_gl_.resize(3 * n);
-  depth_gl_.resize(n);
-  frame.rgb.resize(3 * n);
-  frame.depth.resize(n);
-
   renderer_.update(d);
   const mjData* snap = renderer_.snapshot();
   const CameraPose pose = camera_id_ >= 0 ? pose_from_mujoco(snap->cam_xpos + 3 * camera_id_,
@@ -125,14 +120,29 @@ void RgbdCamera::capture(const mjData* d, RgbdFrame& frame) {
   frame.time = snap->time;
   frame.intrinsics = k;
   frame.pose = pose;
+  read_color_depth(n, frame);
+  if (!config_.segmentation) {
+    frame.geom.clear();
+    frame.object.clear();
+    return;
+  }
+  read_segmentation(n, frame);
+}
 
+void RgbdCamera::read_color_depth(std::size_t n, RgbdFrame& frame) {
+  const CameraIntrinsics& k = config_.intrinsics;
+  rgb_gl_.resize(3 * n);
+  depth_gl_.resize(n);
+  frame.rgb.resize(3 * n);
+  frame.depth.resize(n);
   mjvScene& scn = renderer_.scene();
   scn.flags[mjRND_SEGMENT] = 0;
   scn.flags[mjRND_IDCOLOR] = 0;
   renderer_.render();
   renderer_.read(rgb_gl_.data(), depth_gl_.data());
 
-  // metric depth from the depth buffer (MuJoCo 2.2.2: standard, not reversed, z)
+  // metric depth from the depth buffer (MuJoCo 2.2.2: standard, not reversed, z); OpenGL's
+  // rows run bottom up
   const double near = scn.camera[0].frustum_near, far = scn.camera[0].frustum_far;
   const bool noisy = config_.noise.base > 0 || config_.noise.quadratic > 0;
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -150,16 +160,15 @@ void RgbdCamera::capture(const mjData* d, RgbdFrame& frame) {
       frame.depth[dst_row + u] = static_cast<float>(depth);
     }
   }
+}
 
-  if (!config_.segmentation) {
-    frame.geom.clear();
-    frame.object.clear();
-    return;
-  }
-  // segmentation: each scene geom drawn flat in colour (segid + 1) as 24-bit little-endian RGB
+void RgbdCamera::read_segmentation(std::size_t n, RgbdFrame& frame) {
+  // each scene geom drawn flat in colour (segid + 1) as 24-bit little-endian RGB
+  const CameraIntrinsics& k = config_.intrinsics;
   frame.geom.resize(n);
   frame.object.resize(n);
   seg_gl_.resize(3 * n);
+  mjvScene& scn = renderer_.scene();
   scn.flags[mjRND_SEGMENT] = 1;
   scn.flags[mjRND_IDCOLOR] = 1;
   renderer_.render();

@@ -87,6 +87,10 @@ class RgbdCamera {
 
  private:
   void set_projection(const CameraPose& pose);
+  // the stages of capture: colour and metric depth, then (config.segmentation) the geom and
+  // object of each pixel; n pixels
+  void read_color_depth(std::size_t n, RgbdFrame& frame);
+  void read_segmentation(std::size_t n, RgbdFrame& frame);
 
   const mjModel* m_;
   CameraConfig config_;

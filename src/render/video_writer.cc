@@ -18,6 +18,23 @@ extern char** environ;
 
 namespace rg {
 
+namespace {
+
+// raw RGB rows bottom up on stdin -> H.264 MP4 at `out`
+std::vector<std::string> ffmpeg_args(int width, int height, double fps, const std::string& out) {
+  char size[32], rate[32];
+  std::snprintf(size, sizeof(size), "%dx%d", width, height);
+  std::snprintf(rate, sizeof(rate), "%.6g", fps);
+  // clang-format off
+  return {"ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
+          "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", rate, "-i", "-",
+          "-vf", "vflip", "-c:v", "libx264", "-preset", "veryfast", "-crf", "20",
+          "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", out};
+  // clang-format on
+}
+
+}  // namespace
+
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
     : output_(path), width_(width), height_(height) {
   if (width % 2 != 0 || height % 2 != 0) {
@@ -33,45 +50,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   }
   // a dead ffmpeg must surface as a write error, not kill the process
   std::signal(SIGPIPE, SIG_IGN);
+  spawn_ffmpeg(ffmpeg_args(width, height, fps, output_.temp_path()));
+}
 
-  char size[32], rate[32];
-  std::snprintf(size, sizeof(size), "%dx%d", width, height);
-  std::snprintf(rate, sizeof(rate), "%.6g", fps);
-  std::vector<std::string> args = {"ffmpeg",
-                                   "-nostdin",
-                                   "-hide_banner",
-                                   "-loglevel",
-                                   "error",
-                                   "-y",
-                                   "-f",
-                                   "rawvideo",
-                                   "-pix_fmt",
-                                   "rgb24",
-                                   "-s",
-                                   size,
-                                   "-r",
-                                   rate,
-                                   "-i",
-                                   "-",
-                                   "-vf",
-                                   "vflip",
-                                   "-c:v",
-                                   "libx264",
-                                   "-preset",
-                                   "veryfast",
-                                   "-crf",
-                                   "20",
-                                   "-pix_fmt",
-                                   "yuv420p",
-                                   "-movflags",
-                                   "+faststart",
-                                   "-f",
-                                   "mp4",
-                                   output_.temp_path()};
+void VideoWriter::spawn_ffmpeg(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("video: pipe() failed");
   posix_spawn_file_actions_t actions;

@@ -6,6 +6,7 @@
 #include <sys/types.h>
 
 #include <string>
+#include <vector>
 
 #include "core/atomic_file.h"
 
@@ -31,6 +32,7 @@ class VideoWriter {
 
  private:
   bool stop();  // closes the pipe and waits; true when ffmpeg succeeded
+  void spawn_ffmpeg(std::vector<std::string> args);  // its stdin is pipe_
 
   AtomicFile output_;  // ffmpeg writes its temp_path()
   int width_, height_;

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "control/controller_table.h"
 #include "control/grasp_controller_config.h"
 #include "core/dir_lock.h"
 #include "core/error.h"
@@ -50,8 +51,6 @@ StudyDirectory::StudyDirectory(std::string dir, std::string effective_scenario,
     : dir_(std::move(dir)), effective_(std::move(effective_scenario)), flag_(flag) {
   check_output_dir(dir_, flag);
   check_results_kind(dir_, ResultsKind::kGrid, flag);
-  const fs::path yaml = fs::path(dir_) / "scenario.yaml";
-  const std::string csv = (fs::path(dir_) / "trials.csv").string();
   std::error_code ec;
   // one writer: an existing directory is locked before it is read, so what is validated here is
   // what this run appends to
@@ -59,61 +58,78 @@ StudyDirectory::StudyDirectory(std::string dir, std::string effective_scenario,
     lock_results_dir(dir_, flag);
     locked_ = true;
   }
+  check_study_files();
+  check_scenario_file();
+  read_rows(info);
+}
+
+void StudyDirectory::check_study_files() const {
   // every file the study will write, found unusable now rather than after its trials ran
+  std::error_code ec;
   for (const char* name : {"scenario.yaml", "trials.csv", "summary.json", "grid.png", "grid.svg"}) {
     const fs::path p = fs::path(dir_) / name;
     const fs::file_status st = fs::symlink_status(p, ec);
     if (!fs::exists(st)) continue;
     if (!fs::is_regular_file(st)) {
-      throw ConfigError(p.string() + ": not a regular file; fix: remove it or use another " + flag);
+      throw ConfigError(p.string() + ": not a regular file; fix: remove it or use another " +
+                        flag_);
     }
     if (std::string(name) == "trials.csv" && ::access(p.c_str(), R_OK | W_OK) != 0) {
       throw ConfigError(p.string() + ": not readable and writable (resume appends to it); fix: " +
-                        "chmod u+rw " + p.string() + " or use another " + flag);
+                        "chmod u+rw " + p.string() + " or use another " + flag_);
     }
   }
+}
+
+void StudyDirectory::check_scenario_file() {
+  const fs::path yaml = fs::path(dir_) / "scenario.yaml";
+  std::error_code ec;
   has_scenario_ = fs::exists(yaml, ec);
-  if (has_scenario_) {
-    if (!fs::is_regular_file(yaml, ec)) {
-      throw ConfigError(yaml.string() + ": not a regular file; fix: use another " + flag);
-    }
-    std::ifstream in(yaml);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (text.str() != effective_) {
-      throw ConfigError(yaml.string() +
-                        ": this directory holds a study of a different scenario; fix: use "
-                        "another " +
-                        flag + " or delete the directory to start over");
-    }
+  if (!has_scenario_) return;
+  if (!fs::is_regular_file(yaml, ec)) {
+    throw ConfigError(yaml.string() + ": not a regular file; fix: use another " + flag_);
   }
+  std::ifstream in(yaml);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (text.str() != effective_) {
+    throw ConfigError(yaml.string() +
+                      ": this directory holds a study of a different scenario; fix: use "
+                      "another " +
+                      flag_ + " or delete the directory to start over");
+  }
+}
+
+void StudyDirectory::read_rows(const StudyInfo& info) {
+  const std::string csv = (fs::path(dir_) / "trials.csv").string();
+  std::error_code ec;
   // a torn last row is tolerated here (a killed run) and cut only at claim()
   TornTail torn;
   if (fs::exists(csv, ec) && !fs::is_regular_file(csv, ec)) {
-    throw ConfigError(csv + ": not a regular file; fix: use another " + flag);
+    throw ConfigError(csv + ": not a regular file; fix: use another " + flag_);
   }
   rows_ = read_trials_csv(csv, &torn);
   if (!has_scenario_ && (!rows_.empty() || torn.present)) {
     throw ConfigError(csv +
                       ": trials without a scenario.yaml beside them (whose study?); fix: "
                       "use another " +
-                      flag + " or delete the directory");
+                      flag_ + " or delete the directory");
   }
   std::set<std::pair<std::string, int>> seen;
   for (const TrialRecord& r : rows_) {
     const std::string where =
         csv + ": controller '" + r.controller + "' cell " + std::to_string(r.cell);
-    try {
-      controller_kind(r.controller);
-    } catch (const ConfigError&) {
-      throw ConfigError(where + ": unknown controller (expected baseline|partial|full); fix: " +
-                        "delete the row or use another " + flag);
+    if (find_controller(r.controller) == nullptr) {
+      std::string names;
+      for (const std::string& n : controller_names()) names += (names.empty() ? "" : "|") + n;
+      throw ConfigError(where + ": unknown controller (expected " + names +
+                        "); fix: delete the row or use another " + flag_);
     }
     if (!seen.insert({r.controller, r.cell}).second) {
       throw ConfigError(where + " appears twice; fix: delete one of the rows or use another " +
-                        flag);
+                        flag_);
     }
-    check_row_cell(r, info, where, "delete the row (it reruns) or use another " + flag);
+    check_row_cell(r, info, where, "delete the row (it reruns) or use another " + flag_);
   }
 }
 

@@ -38,6 +38,11 @@ class StudyDirectory {
 
  private:
   void claim_created();  // claim()'s writes, once DIR exists
+  // the constructor's stages: the files a study writes usable, scenario.yaml this study's, the
+  // rows valid (each controller known, each cell once and inside `info`'s grid)
+  void check_study_files() const;
+  void check_scenario_file();
+  void read_rows(const StudyInfo& info);
 
   std::string dir_, effective_, flag_;
   std::vector<TrialRecord> rows_;

@@ -53,75 +53,89 @@ std::string sim_fault_warning(const std::string& fault) {
   return fault.empty() ? "unknown" : fault.substr(0, end);
 }
 
+// The sums over one controller's rows that become its means and extremes.
+struct RowTotals {
+  double ttg_sum = 0.0, regrasp_sum = 0.0;
+  int ttg_n = 0;
+  std::vector<double> forces, grip_forces;  // of the trials whose physics holds
+};
+
+void count_sim_fault(const TrialRecord& r, ControllerSummary& s) {
+  ++s.sim_faults;
+  const std::string warning = sim_fault_warning(r.fault);
+  auto it = std::find_if(s.sim_fault_warnings.begin(), s.sim_fault_warnings.end(),
+                         [&](const auto& w) { return w.first == warning; });
+  if (it == s.sim_fault_warnings.end()) {
+    s.sim_fault_warnings.emplace_back(warning, 1);
+  } else {
+    ++it->second;
+  }
+}
+
+void add_row(const TrialRecord& r, const StudyInfo& info, ControllerSummary& s, RowTotals& t) {
+  ++s.trials;
+  ++s.outcome_counts[static_cast<int>(r.outcome)];
+  t.regrasp_sum += r.regrasps;
+  s.command_violations += r.command_violations;
+  s.aim_assumed += r.aim_assumed;
+  s.aim_circle_limited += r.aim_circle_limited;
+  bool clamped = false;
+  for (int k = 0; k < hw::kClampKinds; ++k) {
+    s.wire_clamps.n[k] += static_cast<std::uint64_t>(r.wire_clamps[k]);
+    clamped = clamped || r.wire_clamps[k] > 0;
+  }
+  s.wire_clamp_trials += clamped;
+  if (r.outcome != TrialOutcome::kSimFault) {
+    t.forces.push_back(r.peak_force);
+    t.grip_forces.push_back(r.peak_grip_force);
+  } else {
+    count_sim_fault(r, s);
+  }
+  s.tried_cells.emplace_back(r.ix, r.iy);
+  if (r.outcome == TrialOutcome::kInsideHand) s.inside_hand_cells.emplace_back(r.ix, r.iy);
+  if (!r.success) return;
+  ++s.successes;
+  s.set_down += r.set_down;
+  if (r.set_down) s.set_down_cells.emplace_back(r.ix, r.iy);
+  if (r.time_to_grasp >= 0.0) {
+    t.ttg_sum += r.time_to_grasp;
+    ++t.ttg_n;
+  }
+  s.success_cells.emplace_back(r.ix, r.iy);
+  if (r.ix == info.ix_min || r.ix == info.ix_max || r.iy == info.iy_min || r.iy == info.iy_max) {
+    ++s.border_successes;
+  }
+}
+
+void finish_summary(const RowTotals& t, double cell_area, ControllerSummary& s) {
+  std::sort(s.success_cells.begin(), s.success_cells.end());
+  std::sort(s.tried_cells.begin(), s.tried_cells.end());
+  std::sort(s.inside_hand_cells.begin(), s.inside_hand_cells.end());
+  std::sort(s.set_down_cells.begin(), s.set_down_cells.end());
+  s.area_mm2 = s.successes * cell_area;
+  s.mean_time_to_grasp_s = t.ttg_n > 0 ? t.ttg_sum / t.ttg_n : kNaN;
+  s.mean_regrasps = s.trials > 0 ? t.regrasp_sum / s.trials : kNaN;
+  s.peak_force_max_n =
+      t.forces.empty() ? kNaN : *std::max_element(t.forces.begin(), t.forces.end());
+  s.peak_force_median_n = median(t.forces);
+  s.peak_grip_force_max_n =
+      t.grip_forces.empty() ? kNaN : *std::max_element(t.grip_forces.begin(), t.grip_forces.end());
+  std::sort(s.sim_fault_warnings.begin(), s.sim_fault_warnings.end());
+  s.complete = s.trials == s.cells_expected;
+  s.bounded = s.border_successes == 0;
+}
+
 ControllerSummary summarize_controller(const std::string& name,
                                        const std::vector<TrialRecord>& rows, const StudyInfo& info,
                                        double cell_area) {
   ControllerSummary s;
   s.name = name;
   s.cells_expected = (info.ix_max - info.ix_min + 1) * (info.iy_max - info.iy_min + 1);
-  double ttg_sum = 0.0, regrasp_sum = 0.0;
-  int ttg_n = 0;
-  std::vector<double> forces;
-  std::vector<double> grip_forces;
+  RowTotals totals;
   for (const TrialRecord& row : rows) {
-    if (row.controller != name) continue;
-    const TrialRecord* r = &row;
-    ++s.trials;
-    ++s.outcome_counts[static_cast<int>(r->outcome)];
-    regrasp_sum += r->regrasps;
-    s.command_violations += r->command_violations;
-    s.aim_assumed += r->aim_assumed;
-    s.aim_circle_limited += r->aim_circle_limited;
-    bool clamped = false;
-    for (int k = 0; k < hw::kClampKinds; ++k) {
-      s.wire_clamps.n[k] += static_cast<std::uint64_t>(r->wire_clamps[k]);
-      clamped = clamped || r->wire_clamps[k] > 0;
-    }
-    s.wire_clamp_trials += clamped;
-    if (r->outcome != TrialOutcome::kSimFault) {
-      forces.push_back(r->peak_force);
-      grip_forces.push_back(r->peak_grip_force);
-    } else {
-      ++s.sim_faults;
-      const std::string warning = sim_fault_warning(r->fault);
-      auto it = std::find_if(s.sim_fault_warnings.begin(), s.sim_fault_warnings.end(),
-                             [&](const auto& w) { return w.first == warning; });
-      if (it == s.sim_fault_warnings.end()) {
-        s.sim_fault_warnings.emplace_back(warning, 1);
-      } else {
-        ++it->second;
-      }
-    }
-    s.tried_cells.emplace_back(r->ix, r->iy);
-    if (r->outcome == TrialOutcome::kInsideHand) s.inside_hand_cells.emplace_back(r->ix, r->iy);
-    if (!r->success) continue;
-    ++s.successes;
-    s.set_down += r->set_down;
-    if (r->set_down) s.set_down_cells.emplace_back(r->ix, r->iy);
-    if (r->time_to_grasp >= 0.0) {
-      ttg_sum += r->time_to_grasp;
-      ++ttg_n;
-    }
-    s.success_cells.emplace_back(r->ix, r->iy);
-    if (r->ix == info.ix_min || r->ix == info.ix_max || r->iy == info.iy_min ||
-        r->iy == info.iy_max) {
-      ++s.border_successes;
-    }
+    if (row.controller == name) add_row(row, info, s, totals);
   }
-  std::sort(s.success_cells.begin(), s.success_cells.end());
-  std::sort(s.tried_cells.begin(), s.tried_cells.end());
-  std::sort(s.inside_hand_cells.begin(), s.inside_hand_cells.end());
-  std::sort(s.set_down_cells.begin(), s.set_down_cells.end());
-  s.area_mm2 = s.successes * cell_area;
-  s.mean_time_to_grasp_s = ttg_n > 0 ? ttg_sum / ttg_n : kNaN;
-  s.mean_regrasps = s.trials > 0 ? regrasp_sum / s.trials : kNaN;
-  s.peak_force_max_n = forces.empty() ? kNaN : *std::max_element(forces.begin(), forces.end());
-  s.peak_force_median_n = median(forces);
-  s.peak_grip_force_max_n =
-      grip_forces.empty() ? kNaN : *std::max_element(grip_forces.begin(), grip_forces.end());
-  std::sort(s.sim_fault_warnings.begin(), s.sim_fault_warnings.end());
-  s.complete = s.trials == s.cells_expected;
-  s.bounded = s.border_successes == 0;
+  finish_summary(totals, cell_area, s);
   return s;
 }
 

@@ -153,21 +153,7 @@ void ModelFileSet::add_text(const std::string& name, const std::string& text) {
 
 std::string ModelFileSet::add_file(const std::string& resolved, const std::string& key, bool copy) {
   const std::string shown = display_path(resolved);
-  if (std::find(stack_.begin(), stack_.end(), resolved) != stack_.end()) {
-    std::string chain;
-    for (const auto& s : stack_) chain += display_path(s) + " -> ";
-    throw ConfigError(key + ": " + printable(shown, 200) + " includes itself (" +
-                      printable(chain + shown, 300) + "); fix: remove the include");
-  }
-  const auto seen = std::find(read_.begin(), read_.end(), resolved);
-  if (seen != read_.end() && !copy) {
-    throw ConfigError(key + ": " + printable(shown, 200) +
-                      " is included a second time (MuJoCo 2.2.2 includes a file once per " +
-                      "model); fix: include it once");
-  }
-  if (texts_.size() >= kMaxFiles) {
-    throw ConfigError(key + ": the model reads more than 500 files; fix: fewer includes");
-  }
+  const bool first_read = check_can_add(resolved, shown, key, copy);
   std::string text = read_input_file(resolved, key);
   total_bytes_ += text.size();
   if (total_bytes_ > kMaxInputBytes) {
@@ -175,21 +161,47 @@ std::string ModelFileSet::add_file(const std::string& resolved, const std::strin
                       ": the model's files exceed 16 MiB together; fix: a smaller model");
   }
   const std::string name = next_name(resolved);
-  if (seen == read_.end()) {
+  if (first_read) {
     read_.push_back(resolved);
     entries_.push_back({shown, text.size(), fnv1a64(text)});
   }
   shown_.emplace_back(name, shown);
   const std::size_t slot = texts_.size();
   texts_.push_back({name, ""});  // the slot keeps the order files were first read in
+  stack_.push_back(resolved);
+  std::string rewritten = with_includes_added(resolved, shown, text);
+  stack_.pop_back();
+  texts_[slot].text = std::move(rewritten);
+  return name;
+}
 
+bool ModelFileSet::check_can_add(const std::string& resolved, const std::string& shown,
+                                 const std::string& key, bool copy) const {
+  if (std::find(stack_.begin(), stack_.end(), resolved) != stack_.end()) {
+    std::string chain;
+    for (const auto& s : stack_) chain += display_path(s) + " -> ";
+    throw ConfigError(key + ": " + printable(shown, 200) + " includes itself (" +
+                      printable(chain + shown, 300) + "); fix: remove the include");
+  }
+  const bool seen = std::find(read_.begin(), read_.end(), resolved) != read_.end();
+  if (seen && !copy) {
+    throw ConfigError(key + ": " + printable(shown, 200) +
+                      " is included a second time (MuJoCo 2.2.2 includes a file once per " +
+                      "model); fix: include it once");
+  }
+  if (texts_.size() >= kMaxFiles) {
+    throw ConfigError(key + ": the model reads more than 500 files; fix: fewer includes");
+  }
+  return !seen;
+}
+
+std::string ModelFileSet::with_includes_added(const std::string& resolved, const std::string& shown,
+                                              const std::string& text) {
   // includes resolve against this file's directory; their values become VFS names
   const fs::path dir = fs::path(resolved).parent_path();
-  const std::vector<FileAttribute> attributes = file_attributes(text);
-  stack_.push_back(resolved);
   std::string rewritten;
   std::size_t copied = 0;
-  for (const FileAttribute& a : attributes) {
+  for (const FileAttribute& a : file_attributes(text)) {
     const std::string value = xml_unescape(text.substr(a.begin, a.end - a.begin));
     const std::string where = printable(shown, 200) + ": <" + printable(a.element, 40) +
                               " file=\"" + printable(value, 200) + "\">";
@@ -212,10 +224,8 @@ std::string ModelFileSet::add_file(const std::string& resolved, const std::strin
     rewritten += included;
     copied = a.end;
   }
-  stack_.pop_back();
   rewritten.append(text, copied, std::string::npos);
-  texts_[slot].text = std::move(rewritten);
-  return name;
+  return rewritten;
 }
 
 std::string ModelFileSet::with_paths(const std::string& text) const {

@@ -53,6 +53,12 @@ class ModelFileSet {
     std::string vfs_name, text;
   };
   std::string add_file(const std::string& resolved, const std::string& key, bool copy);
+  // add_file's stages: refuses an include loop, a second include and too many files (true when
+  // the file was not read before); the text with each include replaced by its VFS name
+  bool check_can_add(const std::string& resolved, const std::string& shown, const std::string& key,
+                     bool copy) const;
+  std::string with_includes_added(const std::string& resolved, const std::string& shown,
+                                  const std::string& text);
   std::string next_name(const std::string& resolved);
 
   std::vector<Text> texts_;

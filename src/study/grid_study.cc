@@ -65,20 +65,6 @@ void check_study_size(const GridConfig& g, std::size_t controllers, bool allow_l
   }
 }
 
-std::string slurp_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read (is it a study directory?)");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-bool same_model_files(const std::vector<ModelFileEntry>& a, const std::vector<ModelFileEntry>& b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
-    return x.path == y.path && x.bytes == y.bytes && x.fnv1a64 == y.fnv1a64;
-  });
-}
-
 // The row of a cell that is not a trial (trial/start_clearance.h): nothing ran, the object
 // stayed where it was put.
 TrialResult inside_hand_result(ControllerKind kind, const GridCellSpec& cell,
@@ -99,7 +85,10 @@ TrialResult inside_hand_result(ControllerKind kind, const GridCellSpec& cell,
   return r;
 }
 
-void write_study_outputs(const StudySummary& summary, const Scenario& s, const std::string& dir) {
+}  // namespace
+
+void write_grid_study_outputs(const StudySummary& summary, const Scenario& s,
+                              const std::string& dir) {
   write_summary_json(summary, dir);
   GridFigureOptions figure;
   const double depth_mm = s.task.grasp_depth * 1e3;
@@ -110,8 +99,6 @@ void write_study_outputs(const StudySummary& summary, const Scenario& s, const s
                    (s.task.start_at_pregrasp ? " from rest" : " after the transit");
   write_grid_figure(summary, figure, dir);
 }
-
-}  // namespace
 
 GridCells::GridCells(const GridConfig& g)
     : step_(g.step),
@@ -447,138 +434,8 @@ GridStudyReport run_grid_study(const Scenario& s, const GridStudyOptions& o) {
   report.simulated_s = batches.simulated();
   const std::string csv = (std::filesystem::path(o.out_dir) / "trials.csv").string();
   report.summary = summarize_study(read_trials_csv(csv), info);
-  write_study_outputs(report.summary, s, o.out_dir);
+  write_grid_study_outputs(report.summary, s, o.out_dir);
   return report;
-}
-
-std::pair<int, int> parse_shard(const std::string& text) {
-  int k = -1, n = 0;
-  char slash = 0;
-  std::istringstream in(text);
-  if (!(in >> k >> slash >> n) || slash != '/' || n < 1 || k < 0 || k >= n || !in.eof()) {
-    throw ConfigError("--shard " + text + ": expected K/N with 0 <= K < N, e.g. --shard 0/4");
-  }
-  return {k, n};
-}
-
-StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
-                                const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  if (shard_dirs.empty()) throw ConfigError("merge: give the shard directories to join");
-  check_output_dir(out_dir, "merge --out");
-  for (const auto& dir : shard_dirs) {
-    std::error_code ec;
-    if (fs::equivalent(dir, out_dir, ec)) {
-      throw ConfigError("merge --out " + out_dir + ": is also a shard given to merge (" + dir +
-                        "); fix: give a new directory to --out");
-    }
-  }
-  const std::string effective = slurp_file((fs::path(shard_dirs[0]) / "scenario.yaml").string());
-  std::vector<TrialRecord> rows;
-  std::string scenario_name;
-  std::vector<std::string> controllers;
-  std::vector<ModelFileEntry> model_files;
-  std::map<std::pair<std::string, int>, std::string> row_shard;  // (controller, cell) -> shard
-  for (const auto& dir : shard_dirs) {
-    const fs::path yaml = fs::path(dir) / "scenario.yaml";
-    if (slurp_file(yaml.string()) != effective) {
-      throw ConfigError(yaml.string() + ": a different scenario than " + shard_dirs[0] +
-                        "; merge only the shards of one study");
-    }
-    const fs::path summary = fs::path(dir) / "summary.json";
-    const auto json = nlohmann::json::parse(slurp_file(summary.string()), nullptr, false);
-    if (json.is_discarded() || !json.is_object() || !json.contains("scenario") ||
-        !json["scenario"].is_string() || !json.contains("controllers") ||
-        !json["controllers"].is_object()) {
-      throw ConfigError(summary.string() +
-                        ": missing, corrupt or of the wrong shape (a string \"scenario\", an "
-                        "object \"controllers\"); fix: re-run that shard");
-    }
-    scenario_name = json["scenario"].get<std::string>();
-    // the shards ran one model: the same files, byte for byte (by their hash)
-    std::vector<ModelFileEntry> files = model_files_from_json(json, summary.string());
-    if (dir != shard_dirs[0] && !same_model_files(files, model_files)) {
-      throw ConfigError(summary.string() + ": its \"model_files\" differ from " + shard_dirs[0] +
-                        "'s (the shards read different model files); fix: run every shard on the " +
-                        "same model files");
-    }
-    model_files = std::move(files);
-    // every shard's summary names all the study's controllers, even those it ran no trial of
-    for (const auto& [name, value] : json["controllers"].items()) {
-      (void)value;
-      if (std::find(controllers.begin(), controllers.end(), name) == controllers.end()) {
-        controllers.push_back(name);
-      }
-    }
-    const std::string csv = (fs::path(dir) / "trials.csv").string();
-    for (TrialRecord& r : read_trials_csv(csv)) {
-      // overlapping shards: name both, so the fix is clear
-      const auto [at, fresh] = row_shard.emplace(std::make_pair(r.controller, r.cell), dir);
-      if (!fresh && at->second == dir) {
-        throw ConfigError(csv + ": controller " + r.controller + " cell " + std::to_string(r.cell) +
-                          " appears twice; fix: delete one of the rows " +
-                          "or re-run that shard (grid --shard K/N)");
-      }
-      if (!fresh) {
-        throw ConfigError("merge: controller " + r.controller + " cell " + std::to_string(r.cell) +
-                          " is in both " + at->second + " and " + dir +
-                          " (overlapping shards); fix: give each shard of the study once");
-      }
-      rows.push_back(std::move(r));
-    }
-  }
-  const Scenario s = parse_scenario(effective, shard_dirs[0] + "/scenario.yaml");
-  for (const auto& r : rows) {
-    if (std::find(controllers.begin(), controllers.end(), r.controller) == controllers.end()) {
-      controllers.push_back(r.controller);
-    }
-  }
-  for (const std::string& c : controllers) controller_kind(c);  // an unknown name is refused
-  std::stable_sort(controllers.begin(), controllers.end(), controller_order_less);
-  StudyInfo info = grid_study_info(s, scenario_name, controllers);
-  info.model_files = model_files;
-  for (const auto& r : rows) {
-    check_row_cell(r, info,
-                   row_shard.at({r.controller, r.cell}) + "/trials.csv: controller '" +
-                       r.controller + "' cell " + std::to_string(r.cell),
-                   "re-run that shard (grid --shard K/N)");
-  }
-  // duplicates (overlapping shards) are refused here; missing cells show as incomplete
-  StudySummary summary = summarize_study(rows, info);
-  for (const auto& c : summary.controllers) {
-    if (!c.complete) {
-      throw ConfigError("merge: controller " + c.name + " has " + std::to_string(c.trials) +
-                        " of " + std::to_string(c.cells_expected) +
-                        " trials; fix: add the missing shard or finish it (grid --shard K/N)");
-    }
-  }
-  std::sort(rows.begin(), rows.end(), [](const TrialRecord& a, const TrialRecord& b) {
-    if (a.controller != b.controller) return controller_order_less(a.controller, b.controller);
-    return a.cell < b.cell;
-  });
-  StudyDirectory out(out_dir, effective, info, "merge --out");
-  // a directory of this study's rows may be merged into again; any other rows are never replaced
-  if (!out.rows().empty()) {
-    std::vector<std::string> had, merged;
-    for (const auto& r : out.rows()) had.push_back(format_trial_row(r));
-    for (const auto& r : rows) merged.push_back(format_trial_row(r));
-    std::sort(had.begin(), had.end());
-    std::sort(merged.begin(), merged.end());
-    if (had != merged) {
-      throw ConfigError("merge --out " + out_dir +
-                        ": holds trials of its own that the merge would replace; fix: give a " +
-                        "new directory to --out");
-    }
-  }
-  out.claim();
-  const fs::path csv = fs::path(out_dir) / "trials.csv";
-  if (fs::exists(csv)) fs::remove(csv);
-  {
-    TrialCsvWriter writer(out_dir);
-    for (const auto& r : rows) writer.append(r);
-  }
-  write_study_outputs(summary, s, out_dir);
-  return summary;
 }
 
 void print_speed_report(std::FILE* out, const GridStudyReport& r, int jobs) {

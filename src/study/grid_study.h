@@ -23,7 +23,7 @@ struct GridStudyOptions {
   std::string out_dir;
   bool progress = true;  // a progress line on stderr
   // --shard K/N: run only the study's trials whose index in its fixed order is K modulo N, so N
-  // machines split one study; `merge_grid_studies` joins their directories
+  // machines split one study; `merge_grid_studies` (study/grid_shards.h) joins their directories
   int shard_index = 0;
   int shard_count = 1;
   bool allow_large = false;  // --allow-large: run a study above the trial limit (grid_study.cc)
@@ -76,13 +76,9 @@ StudyInfo grid_study_info(const Scenario& s, const std::string& scenario_name,
                           const std::vector<std::string>& controllers);
 // Throws ConfigError for bad input (an unknown controller, a DIR holding another study).
 GridStudyReport run_grid_study(const Scenario& scenario, const GridStudyOptions& options);
-// Joins the directories of a sharded study (same scenario.yaml in each) into `out_dir`: the
-// trials.csv, summary.json and figure a single run of the whole study writes, byte for byte.
-// Throws ConfigError when the shards disagree, overlap, or leave trials out.
-StudySummary merge_grid_studies(const std::vector<std::string>& shard_dirs,
-                                const std::string& out_dir);
-// "K/N" -> (K, N); throws ConfigError naming --shard.
-std::pair<int, int> parse_shard(const std::string& text);
+// The study's summary.json and figure (the finger bases, the approach in the caption) in `dir`.
+void write_grid_study_outputs(const StudySummary& summary, const Scenario& s,
+                              const std::string& dir);
 // The study's speed and the process's peak memory, for the terminal (never in summary.json:
 // results stay byte-identical).
 void print_speed_report(std::FILE* out, const GridStudyReport& report, int jobs);

@@ -102,9 +102,7 @@ Scenario with_values(const Scenario& s, const std::vector<TuneParam>& params,
   return with_overrides(s, sets, "tune");
 }
 
-void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
-                   const std::string& header) {
-  const std::filesystem::path dir(o.grid.out_dir);
+void write_tune_csv(const TuneReport& r, const std::filesystem::path& dir) {
   std::ostringstream csv;
   csv << "eval,variant,area_mm2,successes";
   for (const auto& p : r.params) csv << "," << p.key;
@@ -116,7 +114,10 @@ void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
     csv << "\n";
   }
   write_file_atomically((dir / "tune.csv").string(), csv.str());
+}
 
+void write_tune_json(const TuneReport& r, const Scenario& s, const TuneOptions& o,
+                     const std::filesystem::path& dir) {
   nlohmann::ordered_json j;
   j["scenario"] = o.grid.scenario_name;
   j["controller"] = o.controller;
@@ -140,13 +141,10 @@ void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
   }
   j["params"] = ps;
   write_file_atomically((dir / "tune.json").string(), j.dump(2) + "\n");
+}
 
-  // the best as a scenario `grid` runs: the input scenario, its own grid step, tuned values
-  Scenario best = with_values(s, r.params, r.evals[r.best].values);
-  best.grid.step = o.output_step;
-  best.controller.kind = o.controller;
-  write_file_atomically((dir / "tuned.yaml").string(), header + scenario_to_yaml(best));
-
+void write_tune_figure(const TuneReport& r, const Scenario& s, const TuneOptions& o,
+                       const std::filesystem::path& dir) {
   LineFigure fig;
   fig.title =
       "Tuning " + o.controller + " (" + o.algorithm + ", " + g4(s.grid.step * 1e3) + " mm grid)";
@@ -168,6 +166,19 @@ void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
   panel.series = {each, best_so_far};
   fig.panels = {panel};
   write_line_figure(fig, dir.string(), "tune");
+}
+
+void write_outputs(const TuneReport& r, const Scenario& s, const TuneOptions& o,
+                   const std::string& header) {
+  const std::filesystem::path dir(o.grid.out_dir);
+  write_tune_csv(r, dir);
+  write_tune_json(r, s, o, dir);
+  // the best as a scenario `grid` runs: the input scenario, its own grid step, tuned values
+  Scenario best = with_values(s, r.params, r.evals[r.best].values);
+  best.grid.step = o.output_step;
+  best.controller.kind = o.controller;
+  write_file_atomically((dir / "tuned.yaml").string(), header + scenario_to_yaml(best));
+  write_tune_figure(r, s, o, dir);
 }
 
 }  // namespace

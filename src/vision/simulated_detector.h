@@ -28,6 +28,10 @@ class SimulatedDetector final : public Detector {
   void detect(const RgbdFrame& frame, std::vector<Detection>& out) override;
 
  private:
+  // the stages of detect: the objects seen (each missed at miss_rate, its box jittered), then
+  // the false positives (a Poisson count of boxes of a random class anywhere)
+  void add_true_detections(const RgbdFrame& frame, std::vector<Detection>& out);
+  void add_false_positives(const RgbdFrame& frame, std::vector<Detection>& out);
   std::map<int, std::string> labels_;
   DetectorNoise noise_;
   std::mt19937_64 rng_;
