@@ -300,6 +300,7 @@ void CanBackend::fail_activation(int device, const std::string& why) {
 }
 
 void CanBackend::activate() {
+  check_commandable(config_);  // before any drive enters motor mode
   if (phase_ == Phase::kIdle) configure();
   if (phase_ == Phase::kActive) return;
   fault_.clear();

@@ -71,6 +71,8 @@ int run_on_can(const Scenario& scenario, const ReflexRunPlan& plan, const CanRun
   if (!(options.watchdog_ms > 0.0)) {
     throw ConfigError("--watchdog-ms: must be > 0 (default 10)");
   }
+  // a drive that would stay limp is refused before any bus is opened
+  check_commandable(config);
   config.watchdog_timeout = options.watchdog_ms * 1e-3;
   OpenBuses buses =
       open_buses({options.transport, options.iface, options.board_transport, options.board_iface},

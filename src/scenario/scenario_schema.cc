@@ -577,7 +577,7 @@ void hw_keys(Keys& k) {
            "gripper board: rate of its state timer");
   s.number("board_startup", &C::board_startup, "s", {0, 60},
            "gripper board: its start-up after the mode frame before it streams (eb563df: the "
-           "Dynamixel set-up, 4.5 s of HAL_Delay)");
+           "Dynamixel set-up and its EEPROM writes, 8.1 s of HAL_Delay)");
 }
 
 #undef RG_SECTION

@@ -92,6 +92,20 @@ void check_can_config(const CanConfig& config) {
   }
 }
 
+void check_commandable(const CanConfig& config) {
+  for (int i = 0; i < kArmJoints; ++i) {
+    const MotorConfig& m = config.motors[i];
+    if (applies_commands(m.firmware)) continue;
+    std::string j = "j";
+    j += std::to_string(i + 1);
+    throw ConfigError("hw.drive_firmware: drive " + j + " (CAN id " + std::to_string(m.id) +
+                      ") runs " + to_string(m.firmware) +
+                      ", whose motor mode applies no command (torque_control and field_weaken "
+                      "are commented out in its Core/Src/fsm.c), so the joint would stay limp; "
+                      "fix: flash 63b3d11 or later (hw-check can still read it)");
+  }
+}
+
 double board_startup_timeout(const CanConfig& config) {
   const GripperConfig& g = config.gripper;
   return config.answer_timeout + 1.5 * (g.mode_poll + g.startup);

@@ -35,8 +35,8 @@ struct GripperConfig {
   double state_hz = 199.1;  // hw.board_state_hz: the board's state timer (the emulator's)
   // eb563df boots silent (hw/README.md "Power-up"): dxl_main polls for a mode frame (id 80)
   // every mode_poll, then sets up its Dynamixels for `startup` before its state timer starts
-  double mode_poll = 0.5;       // [s] dxl_main's HAL_Delay(500) wait loop
-  double startup = 4.5;         // [s] hw.board_startup: Dynamixel_Startup_Routine's HAL_Delays
+  double mode_poll = 0.5;            // [s] dxl_main's HAL_Delay(500) wait loop
+  double startup = kEb563dfStartup;  // [s] hw.board_startup (hw_config.h)
   double contact_force = 0.05;  // [N] fz above this reads as contact (sensors.contact_force_floor)
   JointTarget wrist_hold{0.0, 0.0, 3.0, 0.1, 0.0};  // bus 4 in use: the group's demo gains
 };
@@ -65,6 +65,10 @@ CanConfig default_can_config(const HwConfig& hw, double loop_hz, double contact_
 // Throws ConfigError naming the hw.* key and the fix unless every drive is configured (the
 // backend, the emulator and sim.wire_codecs call it before using a drive).
 void check_can_config(const CanConfig& config);
+// Throws ConfigError naming the first drive whose firmware applies no command in motor mode
+// (applies_commands, drive_firmware.h): `run --backend=can` and CanBackend::activate() call it;
+// hw-check, which only listens, does not.
+void check_commandable(const CanConfig& config);
 
 // [s] how long the controller waits for the board's first state frames after its mode frame:
 // the poll and the start-up with half again as slack (the Dynamixel writes, a loaded host)

@@ -48,6 +48,11 @@ Range kd_range(DriveFirmware f, const DriveFlash& flash);
 inline constexpr double kFixedKdMax = 5.0;  // [N m s/rad] KD_MAX of can.h up to 90061ee
 // [V] VB_MIN..VB_MAX: the range 08bfade packs byte 6 over (its v_max - v_ref)
 inline constexpr Range kVoltageMarginRange{0.0, 40.0};
+// Whether the drive applies the commands it receives in motor mode. 90061ee does not: its
+// MOTOR_MODE case commutates with torque_control() and field_weaken() commented out
+// (Core/Src/fsm.c:68-69), so i_q_des stays at the 0 of reset_foc (foc.c:159) and the motor is
+// limp whatever it is sent; its replies are sent as usual.
+inline bool applies_commands(DriveFirmware f) { return f != DriveFirmware::k90061ee; }
 // Whether the reply's torque field is the measured torque (6-byte layouts) or a peak (08bfade).
 inline bool replies_measured_torque(DriveFirmware f) { return f != DriveFirmware::k08bfade; }
 

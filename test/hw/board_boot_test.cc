@@ -89,6 +89,27 @@ TEST(BoardBoot, ADriveTakesTheZeroFrameInItsMenuOnly) {
   EXPECT_NEAR(reply_p(MotorFrameKind::kExit), 0.0, 0.05);
 }
 
+// eb563df's start-up, added up from its source: Dynamixel_Startup_Routine (startup_dxl.cpp:36-235)
+// over its four Dynamixel buses of 3, 3, 2 and 1 ids (dxl_control.cpp:53-60). Per id it writes
+// two EEPROM values, each followed by HAL_Delay(200) (SetRetDelTime, SetControlMode:
+// XM430_bus.cpp:358, 375), then HAL_Delay(100) twice; 100 ms after each bus; then 100 ms per id
+// for the profiles, 500 ms at the home pose and 100 ms per id for the gains. A default wait
+// shorter than that reports a freshly powered board as silent.
+TEST(BoardBoot, TheDefaultStartUpIsTheFirmwaresOwnDelaysAndTheWaitCoversIt) {
+  const int ids_per_bus[] = {3, 3, 2, 1};
+  double ms = 0.0;
+  for (int ids : ids_per_bus) ms += ids * (200 + 200 + 100 + 100) + 100;  // enable, per bus
+  ms += 9 * 100;                                                          // velocity profiles
+  ms += 500;                                                              // home pose
+  ms += 9 * 100;                                                          // gains
+  EXPECT_DOUBLE_EQ(ms, 8100.0);
+  const CanConfig config = default_can_config(HwConfig{}, 300.0, 0.05);
+  EXPECT_NEAR(config.gripper.startup, ms * 1e-3, 1e-9);
+  // the mode frame can wait up to one 500 ms poll of dxl_main (dxl_control.cpp:758-762) before
+  // the start-up begins; the default wait covers both with the margin of board_startup_timeout
+  EXPECT_GE(board_startup_timeout(config), config.gripper.mode_poll + ms * 1e-3 + 1.0);
+}
+
 TEST(BoardBoot, ConfigureSendsTheModeFrameFirstAndWaitsOutTheStartUp) {
   Scenario s;
   CanConfig config = testing::test_config(s);

@@ -87,6 +87,27 @@ class HoldStill final : public Controller {
   }
 };
 
+// 90061ee's motor mode applies no command (fsm.c:68-69): configure() may talk to it (hw-check
+// does), activate() refuses before any drive is sent enter-motor-mode.
+TEST(CanBackendFake, ADriveThatAppliesNoCommandIsNeverPutInMotorMode) {
+  rg::testing::SimClock clock;
+  const rg::testing::SimClock::Participant me(clock);
+  Scenario lab = rg::testing::with_lab_drives(Scenario{});
+  lab.hw.drive_firmware = "08bfade,08bfade,08bfade,08bfade,90061ee,08bfade,08bfade";
+  CanConfig c =
+      default_can_config(lab.hw, lab.rates.controller_hz, lab.sensors.contact_force_floor);
+  c.watchdog_timeout = 0.05;
+  c.answer_timeout = 0.02;
+  FakeRobot robot(c);
+  ASSERT_NO_THROW(robot.backend().configure());
+  EXPECT_THROW(robot.backend().activate(), ConfigError);
+  for (const CanFrame& f : robot.bus().sent()) {
+    std::uint8_t code = 0;
+    EXPECT_FALSE(!f.fd() && is_special_pattern(f, code) && code == 0xFC)
+        << "enter-motor-mode sent to CAN id " << f.id;
+  }
+}
+
 TEST(CanBackendFake, ConfigureNamesTheDriveThatDoesNotAnswer) {
   // behaviour, not speed: the watchdog and the pacing on a simulated clock (support/sim_clock.h)
   rg::testing::SimClock clock;

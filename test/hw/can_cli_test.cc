@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 
 #include "hw/udp_transport.h"
 #include "support/cli_runner.h"
+#include "wire/can_config.h"
 #include "wire/mit_motor_codec.h"
 
 namespace {
@@ -24,7 +26,7 @@ const std::string kScenario = std::string(RG_SOURCE_DIR) + "/scenarios/table_cup
 // the drives as test/support/lab_drives.h flashes them (08bfade, I_MAX 40 A, KT 0.091, GR 6;
 // KD_MAX widened to the scenario's arm.kd where that is above 5)
 // The board boots as eb563df (silent until its mode frame), with a start-up of 50 ms instead of
-// 4.5 s unless a test asks for the firmware's (kFirmwareBoot).
+// 8.1 s unless a test asks for the firmware's (kFirmwareBoot).
 const std::string kFastBoot = " --set hw.board_startup=0.05", kFirmwareBoot;
 const std::string kLab = "08bfade,08bfade,08bfade,08bfade,08bfade,08bfade,08bfade";
 std::string lab_drives(const std::string& firmware =
@@ -35,6 +37,15 @@ std::string lab_drives(const std::string& firmware =
          " --set hw.drive_i_max=[40,40,40,40,40,40,40]"
          " --set hw.drive_kt=[0.091,0.091,0.091,0.091,0.091,0.091,0.091]"
          " --set hw.drive_gr=[6,6,6,6,6,6,6] --set hw.drive_kd_max=[12,12,6,6,5,5,5]";
+}
+
+// what run and hw-check print while a freshly powered board starts up, for the default wait
+std::string default_startup_wait() {
+  char line[96];
+  std::snprintf(
+      line, sizeof(line), "waiting up to %.1f s for the gripper board's start-up",
+      rg::hw::board_startup_timeout(rg::hw::default_can_config(rg::HwConfig{}, 300.0, 0.05)));
+  return line;
 }
 
 int free_port() {
@@ -106,10 +117,21 @@ TEST(CanCli, NoEmulatorListeningIsOneLineAndExitCode2) {
   EXPECT_NE(r.err.find("emulate"), std::string::npos) << r.err;
 }
 
+TEST(CanCli, ARunRefusesADriveWhoseFirmwareAppliesNoCommandBeforeAnyBusIsOpened) {
+  // port 9 (discard): nothing is sent, the configuration is refused first
+  const Result r = run_cli("run --scenario " + kScenario +
+                           lab_drives("08bfade,08bfade,08bfade,08bfade,90061ee,08bfade,08bfade") +
+                           " --backend=can --transport udp:127.0.0.1:9");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // exactly one line
+  EXPECT_NE(r.err.find("hw.drive_firmware: drive j5 (CAN id 5) runs 90061ee"), std::string::npos)
+      << r.err;
+}
+
 TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
   const std::string emu_out = rg::testing::test_temp_path(".emu"),
                     emu_pid = rg::testing::test_temp_path(".pid");
-  // a board freshly powered, booting as eb563df does with its 4.5 s start-up: the first run
+  // a board freshly powered, booting as eb563df does with its 8.1 s start-up: the first run
   // after power-up
   const std::string bus = start_emulator(emu_out, emu_pid, "", kFirmwareBoot);
   ASSERT_FALSE(bus.empty()) << rg::testing::slurp(emu_out);
@@ -122,8 +144,7 @@ TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
   EXPECT_NE(r.out.find("loop: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("jitter p99"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 rejected"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("waiting up to 7.8 s for the gripper board's start-up"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find(default_startup_wait()), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("gripper board (CAN id 1) streams, "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stop: deactivated"), std::string::npos) << r.out;
 }
@@ -131,7 +152,7 @@ TEST(CanCli, RunAgainstTheEmulatorInAnotherProcess) {
 TEST(CanCli, HwCheckAgreesWithTheEmulatorAndRefusesAWrongFirmwareVersion) {
   const std::string emu_out = rg::testing::test_temp_path(".emu"),
                     emu_pid = rg::testing::test_temp_path(".pid");
-  // freshly powered: hw-check is the first thing it hears, and waits out its 4.5 s start-up
+  // freshly powered: hw-check is the first thing it hears, and waits out its 8.1 s start-up
   const std::string bus = start_emulator(emu_out, emu_pid, "", kFirmwareBoot);
   ASSERT_FALSE(bus.empty()) << rg::testing::slurp(emu_out);
   const std::string check =
@@ -148,8 +169,7 @@ TEST(CanCli, HwCheckAgreesWithTheEmulatorAndRefusesAWrongFirmwareVersion) {
       << ok.out;
   EXPECT_NE(ok.out.find("t -21.84..21.84 N m"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("gripper board: firmware eb563df"), std::string::npos) << ok.out;
-  EXPECT_NE(ok.out.find("waiting up to 7.8 s for the gripper board's start-up"), std::string::npos)
-      << ok.out;
+  EXPECT_NE(ok.out.find(default_startup_wait()), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("(streaming "), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("every device agrees"), std::string::npos) << ok.out;
   EXPECT_EQ(wrong.code, 2) << wrong.out << wrong.err;

@@ -80,5 +80,27 @@ TEST(DriveVersionRanges, NinetyOneKdIsFixedAtFiveAndAnotherValueIsRefused) {
   EXPECT_NO_THROW(check_can_config(default_can_config(s.hw, 300.0, 0.05)));
 }
 
+// 90061ee's MOTOR_MODE commutates with torque_control and field_weaken commented out (fsm.c:68-69):
+// a run would enable a joint that stays limp. hw-check may still read it; a run may not use it.
+TEST(DriveVersionRanges, NinetyOneAppliesNoCommandSoARunRefusesItAndHwCheckDoesNot) {
+  EXPECT_FALSE(applies_commands(DriveFirmware::k90061ee));
+  EXPECT_TRUE(applies_commands(DriveFirmware::k63b3d11));
+  EXPECT_TRUE(applies_commands(DriveFirmware::k08bfade));
+  Scenario s = rg::testing::with_lab_drives(Scenario{});
+  EXPECT_NO_THROW(check_commandable(default_can_config(s.hw, 300.0, 0.05)));
+  s.hw.drive_firmware = "08bfade,08bfade,08bfade,08bfade,90061ee,08bfade,08bfade";
+  const CanConfig config = default_can_config(s.hw, 300.0, 0.05);
+  EXPECT_NO_THROW(check_can_config(config));  // j5's KD_MAX is 5: hw-check may talk to it
+  try {
+    check_commandable(config);
+    FAIL() << "a run must refuse a 90061ee drive";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("hw.drive_firmware: drive j5 (CAN id 5) runs 90061ee", 0), 0u) << what;
+    EXPECT_NE(what.find("fix: flash 63b3d11 or later"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace rg::hw
