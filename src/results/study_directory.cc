@@ -119,11 +119,10 @@ void StudyDirectory::read_rows(const StudyInfo& info) {
   for (const TrialRecord& r : rows_) {
     const std::string where =
         csv + ": controller '" + r.controller + "' cell " + std::to_string(r.cell);
-    if (find_controller(r.controller) == nullptr) {
-      std::string names;
-      for (const std::string& n : controller_names()) names += (names.empty() ? "" : "|") + n;
-      throw ConfigError(where + ": unknown controller (expected " + names +
-                        "); fix: delete the row or use another " + flag_);
+    try {
+      controller_kind(r.controller);  // names the table's controllers when it refuses
+    } catch (const ConfigError& e) {
+      throw ConfigError(where + ": " + e.what() + "; fix: delete the row or use another " + flag_);
     }
     if (!seen.insert({r.controller, r.cell}).second) {
       throw ConfigError(where + " appears twice; fix: delete one of the rows or use another " +

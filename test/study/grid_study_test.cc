@@ -3,7 +3,6 @@
 // summary numbers that trials.csv reproduces, identical results for any --jobs, and a resume
 // that neither loses nor repeats a trial.
 
-#include "study/grid_shards.h"
 #include "study/grid_study.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +16,7 @@
 #include "results/study_verdict.h"
 #include "results/trial_csv.h"
 #include "scenario/scenario_loader.h"
+#include "study/grid_shards.h"
 #include "support/file_text.h"
 #include "support/temp_dir.h"
 
