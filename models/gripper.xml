@@ -55,7 +55,9 @@
           <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = -y_link, y_f = +z_link -->
           <site name="l_tip_site" pos="0.0325 0 0" xyaxes="1 0 0 0 0 1"/>
           <site name="tof_l_out" class="tof" pos="0.0325 0.010 0" zaxis="0 1 0"/>
-          <site name="tof_l_fwd" class="tof" pos="0.0425 0 0" zaxis="1 0 0"/>
+          <!-- the forward ray where the group's public hand model has its forward ToFs (hand.xml
+               l_dip_tof1/3: 35 mm along the distal link, 8 mm to its outer side) -->
+          <site name="tof_l_fwd" class="tof" pos="0.035 0.008 0" zaxis="1 0 0"/>
           <site name="tof_l_in"  class="tof" pos="0.0325 -0.010 0" zaxis="0 -1 0"/>
         </body>
       </body>
@@ -83,7 +85,7 @@
           <!-- fingertip sensor frame: x_f = +x_link, z_f = inward = +y_link, y_f = -z_link -->
           <site name="r_tip_site" pos="0.0325 0 0" xyaxes="1 0 0 0 0 -1"/>
           <site name="tof_r_out" class="tof" pos="0.0325 -0.010 0" zaxis="0 -1 0"/>
-          <site name="tof_r_fwd" class="tof" pos="0.0425 0 0" zaxis="1 0 0"/>
+          <site name="tof_r_fwd" class="tof" pos="0.035 -0.008 0" zaxis="1 0 0"/>
           <site name="tof_r_in"  class="tof" pos="0.0325 0.010 0" zaxis="0 1 0"/>
         </body>
       </body>

@@ -558,9 +558,10 @@ void GraspController::step_closing(const SensorFrame& sensors, double t) {
     return;
   }
   const GraspEvaluation eval = evaluate_grasp(sensors, tip_speed_, config_.reflex);
-  // an attempt has ended when the tips have stayed below gamma_v for settle_time: gamma_v
-  // alone is met while they are still closing
-  if (!eval.tips_still) {
+  // an attempt has ended when both tips have stopped for settle_time; below gamma_v alone a tip
+  // may still be closing on the object, and a re-grasp planned then sees one contact of two
+  const double stopped = config_.grasp.stopped_speed;
+  if (tip_speed_[0] >= stopped || tip_speed_[1] >= stopped) {
     still_since_ = -1.0;
   } else if (still_since_ < 0) {
     still_since_ = t;

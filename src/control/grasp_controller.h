@@ -158,7 +158,7 @@ class GraspController final : public Controller {
   std::array<FingerVector, 2> move_from_{}, move_to_{};
   double move_t0_ = 0.0;
   bool retract_failed_ = false;
-  double still_since_ = -1.0;                // [s] since when both tips are below gamma_v (closing)
+  double still_since_ = -1.0;                // [s] since when both tips have stopped (closing)
   std::array<double, 2> squeeze_heading_{};  // DIP holds this fingertip heading while squeezing
   std::array<Eigen::Vector3d, 2> squeeze_hold_{};   // tip position the squeeze line runs through
   std::array<Eigen::Vector3d, 2> squeeze_slide_{};  // how far that line slides (pull re-grasp)

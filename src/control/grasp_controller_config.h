@@ -56,10 +56,14 @@ struct GraspParams {
   // [N] per fingertip: holds the heaviest object of the shelf (a full can, 0.35 kg, mu 0.6 against
   // the tips) at the transport's 2 m/s^2 with a safety factor of 2, m (g + a) S / (2 mu) = 6.9 N
   double squeeze_force = 7.0;
-  double hold_stiffness = 200.0;     // [N/m] holds the tip on its closing line
-  double hold_damping = 2.0;         // [N s/m]
-  double min_close_time = 0.25;      // [s] closing before a re-grasp may be planned
-  double settle_time = 0.15;         // [s] the tips below gamma_v this long: the attempt has ended
+  double hold_stiffness = 200.0;  // [N/m] holds the tip on its closing line
+  double hold_damping = 2.0;      // [N s/m]
+  double min_close_time = 0.25;   // [s] closing before a re-grasp may be planned
+  double settle_time = 0.15;      // [s] the tips stopped this long: the attempt has ended
+  // [m/s] a tip this slow has stopped: a tenth of gamma_v, 3 mm over settle_time, about eight
+  // XM430 velocity counts (0.024 rad/s) at the finger's 0.1 m lever. gamma_v itself is met by a
+  // tip still closing on the object (0.2 m/s is 3 cm over settle_time)
+  double stopped_speed = 0.02;
   double baseline_close_time = 0.8;  // [s] the baseline's closing time before it lifts
   // [rad] the baseline's closing, added to MCP, PIP and DIP: at kp_flex (2.5 N m/rad) a stalled
   // joint squeezes with at most 1.5 N m, about a third of the XM430's stall torque

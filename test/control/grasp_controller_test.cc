@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/arm_ik.h"
+#include "control/finger_kinematics.h"
 #include "control/grasp_controller_config.h"
 #include "core/error.h"
 #include "support/allocation_counter.h"
@@ -311,6 +312,43 @@ TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail)
   EXPECT_EQ(c.status().regrasps, 1);
   EXPECT_EQ(c.status().regrasp_kinds[0], RegraspKind::kReopen);
   EXPECT_EQ(c.status().regrasp_reasons[0], RegraspReason::kEmptyEarly);
+}
+
+TEST(GraspController, NoRegraspIsPlannedWhileATipIsStillClosingBelowGammaV) {
+  // one tip on the object, the other still closing at about 0.08 m/s: under gamma_v (0.2 m/s),
+  // so eq. (10)'s "stopped" would hold, but the attempt has not ended; it ends once both stop
+  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kFwdL] = 0.03;  // beta_occlude: an early close
+  c.update(s, f, nominal_goal());
+  ASSERT_EQ(c.status().trigger, TriggerCause::kOcclude);
+  f.proximity[kFwdL] = 0.2;
+  f.tip[1] = {{0, 0, 1.0}, 0, 0, true};  // the right tip touches the object
+  const double moving_until = 1.5;
+  double decided = -1;
+  for (int i = 151; i < 900 && decided < 0; ++i) {
+    s.time = i / 300.0;
+    s.finger_qd.fill(0.0);
+    if (s.time < moving_until) s.finger_qd[kMcp] = 0.8;  // the left finger still closing
+    const GraspStatus& st = c.status();
+    const double tip_speed =
+        (fingertip_jacobian(PlatformGeometry{}.finger, kLeft, finger_joints(s.finger_q, kLeft)) *
+         finger_joints(s.finger_qd, kLeft))
+            .norm();
+    if (s.time < moving_until) {
+      ASSERT_GT(tip_speed, cfg.grasp.stopped_speed);
+      ASSERT_LT(tip_speed, cfg.reflex.gamma_v);
+    }
+    c.update(s, f, nominal_goal());
+    if (st.regrasps > 0 || st.phase != GraspPhase::kClosing) decided = s.time;
+  }
+  ASSERT_GT(decided, 0) << "a close whose tips stopped must end in a decision";
+  EXPECT_GE(decided, moving_until) << "decided while the left tip was still closing";
+  EXPECT_LT(decided - moving_until, cfg.grasp.settle_time + 0.05);
 }
 
 TEST(GraspController, AnArmTargetOutOfReachIsHeldAndCounted) {
