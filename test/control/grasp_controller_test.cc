@@ -284,17 +284,23 @@ TEST(GraspController, GivesUpAfterTFailWithoutAGrasp) {
   EXPECT_EQ(c.status().phase, GraspPhase::kRetract);
 }
 
+// An early close: at t = 0.5 s a neighbour ahead of the left finger fires beta_occlude, then the
+// forward ray clears again.
+void close_early_on_occlusion(GraspController& c, RobotState& s, SensorFrame& f) {
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kFwdL] = 0.03;
+  c.update(s, f, nominal_goal());
+  ASSERT_EQ(c.status().trigger, TriggerCause::kOcclude);
+  f.proximity[kFwdL] = 0.2;
+}
+
 TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail) {
   const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
   GraspController c(PlatformGeometry{}, cfg);
   RobotState s = at_home();
   SensorFrame f = empty_frame();
-  c.update(s, f, nominal_goal());
-  s.time = 0.5;
-  f.proximity[kFwdL] = 0.03;  // a neighbour ahead of the left finger: beta_occlude
-  c.update(s, f, nominal_goal());
-  ASSERT_EQ(c.status().trigger, TriggerCause::kOcclude);
-  f.proximity[kFwdL] = 0.2;
+  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(c, s, f));
   // the fingers close fully and touch nothing
   for (int fi = 0; fi < 2; ++fi) {
     s.finger_q[fi * kFingerJointsPerFinger + kMcp] = 1.2;
@@ -321,12 +327,7 @@ TEST(GraspController, NoRegraspIsPlannedWhileATipIsStillClosingBelowGammaV) {
   GraspController c(PlatformGeometry{}, cfg);
   RobotState s = at_home();
   SensorFrame f = empty_frame();
-  c.update(s, f, nominal_goal());
-  s.time = 0.5;
-  f.proximity[kFwdL] = 0.03;  // beta_occlude: an early close
-  c.update(s, f, nominal_goal());
-  ASSERT_EQ(c.status().trigger, TriggerCause::kOcclude);
-  f.proximity[kFwdL] = 0.2;
+  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(c, s, f));
   f.tip[1] = {{0, 0, 1.0}, 0, 0, true};  // the right tip touches the object
   const double moving_until = 1.5;
   double decided = -1;
