@@ -397,9 +397,8 @@ void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, do
     const ReflexParams& p = config_.reflex;
     const double d_palm = sensors.proximity[kPalm];
     if (d_palm < p.d_far) {
-      // the last circle the inward rays saw on this approach, this tick's included (the
-      // advancing tips have often passed the object's widest line when the palm ray triggers),
-      // else one of the default radius on the palm's axis
+      // the widest circle the inward rays saw on this approach, this tick's included, else one
+      // of the default radius on the palm's axis
       SeenCircle circle{0.0, config_.grasp.default_radius};
       if (seen_between_) {
         circle = *seen_between_;
@@ -465,7 +464,13 @@ std::array<ContactGeometry, 2> GraspController::inward_surface(const SensorFrame
 void GraspController::observe_between_tips(const SensorFrame& sensors) {
   const std::array<ContactGeometry, 2> seen = inward_surface(sensors);
   if (seen[kLeft].in_contact && seen[kRight].in_contact) {
-    seen_between_ = circle_between_tips(seen, 0.01, 0.08);
+    // the tips pass the object's widest line before beta_near fires (that line is then at most
+    // 21 + 50 + r = 103.5 mm ahead of the finger bases, the open tips at 123.7 mm): the widest
+    // pair is its diameter. The last pair, a chord beyond that line, put the aim short of the
+    // centre and the pinch behind it, and the cup crept out on the carry. A hand stopped short
+    // of the line has its widest pair last anyway
+    const SeenCircle c = circle_between_tips(seen, 0.01, 0.08);
+    if (!seen_between_ || c.radius > seen_between_->radius) seen_between_ = c;
   }
 }
 

@@ -105,7 +105,7 @@ class GraspController final : public Controller {
   void start_squeeze();
   // the surface points the inward rays see (not valid where a ray sees nothing in d_in_thresh)
   std::array<ContactGeometry, 2> inward_surface(const SensorFrame& sensors) const;
-  // remembers the circle between the tips when both inward rays see it (seen_between_)
+  // remembers the widest circle between the tips both inward rays have seen (seen_between_)
   void observe_between_tips(const SensorFrame& sensors);
   // joint angles that put finger f's tip at (x, y) with the heading nearest `heading`; a target
   // out of reach gives the nearest reachable pose and is counted in status_.ik_unreachable
@@ -171,7 +171,7 @@ class GraspController final : public Controller {
   std::array<FingerVector, 2> open_q_{};                  // the open hand of this approach
   bool have_object_ = false;                              // an object estimate from the contacts
   ObjectEstimate object_{};
-  std::optional<SeenCircle> seen_between_;  // the last circle both inward rays saw, this approach
+  std::optional<SeenCircle> seen_between_;  // the widest circle both inward rays saw, this approach
 };
 
 }  // namespace rg

@@ -179,6 +179,29 @@ TEST(GraspController, AnAimAtACircleThatHadToBeLimitedIsCounted) {
   EXPECT_EQ(crossed.aim_circle_limited, 1);
 }
 
+TEST(GraspController, TheAimUsesTheWidestPairTheInwardRaysSawNotTheLast) {
+  // the tips pass the object: first its diameter between them, then, past its widest line, a
+  // chord so short that its circle would be clamped; the aim takes the diameter
+  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kInL] = f.proximity[kInR] = 0.02;  // the diameter
+  c.update(s, f, nominal_goal());
+  s.time = 0.55;
+  f.proximity[kInL] = f.proximity[kInR] = cfg.nominal_tip.y;  // a chord under 1 cm
+  c.update(s, f, nominal_goal());
+  s.time = 0.6;
+  f.proximity[kInL] = f.proximity[kInR] = 0.2;  // the tips beyond the object
+  f.proximity[kPalm] = 0.045;
+  c.update(s, f, nominal_goal());
+  ASSERT_EQ(c.status().phase, GraspPhase::kAim);
+  EXPECT_EQ(c.status().aim_assumed, 0);
+  EXPECT_EQ(c.status().aim_circle_limited, 0) << "the aim took the last, clamped chord";
+}
+
 TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
   GraspController c(PlatformGeometry{}, config_of(ControllerKind::kPartial));
   RobotState s = at_home();
