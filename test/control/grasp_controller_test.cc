@@ -50,6 +50,24 @@ GraspControllerConfig config_of(ControllerKind kind) {
   return c;
 }
 
+// A controller of `kind` that has run its first tick from home with nothing sensed; `at(t)`
+// runs the tick at time t with the frame `f` as the test has set it.
+struct StartedController {
+  explicit StartedController(ControllerKind kind)
+      : cfg(config_of(kind)), c(PlatformGeometry{}, cfg), s(at_home()), f(empty_frame()) {
+    c.update(s, f, nominal_goal());
+  }
+  void at(double t) {
+    s.time = t;
+    c.update(s, f, nominal_goal());
+  }
+  const GraspStatus& status() const { return c.status(); }
+  GraspControllerConfig cfg;
+  GraspController c;
+  RobotState s;
+  SensorFrame f;
+};
+
 TEST(ControllerKind, ParsesEveryNameItPrints) {
   for (ControllerKind kind :
        {ControllerKind::kBaseline, ControllerKind::kPartial, ControllerKind::kFull}) {
@@ -135,23 +153,16 @@ TEST(GraspController, PalmProximityTriggersTheGraspEarly) {
 }
 
 TEST(GraspController, TheAimEndsInTheClosingAfterTheMoveTime) {
-  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
-  GraspController c(PlatformGeometry{}, cfg);
-  RobotState s = at_home();
-  SensorFrame f = empty_frame();
-  c.update(s, f, nominal_goal());
-  s.time = 0.5;
-  f.proximity[kPalm] = 0.045;
-  c.update(s, f, nominal_goal());
-  ASSERT_EQ(c.status().phase, GraspPhase::kAim);
+  StartedController h(ControllerKind::kFull);
+  h.f.proximity[kPalm] = 0.045;
+  h.at(0.5);
+  ASSERT_EQ(h.status().phase, GraspPhase::kAim);
   EXPECT_STREQ(to_string(GraspPhase::kAim), "aim");
-  s.time = 0.5 + 0.5 * cfg.grasp.regrasp_move_time;
-  c.update(s, f, nominal_goal());
-  EXPECT_EQ(c.status().phase, GraspPhase::kAim);
-  s.time = 0.5 + cfg.grasp.regrasp_move_time + 1e-6;
-  c.update(s, f, nominal_goal());
-  EXPECT_EQ(c.status().phase, GraspPhase::kClosing);
-  EXPECT_EQ(c.status().trigger, TriggerCause::kNear);  // the aim's trigger is the close's
+  h.at(0.5 + 0.5 * h.cfg.grasp.regrasp_move_time);
+  EXPECT_EQ(h.status().phase, GraspPhase::kAim);
+  h.at(0.5 + h.cfg.grasp.regrasp_move_time + 1e-6);
+  EXPECT_EQ(h.status().phase, GraspPhase::kClosing);
+  EXPECT_EQ(h.status().trigger, TriggerCause::kNear);  // the aim's trigger is the close's
 }
 
 TEST(GraspController, AnAimAtAnObjectTheInwardRaysNeverSawIsCounted) {
@@ -182,24 +193,17 @@ TEST(GraspController, AnAimAtACircleThatHadToBeLimitedIsCounted) {
 TEST(GraspController, TheAimUsesTheWidestPairTheInwardRaysSawNotTheLast) {
   // the tips pass the object: first its diameter between them, then, past its widest line, a
   // chord so short that its circle would be clamped; the aim takes the diameter
-  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
-  GraspController c(PlatformGeometry{}, cfg);
-  RobotState s = at_home();
-  SensorFrame f = empty_frame();
-  c.update(s, f, nominal_goal());
-  s.time = 0.5;
-  f.proximity[kInL] = f.proximity[kInR] = 0.02;  // the diameter
-  c.update(s, f, nominal_goal());
-  s.time = 0.55;
-  f.proximity[kInL] = f.proximity[kInR] = cfg.nominal_tip.y;  // a chord under 1 cm
-  c.update(s, f, nominal_goal());
-  s.time = 0.6;
-  f.proximity[kInL] = f.proximity[kInR] = 0.2;  // the tips beyond the object
-  f.proximity[kPalm] = 0.045;
-  c.update(s, f, nominal_goal());
-  ASSERT_EQ(c.status().phase, GraspPhase::kAim);
-  EXPECT_EQ(c.status().aim_assumed, 0);
-  EXPECT_EQ(c.status().aim_circle_limited, 0) << "the aim took the last, clamped chord";
+  StartedController h(ControllerKind::kFull);
+  h.f.proximity[kInL] = h.f.proximity[kInR] = 0.02;  // the diameter
+  h.at(0.5);
+  h.f.proximity[kInL] = h.f.proximity[kInR] = h.cfg.nominal_tip.y;  // a chord under 1 cm
+  h.at(0.55);
+  h.f.proximity[kInL] = h.f.proximity[kInR] = 0.2;  // the tips beyond the object
+  h.f.proximity[kPalm] = 0.045;
+  h.at(0.6);
+  ASSERT_EQ(h.status().phase, GraspPhase::kAim);
+  EXPECT_EQ(h.status().aim_assumed, 0);
+  EXPECT_EQ(h.status().aim_circle_limited, 0) << "the aim took the last, clamped chord";
 }
 
 TEST(GraspController, ReachingTheTargetUntriggeredStartsTheFallbackGrasp) {
@@ -309,70 +313,61 @@ TEST(GraspController, GivesUpAfterTFailWithoutAGrasp) {
 
 // An early close: at t = 0.5 s a neighbour ahead of the left finger fires beta_occlude, then the
 // forward ray clears again.
-void close_early_on_occlusion(GraspController& c, RobotState& s, SensorFrame& f) {
-  c.update(s, f, nominal_goal());
-  s.time = 0.5;
-  f.proximity[kFwdL] = 0.03;
-  c.update(s, f, nominal_goal());
-  ASSERT_EQ(c.status().trigger, TriggerCause::kOcclude);
-  f.proximity[kFwdL] = 0.2;
+void close_early_on_occlusion(StartedController& h) {
+  h.f.proximity[kFwdL] = 0.03;
+  h.at(0.5);
+  ASSERT_EQ(h.status().trigger, TriggerCause::kOcclude);
+  h.f.proximity[kFwdL] = 0.2;
 }
 
 TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail) {
-  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
-  GraspController c(PlatformGeometry{}, cfg);
-  RobotState s = at_home();
-  SensorFrame f = empty_frame();
-  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(c, s, f));
+  StartedController h(ControllerKind::kFull);
+  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(h));
   // the fingers close fully and touch nothing
   for (int fi = 0; fi < 2; ++fi) {
-    s.finger_q[fi * kFingerJointsPerFinger + kMcp] = 1.2;
-    s.finger_q[fi * kFingerJointsPerFinger + kPip] = 1.2;
-    s.finger_q[fi * kFingerJointsPerFinger + kDip] = 0.8;
+    h.s.finger_q[fi * kFingerJointsPerFinger + kMcp] = 1.2;
+    h.s.finger_q[fi * kFingerJointsPerFinger + kPip] = 1.2;
+    h.s.finger_q[fi * kFingerJointsPerFinger + kDip] = 0.8;
   }
   double reopened = -1;
   for (int i = 151; i < 3000 && reopened < 0; ++i) {
-    s.time = i / 300.0;
-    c.update(s, f, nominal_goal());
-    if (c.status().phase == GraspPhase::kApproach) reopened = s.time;
+    h.at(i / 300.0);
+    if (h.status().phase == GraspPhase::kApproach) reopened = h.s.time;
   }
   ASSERT_GT(reopened, 0) << "an empty close must not wait out t_fail";
-  EXPECT_LT(reopened - 0.5, 0.5 * cfg.reflex.t_fail);
-  EXPECT_EQ(c.status().regrasps, 1);
-  EXPECT_EQ(c.status().regrasp_kinds[0], RegraspKind::kReopen);
-  EXPECT_EQ(c.status().regrasp_reasons[0], RegraspReason::kEmptyEarly);
+  EXPECT_LT(reopened - 0.5, 0.5 * h.cfg.reflex.t_fail);
+  EXPECT_EQ(h.status().regrasps, 1);
+  EXPECT_EQ(h.status().regrasp_kinds[0], RegraspKind::kReopen);
+  EXPECT_EQ(h.status().regrasp_reasons[0], RegraspReason::kEmptyEarly);
 }
 
 TEST(GraspController, NoRegraspIsPlannedWhileATipIsStillClosingBelowGammaV) {
   // one tip on the object, the other still closing at about 0.08 m/s: under gamma_v (0.2 m/s),
   // so eq. (10)'s "stopped" would hold, but the attempt has not ended; it ends once both stop
-  const GraspControllerConfig cfg = config_of(ControllerKind::kFull);
-  GraspController c(PlatformGeometry{}, cfg);
-  RobotState s = at_home();
-  SensorFrame f = empty_frame();
-  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(c, s, f));
-  f.tip[1] = {{0, 0, 1.0}, 0, 0, true};  // the right tip touches the object
+  StartedController h(ControllerKind::kFull);
+  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(h));
+  h.f.tip[1] = {{0, 0, 1.0}, 0, 0, true};  // the right tip touches the object
   const double moving_until = 1.5;
   double decided = -1;
   for (int i = 151; i < 900 && decided < 0; ++i) {
-    s.time = i / 300.0;
-    s.finger_qd.fill(0.0);
-    if (s.time < moving_until) s.finger_qd[kMcp] = 0.8;  // the left finger still closing
-    const GraspStatus& st = c.status();
+    h.s.time = i / 300.0;
+    h.s.finger_qd.fill(0.0);
+    if (h.s.time < moving_until) h.s.finger_qd[kMcp] = 0.8;  // the left finger still closing
+    const GraspStatus& st = h.status();
     const double tip_speed =
-        (fingertip_jacobian(PlatformGeometry{}.finger, kLeft, finger_joints(s.finger_q, kLeft)) *
-         finger_joints(s.finger_qd, kLeft))
+        (fingertip_jacobian(PlatformGeometry{}.finger, kLeft, finger_joints(h.s.finger_q, kLeft)) *
+         finger_joints(h.s.finger_qd, kLeft))
             .norm();
-    if (s.time < moving_until) {
-      ASSERT_GT(tip_speed, cfg.grasp.stopped_speed);
-      ASSERT_LT(tip_speed, cfg.reflex.gamma_v);
+    if (h.s.time < moving_until) {
+      ASSERT_GT(tip_speed, h.cfg.grasp.stopped_speed);
+      ASSERT_LT(tip_speed, h.cfg.reflex.gamma_v);
     }
-    c.update(s, f, nominal_goal());
-    if (st.regrasps > 0 || st.phase != GraspPhase::kClosing) decided = s.time;
+    h.c.update(h.s, h.f, nominal_goal());
+    if (st.regrasps > 0 || st.phase != GraspPhase::kClosing) decided = h.s.time;
   }
   ASSERT_GT(decided, 0) << "a close whose tips stopped must end in a decision";
   EXPECT_GE(decided, moving_until) << "decided while the left tip was still closing";
-  EXPECT_LT(decided - moving_until, cfg.grasp.settle_time + 0.05);
+  EXPECT_LT(decided - moving_until, h.cfg.grasp.settle_time + 0.05);
 }
 
 TEST(GraspController, AnArmTargetOutOfReachIsHeldAndCounted) {
