@@ -94,6 +94,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   last_update_time_ = -1.0;
   have_object_ = false;
   seen_between_.reset();
+  blocked_object_.reset();
   retract_failed_ = false;
   plan_ = RegraspPlan{};
   // approach: from where the palm is, to a point behind the grasp pose, then straight in
@@ -308,7 +309,12 @@ bool GraspController::check_plan() {
 }
 
 void GraspController::reopen(double time, RegraspReason reason) {
-  status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = RegraspKind::kReopen;
+  // a blocked finger with nothing in the palm's view (grasp.reaim_blocked): the object stands
+  // ahead of that finger, not between the tips, and going on would push it; the hand steps
+  // sideways first
+  const bool reaim = blocked_object_.has_value();
+  const RegraspKind kind = reaim ? RegraspKind::kReaim : RegraspKind::kReopen;
+  status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = kind;
   status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = reason;
   ++status_.regrasps;
   occlude_answered_ = status_.trigger == TriggerCause::kOcclude || occlude_answered_;
@@ -316,13 +322,29 @@ void GraspController::reopen(double time, RegraspReason reason) {
   have_object_ = false;
   seen_between_.reset();
   open_q_ = nominal_q_;
-  finger_mode_ = FingerMode::kOpenWithFields;
   // the hand opens where it is (its closed tips sit in the palm ray: no trigger meanwhile),
-  // then goes on to the grasp pose at the approach speed
+  // then goes on to the grasp pose at the approach speed. It opens under its position gains
+  // alone, the fields back on once it goes on: a field that acts while a finger is still
+  // opening (the blocked finger's forward ray is within d_fwd_thresh of the object) softens its
+  // flexion 20-fold (FieldCompliance::kp_scale), and the joints' friction then stalls it short
+  // of the open pose (0.04 N m at 0.125 N m/rad: 0.3 rad), its tip ~3 cm inwards
+  finger_mode_ = FingerMode::kOpen;
   trajectory_.reset({arm_sample_.p, arm_sample_.yaw});
   trajectory_.add({arm_sample_.p, arm_sample_.yaw}, config_.grasp.regrasp_move_time);
-  triggers_from_ = time + config_.grasp.regrasp_move_time;
-  const double distance = (palm_grasp_ - arm_sample_.p).norm();
+  double sideways_time = 0.0;
+  if (reaim) {
+    // straight sideways, so the blocked tip passes beside the object, not into it; the grasp
+    // pose moves with the hand: the object, not the commanded location, is now the target
+    const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
+    const Eigen::Vector3d shift = blocked_object_->y() * Eigen::Vector3d(-axis.y(), axis.x(), 0.0);
+    sideways_time =
+        min_jerk_duration(shift.norm(), config_.task.approach_speed, config_.task.transport.a_max);
+    trajectory_.add({arm_sample_.p + shift, arm_sample_.yaw}, sideways_time);
+    palm_grasp_ += shift;
+    blocked_object_.reset();
+  }
+  triggers_from_ = time + config_.grasp.regrasp_move_time + sideways_time;
+  const double distance = (palm_grasp_ - trajectory_.sample(trajectory_.duration()).p).norm();
   trajectory_.add(
       {palm_grasp_, goal_.approach_yaw},
       min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
@@ -389,6 +411,11 @@ JointCommand GraspController::update(const RobotState& measured,
 void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, double time) {
   status_.trigger = cause;
   status_.trigger_time = time;
+  blocked_object_.reset();
+  if (cause == TriggerCause::kOcclude && config_.reflexes.regrasp && config_.grasp.reaim_blocked &&
+      sensors.proximity[kPalm] >= config_.reflex.d_far) {
+    blocked_object_ = blocking_object(sensors);
+  }
   hold_arm(time);
   enter(GraspPhase::kClosing, time);
   if (config_.reflexes.contour_following && !from_above_) {
@@ -461,6 +488,28 @@ std::array<ContactGeometry, 2> GraspController::inward_surface(const SensorFrame
   return seen;
 }
 
+std::optional<Eigen::Vector3d> GraspController::blocking_object(const SensorFrame& sensors) const {
+  const FingerGeometry& g = geometry_.finger;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int blocked = 0;
+  for (Finger f : {kLeft, kRight}) {
+    const double d_fwd = f == kLeft ? sensors.proximity[kFwdL] : sensors.proximity[kFwdR];
+    if (!(d_fwd < config_.reflex.d_occlude)) continue;
+    const Eigen::Vector3d along = frames_[f].sensor_rotation.col(0);
+    const Eigen::Vector3d inward = frames_[f].sensor_rotation.col(2);
+    const Eigen::Vector3d origin =
+        frames_[f].joint_origin[kDip] + g.fwd_tof_along * along - g.fwd_tof_out * inward;
+    // the ray's hit is on the near surface. Where the ray passes the centre is unknown (within a
+    // radius to either side, which the open hand's capture absorbs), so the centre is taken
+    // level with the hit and a radius further ahead of the palm; along the ray it would be
+    // pushed outwards with the open distal link's outward lean
+    sum += origin + d_fwd * along + config_.grasp.default_radius * Eigen::Vector3d::UnitX();
+    ++blocked;
+  }
+  if (blocked == 0) return std::nullopt;
+  return sum / blocked;
+}
+
 void GraspController::observe_between_tips(const SensorFrame& sensors) {
   const std::array<ContactGeometry, 2> seen = inward_surface(sensors);
   if (seen[kLeft].in_contact && seen[kRight].in_contact) {
@@ -529,6 +578,9 @@ void GraspController::step_phase(const RobotState& state, const SensorFrame& sen
 }
 
 void GraspController::step_approach(const SensorFrame& sensors, double t) {
+  if (finger_mode_ == FingerMode::kOpen && t >= triggers_from_) {
+    finger_mode_ = FingerMode::kOpenWithFields;  // re-opened (reopen): the fields act again
+  }
   // the triggers of eq. (6) act on the approach to the target, not on the transit there
   if (!in_transit_) observe_between_tips(sensors);
   if (config_.reflexes.triggering && !from_above_ && !in_transit_ && t >= triggers_from_) {
@@ -652,6 +704,7 @@ GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& 
   status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = plan_.reason;
   ++status_.regrasps;
   plan_waypoint_ = 0;
+  blocked_object_.reset();  // the close touched what it places: no longer a blocked finger
   start_move(0, time);
   enter(GraspPhase::kRegrasp, time);
   return RegraspStart::kPlanned;

@@ -105,6 +105,9 @@ class GraspController final : public Controller {
   void start_squeeze();
   // the surface points the inward rays see (not valid where a ray sees nothing in d_in_thresh)
   std::array<ContactGeometry, 2> inward_surface(const SensorFrame& sensors) const;
+  // the centre of an object of default_radius whose near surface the forward rays of the blocked
+  // fingers see (mean over them), gripper frame; empty when no forward ray is within d_occlude
+  std::optional<Eigen::Vector3d> blocking_object(const SensorFrame& sensors) const;
   // remembers the widest circle between the tips both inward rays have seen (seen_between_)
   void observe_between_tips(const SensorFrame& sensors);
   // joint angles that put finger f's tip at (x, y) with the heading nearest `heading`; a target
@@ -172,6 +175,9 @@ class GraspController final : public Controller {
   bool have_object_ = false;                              // an object estimate from the contacts
   ObjectEstimate object_{};
   std::optional<SeenCircle> seen_between_;  // the widest circle both inward rays saw, this approach
+  // [m] gripper frame: the centre of what a blocked finger's forward ray saw when beta_occlude
+  // fired with nothing in the palm ray's view (the reaim re-grasp's target)
+  std::optional<Eigen::Vector3d> blocked_object_;
 };
 
 }  // namespace rg

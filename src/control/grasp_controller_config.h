@@ -70,6 +70,11 @@ struct GraspParams {
   double flex_close = 0.6;
   double flex_close_time = 0.4;  // [s] over which the closing flexion is commanded
   int max_regrasps = 3;
+  // beyond the paper: after a close triggered by a blocked finger (beta_occlude) with nothing in
+  // the palm ray's view, the re-opened hand steps sideways to where that finger's forward ray saw
+  // the object before it goes on (RegraspKind::kReaim). Off: it goes on straight, as the paper's
+  // re-grasps are finger motions with the arm at the commanded grasp location
+  bool reaim_blocked = false;
   double regrasp_move_time = 0.35;  // [s] per re-grasp waypoint
   double empty_q_tip = 0.35;        // [rad] tips this far closed with no contact: empty hand
   double default_radius = 0.03;     // [m] object radius assumed when the inward rays see nothing

@@ -47,6 +47,10 @@ struct FingerGeometry {
   double middle = 0.040;    // PIP -> DIP
   double distal = 0.0325;   // DIP -> fingertip sphere centre
   double tip_radius = 0.010;
+  // the forward ToF on the distal link (hand.xml's l_dip_tof1/3): this far along the link from
+  // DIP and this far to the finger's outer side, looking along the link
+  double fwd_tof_along = 0.035;
+  double fwd_tof_out = 0.008;
 
   // joint limits [rad] in the closing-positive convention (both fingers alike): the group's
   // public hand model (saloutos/brl_gripper, hand.xml): abduction (mcr) +-1, MCP, PIP and DIP

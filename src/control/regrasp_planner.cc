@@ -14,6 +14,8 @@ const char* to_string(RegraspKind kind) {
       return "power";
     case RegraspKind::kReopen:
       return "reopen";
+    case RegraspKind::kReaim:
+      return "reaim";
     case RegraspKind::kNone:
       break;
   }
@@ -126,6 +128,7 @@ RegraspPlan plan_regrasp(const ObjectEstimate& o, const std::array<Eigen::Vector
       break;
     }
     case RegraspKind::kReopen:  // not planned from contacts: the controller opens and goes on
+    case RegraspKind::kReaim:
     case RegraspKind::kNone:
       break;
   }

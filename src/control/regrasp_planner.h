@@ -18,8 +18,10 @@ namespace rg {
 
 // kReopen: an early-triggered close found nothing between the tips (an occluded finger, eq. 6):
 // the hand opens again and the approach goes on (the paper: the controller "can rely on the
-// re-grasping if a finger is blocked").
-enum class RegraspKind { kNone, kPull, kPinch, kPower, kReopen };
+// re-grasping if a finger is blocked"). kReaim: the same, but the close was triggered by a blocked
+// finger while the palm ray saw nothing: the object is where that finger's forward ray saw it,
+// so the open hand first steps sideways to put it between the tips.
+enum class RegraspKind { kNone, kPull, kPinch, kPower, kReopen, kReaim };
 const char* to_string(RegraspKind kind);
 
 // Which branch of eqs. (7)-(9) chose the plan (trials.csv `regrasp_reasons`).

@@ -429,6 +429,9 @@ void grasp_keys(Keys& k) {
   s.number("baseline_close_time", &P::baseline_close_time, "s", {0, 10},
            "the baseline's closing time before it lifts");
   s.count("max_regrasps", &P::max_regrasps, {0, 8}, "re-grasps per attempt");
+  s.flag("reaim_blocked", &P::reaim_blocked,
+         "after a blocked finger's empty close, step the hand sideways to what it saw (beyond the "
+         "paper)");
   s.number("regrasp_move_time", &P::regrasp_move_time, "s", {0.01, 10},
            "duration of one re-grasp finger motion");
 }

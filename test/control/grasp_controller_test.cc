@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "control/arm_ik.h"
+#include "control/arm_kinematics.h"
 #include "control/finger_kinematics.h"
 #include "control/grasp_controller_config.h"
 #include "core/error.h"
@@ -339,6 +341,95 @@ TEST(GraspController, AnEmptyEarlyCloseReopensAndGoesOnInsteadOfWaitingOutTFail)
   EXPECT_EQ(h.status().regrasps, 1);
   EXPECT_EQ(h.status().regrasp_kinds[0], RegraspKind::kReopen);
   EXPECT_EQ(h.status().regrasp_reasons[0], RegraspReason::kEmptyEarly);
+}
+
+// the palm's commanded sideways position (gripper +y, the left finger's side) [m]
+double commanded_palm_y(const JointCommand& cmd) {
+  ArmVector q;
+  for (int i = 0; i < kArmJoints; ++i) q[i] = cmd.arm[i].q_des;
+  return palm_pose(PlatformGeometry{}.arm, q).p.y();
+}
+
+// An occluded early close that ends empty; returns how far the commanded palm then moved
+// sideways (gripper +y) in the 1.5 s after it re-opened, and the re-grasp's kind
+std::pair<double, RegraspKind> sideways_after_reopen(bool reaim, double palm_reading) {
+  GraspControllerConfig cfg = config_of(ControllerKind::kFull);
+  cfg.grasp.reaim_blocked = reaim;
+  GraspController c(PlatformGeometry{}, cfg);
+  RobotState s = at_home();
+  SensorFrame f = empty_frame();
+  c.update(s, f, nominal_goal());
+  s.time = 0.5;
+  f.proximity[kFwdL] = 0.03;  // the left finger blocked, 3 cm ahead of its forward ToF
+  f.proximity[kPalm] = palm_reading;
+  c.update(s, f, nominal_goal());
+  EXPECT_EQ(c.status().trigger, TriggerCause::kOcclude);
+  f = empty_frame();
+  for (int fi = 0; fi < 2; ++fi) {  // the fingers close fully and touch nothing
+    s.finger_q[fi * kFingerJointsPerFinger + kMcp] = 1.2;
+    s.finger_q[fi * kFingerJointsPerFinger + kPip] = 1.2;
+    s.finger_q[fi * kFingerJointsPerFinger + kDip] = 0.8;
+  }
+  double reopened = -1, y0 = 0, y = 0;
+  for (int i = 151; i < 3000; ++i) {
+    s.time = i / 300.0;
+    const double y_now = commanded_palm_y(c.update(s, f, nominal_goal()));
+    if (reopened < 0 && c.status().phase == GraspPhase::kApproach) {
+      reopened = s.time;
+      y0 = y_now;
+      s.finger_q.fill(0.0);  // open again: no empty-hand reading on the way on
+    }
+    if (reopened > 0 && s.time >= reopened + 1.5) {
+      y = y_now;
+      break;
+    }
+  }
+  EXPECT_GT(reopened, 0);
+  return {y - y0, c.status().regrasp_kinds[0]};
+}
+
+TEST(GraspController, ABlockedFingerWithNothingInThePalmsViewReaimsTheHandAtWhatItSaw) {
+  // the open left tip stands at y = +65.8 mm and its forward ray 8 mm further out: an object
+  // 3 cm ahead of that ray is centred about 74 mm to the left, and the hand steps there
+  const auto [moved, kind] = sideways_after_reopen(true, 0.2);
+  EXPECT_EQ(kind, RegraspKind::kReaim);
+  EXPECT_NEAR(moved, 0.074, 0.01);
+  // off (the default, the paper's re-grasps), or with the palm ray on something between the
+  // tips, the hand goes on straight
+  for (const auto& [reaim, palm] : {std::pair{false, 0.2}, std::pair{true, 0.08}}) {
+    const auto [straight, reopen] = sideways_after_reopen(reaim, palm);
+    EXPECT_EQ(reopen, RegraspKind::kReopen) << reaim << " " << palm;
+    EXPECT_NEAR(straight, 0.0, 0.002) << reaim << " " << palm;
+  }
+}
+
+TEST(GraspController, AReopenedHandOpensUnderItsGainsAndOnlyThenUnderTheFields) {
+  // the blocked finger's forward ray still sees the object 5 cm ahead (within d_fwd_thresh) as
+  // the hand re-opens: softened by its field while still opening, the finger would stall on its
+  // joints' friction short of the open pose; it opens at full stiffness, the field after
+  StartedController h(ControllerKind::kFull);
+  ASSERT_NO_FATAL_FAILURE(close_early_on_occlusion(h));
+  for (int fi = 0; fi < 2; ++fi) {  // the fingers close fully and touch nothing
+    h.s.finger_q[fi * kFingerJointsPerFinger + kMcp] = 1.2;
+    h.s.finger_q[fi * kFingerJointsPerFinger + kPip] = 1.2;
+    h.s.finger_q[fi * kFingerJointsPerFinger + kDip] = 0.8;
+  }
+  int i = 151;
+  for (; i < 3000 && h.status().phase != GraspPhase::kApproach; ++i) h.at(i / 300.0);
+  ASSERT_EQ(h.status().phase, GraspPhase::kApproach);
+  const double reopened = h.s.time;
+  h.s.finger_q.fill(0.0);
+  h.f.proximity[kFwdL] = 0.05;
+  const double kp_flex = h.cfg.finger.kp_flex;
+  for (; h.s.time < reopened + 1.0; ++i) {
+    h.s.time = i / 300.0;
+    const double kp = h.c.update(h.s, h.f, nominal_goal()).finger[kMcp].kp;
+    if (h.s.time < reopened + h.cfg.grasp.regrasp_move_time - 0.01) {
+      ASSERT_DOUBLE_EQ(kp, kp_flex) << "opening, t = " << h.s.time;
+    } else if (h.s.time > reopened + h.cfg.grasp.regrasp_move_time + 0.01) {
+      ASSERT_DOUBLE_EQ(kp, kp_flex * h.cfg.compliance.kp_scale) << "going on, t = " << h.s.time;
+    }
+  }
 }
 
 TEST(GraspController, NoRegraspIsPlannedWhileATipIsStillClosingBelowGammaV) {
