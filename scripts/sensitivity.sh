@@ -43,6 +43,9 @@ rows=(
   # what an occluded tip costs the reflex controllers (docs/grid-study.md "Sensitivity")
   "occlude_0.02|occlusion trigger 2 cm (Table I 4 cm)|reflex.d_occlude=0.02"
   "occlude_off|no occlusion trigger (beta_occlude off)|reflex.d_occlude=0"
+  # beyond the paper: a blocked hand steps sideways to what its forward ray saw; its set is
+  # wider than the default grid, which widens to keep it bounded
+  "reaim|beyond the paper: a blocked hand steps sideways (grasp.reaim_blocked)|grasp.reaim_blocked=true grid.y_range=[-0.2,0.2]"
   # variations of the object (not unknowns: other objects); the planner hands the baseline the
   # object's width, as the paper's does
   "scale_0.9|object: cup 58.5 mm (scale 0.9)|object.scale=0.9 pose.baseline_object_width=0.0585"
