@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "sim/data_paths.h"
 #include "sim/scene_builder.h"
+#include "trial/object_upright.h"
 
 namespace rg {
 namespace {
@@ -106,6 +107,7 @@ ClutterScene::ClutterScene(const mjModel* m, const ClutterConfig& config, double
     o.body = mj_name2id(m, mjOBJ_BODY, spec.name.c_str());
     if (o.body < 0) throw ConfigError("clutter: the model has no object body '" + o.name + "'");
     o.radius = footprint_radius(m, o.body);
+    o.has_upright = has_upright(m, o.body);
     o.bottom = object_bottom_depth(m, o.body);
     o.height = o.bottom + top_height(m, o.body);
     objects_.push_back(o);
@@ -188,6 +190,7 @@ void ClutterScene::park_all(mjData* d) const {
 
 bool ClutterScene::upright(const mjData* d, int i) const {
   // body z axis in the world: the third column of xmat
+  if (!objects_[i].has_upright) return true;
   return d->xmat[9 * objects_[i].body + 8] > std::cos(M_PI / 6.0);
 }
 

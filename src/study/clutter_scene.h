@@ -20,10 +20,11 @@ struct ClutterObject {
   std::string name;  // body name: "<kind>_<k>"
   std::string kind;
   int body = -1;
-  double radius = 0.0;  // [m] horizontal footprint radius (from its geoms)
-  double bottom = 0.0;  // [m] lowest point below the body origin
-  double height = 0.0;  // [m] top to bottom
-  int failures = 0;     // failed attempts on it since it was put on the shelf
+  double radius = 0.0;      // [m] horizontal footprint radius (from its geoms)
+  bool has_upright = true;  // false for a round object (trial/object_upright.h): never fallen
+  double bottom = 0.0;      // [m] lowest point below the body origin
+  double height = 0.0;      // [m] top to bottom
+  int failures = 0;         // failed attempts on it since it was put on the shelf
 };
 
 enum class ObjectPlace { kShelf, kBin, kElsewhere, kParked };

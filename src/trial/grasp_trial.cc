@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "trial/command_check.h"
 #include "trial/controller_factory.h"
+#include "trial/object_upright.h"
 #include "trial/trial_classification.h"
 #include "trial/trial_stop.h"
 
@@ -108,7 +109,8 @@ class TrialWatch {
         object_body_(object_body),
         time_limit_(time_limit),
         rec_(rec),
-        start_(backend.body_pose(object_body)) {}
+        start_(backend.body_pose(object_body)),
+        round_(!has_upright(backend.model(), object_body)) {}
 
   // Before the command acts: the physics still holds the state the controller decided on.
   void before_write() {
@@ -136,7 +138,7 @@ class TrialWatch {
     TrialProgress p;
     p.time = state.time;
     p.lifted = lifted_;
-    p.tilted_over = tilt_of(object) > kFallenTilt;
+    p.tilted_over = !round_ && tilt_of(object) > kFallenTilt;
     if (controller_.status().finished() && finished_at_ < 0) finished_at_ = state.time;
     p.finished_at = finished_at_;
     p.robot_touches = backend_.robot_object_contacts() > 0;
@@ -161,6 +163,7 @@ class TrialWatch {
   bool release_seen() const { return release_seen_; }
   bool lifted() const { return lifted_; }
   bool fell_before_lift() const { return fell_before_lift_; }
+  bool round() const { return round_; }
   TrialStop stop() const { return stop_; }
 
  private:
@@ -170,6 +173,7 @@ class TrialWatch {
   double time_limit_;
   TrialRecord& rec_;
   Pose3 start_, at_release_;
+  bool round_;
   bool lift_seen_ = false, release_seen_ = false;
   bool lifted_ = false, fell_before_lift_ = false;
   double finished_at_ = -1.0, rest_since_ = -1.0;
@@ -235,7 +239,7 @@ void record_end(const Scenario& s, const Goal& goal, const SimBackend& backend, 
   e.grasped = st.grasp_time >= 0;
   e.in_hand_at_release = rec.release_contacts > 0;
   e.resting = std::abs(end.pos[2] - watch.start().pos[2]) < 0.01;
-  e.upright = tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
+  e.upright = watch.round() || tilt_of(end) < s.task.upright_tolerance_deg * kDeg;
   e.set_down = watch.release_seen() && rec.set_down_mm <= s.task.set_down_tolerance * 1e3;
   e.released = watch.release_seen();
   rec.outcome = classify_trial(e);
