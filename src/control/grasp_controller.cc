@@ -11,6 +11,11 @@
 #include "core/error.h"
 
 namespace rg {
+namespace {
+// [m] a palm ray's hit this much beyond a finger link's surface is still taken to be on that
+// finger: the ray's noise (3 mm) three times over, and the links' fillets
+constexpr double kPalmRayFingerMargin = 0.01;
+}  // namespace
 
 const char* to_string(GraspPhase phase) {
   switch (phase) {
@@ -692,6 +697,38 @@ GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& 
     contacts[f] = contact_geometry(geometry_.finger, frames_[f], sensors.tip[f]);
   }
   object_ = estimate_object(contacts, inward_surface(sensors));
+  const bool untouched = !contacts[kLeft].in_contact && !contacts[kRight].in_contact;
+  const double d_palm = sensors.proximity[kPalm];
+  // the palm ray's hit may be on a closed finger (a link or a tip across the palm's axis)
+  // rather than on an object: within a link's radius and the ray's noise of one of its segments
+  const Eigen::Vector3d hit(geometry_.palm.tof_x + d_palm, 0.0, 0.0);
+  bool ray_on_finger = false;
+  for (Finger f : {kLeft, kRight}) {
+    const FingerFrames& fr = frames_[f];
+    const std::array<Eigen::Vector3d, 5> chain = {fr.joint_origin[kAbd], fr.joint_origin[kMcp],
+                                                  fr.joint_origin[kPip], fr.joint_origin[kDip],
+                                                  fr.tip};
+    for (int k = 0; k + 1 < static_cast<int>(chain.size()); ++k) {
+      const Eigen::Vector3d seg = chain[k + 1] - chain[k];
+      const double t = std::clamp((hit - chain[k]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+      const double gap = (chain[k] + t * seg - hit).norm();
+      ray_on_finger = ray_on_finger || gap < geometry_.finger.tip_radius + kPalmRayFingerMargin;
+    }
+  }
+  bool from_palm = false;
+  if (!object_.valid && untouched && seen_between_ && d_palm < p.d_far && !ray_on_finger) {
+    // the tips touch nothing, yet the object both inward rays saw between them on this approach
+    // is in the palm ray's view: it lies behind them, the tips closed in front of it and caged
+    // it against the palm. Sec. IV-C plans from contact frames; with none, the object is that
+    // circle beyond the palm ray's hit, as the aim takes it. Without a circle seen between the
+    // tips the palm ray may be on the closed fingers' links
+    const SeenCircle circle = *seen_between_;
+    object_.valid = true;
+    object_.radius = circle.radius;
+    object_.centre = Eigen::Vector3d(geometry_.palm.tof_x + d_palm + centre_beyond_palm_hit(circle),
+                                     circle.y, 0.0);
+    from_palm = true;
+  }
   if (!object_.valid) return RegraspStart::kNoPlan;
   // antipodal contacts that the palm sees: the grasp is geometrically fine, keep squeezing
   const bool antipodal = object_.two_contacts && object_.antipodal_error[0] < p.gamma_a &&
@@ -700,6 +737,18 @@ GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& 
   plan_ =
       plan_regrasp(object_, {frames_[kLeft].tip, frames_[kRight].tip}, p, config_.regrasp_geometry);
   if (plan_.kind == RegraspKind::kNone) return RegraspStart::kNoPlan;
+  if (from_palm) {
+    // only an object behind both tips is what this estimate is for; one the palm ray puts
+    // beyond them is no cage (and may be the other finger), so the close ends as it did
+    if (plan_.reason == RegraspReason::kBehindSmall) {
+      plan_.reason = RegraspReason::kUntouchedSmall;
+    } else if (plan_.reason == RegraspReason::kBehindLarge) {
+      plan_.reason = RegraspReason::kUntouchedLarge;
+    } else {
+      plan_ = RegraspPlan{};
+      return RegraspStart::kNoPlan;
+    }
+  }
   status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = plan_.kind;
   status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = plan_.reason;
   ++status_.regrasps;

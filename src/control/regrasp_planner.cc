@@ -36,6 +36,10 @@ const char* to_string(RegraspReason reason) {
       return "empty_early";
     case RegraspReason::kBlockedEarly:
       return "blocked_early";
+    case RegraspReason::kUntouchedSmall:
+      return "untouched_small";
+    case RegraspReason::kUntouchedLarge:
+      return "untouched_large";
     case RegraspReason::kNone:
       break;
   }
@@ -59,8 +63,10 @@ RegraspKind regrasp_kind_of(RegraspReason reason) {
     case RegraspReason::kBeyondTips:
       return RegraspKind::kPull;
     case RegraspReason::kBehindSmall:
+    case RegraspReason::kUntouchedSmall:
       return RegraspKind::kPinch;
     case RegraspReason::kBehindLarge:
+    case RegraspReason::kUntouchedLarge:
     case RegraspReason::kStraddle:
       return RegraspKind::kPower;
     case RegraspReason::kEmptyEarly:

@@ -33,6 +33,10 @@ enum class RegraspReason {
   kStraddle,      // (9) the tips straddle x_obj
   kEmptyEarly,    // the close an early trigger started ended empty before the target (kReopen)
   kBlockedEarly,  // that close stopped on contacts that place no object (a neighbour; kReopen)
+  // the tips touch nothing but the palm ray sees the object within d_far, behind them (the tips
+  // closed in front of it): planned from the palm ray's circle, as (8) and (9) would be
+  kUntouchedSmall,  // (8): kPinch
+  kUntouchedLarge,  // (9): kPower
 };
 const char* to_string(RegraspReason reason);
 

@@ -432,6 +432,35 @@ TEST(GraspController, AReopenedHandOpensUnderItsGainsAndOnlyThenUnderTheFields) 
   }
 }
 
+// A near trigger on an object 4 cm from the palm ToF, the inward rays having seen it between the
+// tips (or not), then a close whose tips stay still and touch nothing: the status after 2 s.
+GraspStatus untouched_close(bool inward_rays_saw_it) {
+  StartedController h(ControllerKind::kFull);
+  // the approach's tick sees the object first, then triggers on it
+  if (inward_rays_saw_it) h.f.proximity[kInL] = h.f.proximity[kInR] = 0.03;
+  h.f.proximity[kPalm] = 0.04;
+  h.at(0.5);
+  EXPECT_EQ(h.status().trigger, TriggerCause::kNear);
+  h.f.proximity[kInL] = h.f.proximity[kInR] = 0.2;
+  for (int i = 151; i < 750 && h.status().regrasps == 0; ++i) h.at(i / 300.0);
+  return h.status();
+}
+
+TEST(GraspController, TipsClosedInFrontOfWhatThePalmSeesRegraspFromThePalmRay) {
+  // the tips touched nothing, but the object the inward rays saw between them is in the palm
+  // ray's view: it lies behind them, and the re-grasp of eq. (8) is planned on that circle
+  // (16.5 mm radius here: under r_power, a pinch)
+  const GraspStatus seen = untouched_close(true);
+  ASSERT_EQ(seen.regrasps, 1);
+  EXPECT_EQ(seen.regrasp_reasons[0], RegraspReason::kUntouchedSmall);
+  EXPECT_EQ(seen.regrasp_kinds[0], RegraspKind::kPinch);
+  // nothing seen between the tips: the palm ray may be on the fingers; no plan is made from
+  // it, and the early close re-opens as one that stopped on contacts that place no object
+  const GraspStatus unseen = untouched_close(false);
+  ASSERT_EQ(unseen.regrasps, 1);
+  EXPECT_EQ(unseen.regrasp_reasons[0], RegraspReason::kBlockedEarly);
+}
+
 TEST(GraspController, NoRegraspIsPlannedWhileATipIsStillClosingBelowGammaV) {
   // one tip on the object, the other still closing at about 0.08 m/s: under gamma_v (0.2 m/s),
   // so eq. (10)'s "stopped" would hold, but the attempt has not ended; it ends once both stop
