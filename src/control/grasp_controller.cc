@@ -689,6 +689,27 @@ void GraspController::step_carry(double t) {
   }
 }
 
+bool GraspController::palm_ray_on_finger(double d_palm) const {
+  // within a link's radius and the ray's noise of one of a finger's segments (base, proximal,
+  // middle, distal), the palm ray's hit is on that finger: a link or a tip closed across the
+  // palm's axis, not an object
+  const Eigen::Vector3d hit(geometry_.palm.tof_x + d_palm, 0.0, 0.0);
+  for (Finger f : {kLeft, kRight}) {
+    const FingerFrames& fr = frames_[f];
+    const std::array<Eigen::Vector3d, 5> chain = {fr.joint_origin[kAbd], fr.joint_origin[kMcp],
+                                                  fr.joint_origin[kPip], fr.joint_origin[kDip],
+                                                  fr.tip};
+    for (int k = 0; k + 1 < static_cast<int>(chain.size()); ++k) {
+      const Eigen::Vector3d seg = chain[k + 1] - chain[k];
+      const double t = std::clamp((hit - chain[k]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+      if ((chain[k] + t * seg - hit).norm() < geometry_.finger.tip_radius + kPalmRayFingerMargin) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& sensors,
                                                              double time) {
   const ReflexParams& p = config_.reflex;
@@ -699,24 +720,9 @@ GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& 
   object_ = estimate_object(contacts, inward_surface(sensors));
   const bool untouched = !contacts[kLeft].in_contact && !contacts[kRight].in_contact;
   const double d_palm = sensors.proximity[kPalm];
-  // the palm ray's hit may be on a closed finger (a link or a tip across the palm's axis)
-  // rather than on an object: within a link's radius and the ray's noise of one of its segments
-  const Eigen::Vector3d hit(geometry_.palm.tof_x + d_palm, 0.0, 0.0);
-  bool ray_on_finger = false;
-  for (Finger f : {kLeft, kRight}) {
-    const FingerFrames& fr = frames_[f];
-    const std::array<Eigen::Vector3d, 5> chain = {fr.joint_origin[kAbd], fr.joint_origin[kMcp],
-                                                  fr.joint_origin[kPip], fr.joint_origin[kDip],
-                                                  fr.tip};
-    for (int k = 0; k + 1 < static_cast<int>(chain.size()); ++k) {
-      const Eigen::Vector3d seg = chain[k + 1] - chain[k];
-      const double t = std::clamp((hit - chain[k]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
-      const double gap = (chain[k] + t * seg - hit).norm();
-      ray_on_finger = ray_on_finger || gap < geometry_.finger.tip_radius + kPalmRayFingerMargin;
-    }
-  }
   bool from_palm = false;
-  if (!object_.valid && untouched && seen_between_ && d_palm < p.d_far && !ray_on_finger) {
+  if (!object_.valid && untouched && seen_between_ && d_palm < p.d_far &&
+      !palm_ray_on_finger(d_palm)) {
     // the tips touch nothing, yet the object both inward rays saw between them on this approach
     // is in the palm ray's view: it lies behind them, the tips closed in front of it and caged
     // it against the palm. Sec. IV-C plans from contact frames; with none, the object is that

@@ -108,6 +108,8 @@ class GraspController final : public Controller {
   // the centre of an object of default_radius whose near surface the forward rays of the blocked
   // fingers see (mean over them), gripper frame; empty when no forward ray is within d_occlude
   std::optional<Eigen::Vector3d> blocking_object(const SensorFrame& sensors) const;
+  // the palm ray's hit, d_palm ahead of its ToF, lies on one of the fingers (measured joints)
+  bool palm_ray_on_finger(double d_palm) const;
   // remembers the widest circle between the tips both inward rays have seen (seen_between_)
   void observe_between_tips(const SensorFrame& sensors);
   // joint angles that put finger f's tip at (x, y) with the heading nearest `heading`; a target
