@@ -99,7 +99,7 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
   last_update_time_ = -1.0;
   have_object_ = false;
   seen_between_.reset();
-  blocked_object_.reset();
+  blocked_y_.reset();
   retract_failed_ = false;
   plan_ = RegraspPlan{};
   // approach: from where the palm is, to a point behind the grasp pose, then straight in
@@ -317,7 +317,7 @@ void GraspController::reopen(double time, RegraspReason reason) {
   // a blocked finger with nothing in the palm's view (grasp.reaim_blocked): the object stands
   // ahead of that finger, not between the tips, and going on would push it; the hand steps
   // sideways first
-  const bool reaim = blocked_object_.has_value();
+  const bool reaim = blocked_y_.has_value();
   const RegraspKind kind = reaim ? RegraspKind::kReaim : RegraspKind::kReopen;
   status_.regrasp_kinds[status_.regrasps % status_.regrasp_kinds.size()] = kind;
   status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = reason;
@@ -341,12 +341,12 @@ void GraspController::reopen(double time, RegraspReason reason) {
     // straight sideways, so the blocked tip passes beside the object, not into it; the grasp
     // pose moves with the hand: the object, not the commanded location, is now the target
     const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
-    const Eigen::Vector3d shift = blocked_object_->y() * Eigen::Vector3d(-axis.y(), axis.x(), 0.0);
+    const Eigen::Vector3d shift = *blocked_y_ * Eigen::Vector3d(-axis.y(), axis.x(), 0.0);
     sideways_time =
         min_jerk_duration(shift.norm(), config_.task.approach_speed, config_.task.transport.a_max);
     trajectory_.add({arm_sample_.p + shift, arm_sample_.yaw}, sideways_time);
     palm_grasp_ += shift;
-    blocked_object_.reset();
+    blocked_y_.reset();
   }
   triggers_from_ = time + config_.grasp.regrasp_move_time + sideways_time;
   const double distance = (palm_grasp_ - trajectory_.sample(trajectory_.duration()).p).norm();
@@ -416,10 +416,10 @@ JointCommand GraspController::update(const RobotState& measured,
 void GraspController::trigger(TriggerCause cause, const SensorFrame& sensors, double time) {
   status_.trigger = cause;
   status_.trigger_time = time;
-  blocked_object_.reset();
+  blocked_y_.reset();
   if (cause == TriggerCause::kOcclude && config_.reflexes.regrasp && config_.grasp.reaim_blocked &&
       sensors.proximity[kPalm] >= config_.reflex.d_far) {
-    blocked_object_ = blocking_object(sensors);
+    blocked_y_ = blocked_lateral(sensors);
   }
   hold_arm(time);
   enter(GraspPhase::kClosing, time);
@@ -493,9 +493,9 @@ std::array<ContactGeometry, 2> GraspController::inward_surface(const SensorFrame
   return seen;
 }
 
-std::optional<Eigen::Vector3d> GraspController::blocking_object(const SensorFrame& sensors) const {
+std::optional<double> GraspController::blocked_lateral(const SensorFrame& sensors) const {
   const FingerGeometry& g = geometry_.finger;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double sum = 0.0;
   int blocked = 0;
   for (Finger f : {kLeft, kRight}) {
     const double d_fwd = f == kLeft ? sensors.proximity[kFwdL] : sensors.proximity[kFwdR];
@@ -504,11 +504,11 @@ std::optional<Eigen::Vector3d> GraspController::blocking_object(const SensorFram
     const Eigen::Vector3d inward = frames_[f].sensor_rotation.col(2);
     const Eigen::Vector3d origin =
         frames_[f].joint_origin[kDip] + g.fwd_tof_along * along - g.fwd_tof_out * inward;
-    // the ray's hit is on the near surface. Where the ray passes the centre is unknown (within a
-    // radius to either side, which the open hand's capture absorbs), so the centre is taken
-    // level with the hit and a radius further ahead of the palm; along the ray it would be
-    // pushed outwards with the open distal link's outward lean
-    sum += origin + d_fwd * along + config_.grasp.default_radius * Eigen::Vector3d::UnitX();
+    // the ray's hit is on the object's near surface; where the ray passes its centre is unknown
+    // (within a radius to either side, which the open hand's capture absorbs), so the centre is
+    // taken level with the hit, not further along the ray, which leans outwards with the open
+    // distal link
+    sum += (origin + d_fwd * along).y();
     ++blocked;
   }
   if (blocked == 0) return std::nullopt;
@@ -759,7 +759,7 @@ GraspController::RegraspStart GraspController::begin_regrasp(const SensorFrame& 
   status_.regrasp_reasons[status_.regrasps % status_.regrasp_reasons.size()] = plan_.reason;
   ++status_.regrasps;
   plan_waypoint_ = 0;
-  blocked_object_.reset();  // the close touched what it places: no longer a blocked finger
+  blocked_y_.reset();  // the close touched what it places: no longer a blocked finger
   start_move(0, time);
   enter(GraspPhase::kRegrasp, time);
   return RegraspStart::kPlanned;

@@ -105,9 +105,9 @@ class GraspController final : public Controller {
   void start_squeeze();
   // the surface points the inward rays see (not valid where a ray sees nothing in d_in_thresh)
   std::array<ContactGeometry, 2> inward_surface(const SensorFrame& sensors) const;
-  // the centre of an object of default_radius whose near surface the forward rays of the blocked
-  // fingers see (mean over them), gripper frame; empty when no forward ray is within d_occlude
-  std::optional<Eigen::Vector3d> blocking_object(const SensorFrame& sensors) const;
+  // [m] gripper y of the object the blocked fingers' forward rays see (mean over them); empty
+  // when no forward ray is within d_occlude
+  std::optional<double> blocked_lateral(const SensorFrame& sensors) const;
   // the palm ray's hit, d_palm ahead of its ToF, lies on one of the fingers (measured joints)
   bool palm_ray_on_finger(double d_palm) const;
   // remembers the widest circle between the tips both inward rays have seen (seen_between_)
@@ -177,9 +177,9 @@ class GraspController final : public Controller {
   bool have_object_ = false;                              // an object estimate from the contacts
   ObjectEstimate object_{};
   std::optional<SeenCircle> seen_between_;  // the widest circle both inward rays saw, this approach
-  // [m] gripper frame: the centre of what a blocked finger's forward ray saw when beta_occlude
-  // fired with nothing in the palm ray's view (the reaim re-grasp's target)
-  std::optional<Eigen::Vector3d> blocked_object_;
+  // [m] gripper y of what a blocked finger's forward ray saw when beta_occlude fired with nothing
+  // in the palm ray's view (where the reaim re-grasp steps the hand)
+  std::optional<double> blocked_y_;
 };
 
 }  // namespace rg
