@@ -140,6 +140,7 @@ struct AttemptRun {
   int target_index = -1;                          // its pool index; -1: a detection of nothing
   double t0 = 0.0;                                // [s] the controller received the target
   double release_at = -1;                         // [s] the release began; -1: never
+  int free_ticks = 0;  // ticks in a row the lifted target has touched nothing but the robot
 };
 
 // One episode, stage by stage (run() lists them). The stages share one simulation, camera and
@@ -232,7 +233,7 @@ class EpisodeRunner {
     detector_.detect(frame_, detections_);
     arm_pixels = arm_pixels_in_boxes(frame_, detections_, robot_root_);
     result_.arm_pixels_in_boxes += arm_pixels;
-    return plan_clutter_grasp(frame_, detections_, c_, scene_.bin(), scene_.shelf_z(),
+    return plan_clutter_grasp(frame_, detections_, c_, scene_.bin(), scene_.shelf(),
                               1 + static_cast<int>(result_.attempts.size()));
   }
 
@@ -316,11 +317,38 @@ class EpisodeRunner {
         a.trigger_hits = trigger_hits(at.truth_body);
         a.trigger = to_string(g.trigger);
       }
+      if (a.carry_struck.empty() &&
+          (g.phase == GraspPhase::kLift || g.phase == GraspPhase::kTransport)) {
+        // once the lifted target has touched nothing but the robot for kFreeTicks in a row (a
+        // lifted object's support contact flickers for a few ticks as it leaves it)
+        constexpr int kFreeTicks = 50;
+        const std::string touched = carry_struck(at.truth_body);
+        if (at.free_ticks >= kFreeTicks) a.carry_struck = touched;
+        at.free_ticks = touched.empty() ? at.free_ticks + 1 : std::min(at.free_ticks, 0);
+      }
       if (at.release_at < 0 && g.phase == GraspPhase::kRelease) at.release_at = now.time;
     };
     NoPacing simulated_time;
     ControlLoop loop(backend_, controller, simulated_time);
     return loop.run(goal, state_, sensors_, hooks, LoopStart::kStateFresh).status;
+  }
+
+  // What the carried target touches other than the robot: "neighbour", a scene geom's name
+  // (shelf_side_r, bin_wall_xp, ...), or empty for nothing.
+  std::string carry_struck(int target_body) const {
+    const mjData* d = backend_.data();
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
+      if (b1 != target_body && b2 != target_body) continue;
+      const int other = b1 == target_body ? c.geom2 : c.geom1;
+      const int body = model_->geom_bodyid[other];
+      if (model_->body_rootid[body] == robot_root_) continue;
+      if (scene_.index_of_body(body) >= 0) return "neighbour";
+      const char* name = mj_id2name(model_, mjOBJ_GEOM, other);
+      return name ? name : "geom_" + std::to_string(other);
+    }
+    return "";
   }
 
   // e.g. "palm:none l_fwd:neighbour r_fwd:none"

@@ -47,9 +47,12 @@ struct ClutterAttempt {
   double approach_yaw = 0.0;       // [rad] about world z
   double approach_distance = 0.0;  // [m] the straight segment after any shortening
   std::string transit = "none";    // how the arm reached the pre-grasp (TransitPath)
-  int retry = 0;                   // failed attempts on this object before (a retry turns the yaw)
-  int arm_plans_unreachable = 0;   // paths no shortening made reachable (they ran, counted)
-  int arm_ik_held = 0;             // controller ticks that held the last arm target
+  // what the target first touched other than the robot once lifted free, during the lift and the
+  // carry (ground truth): "neighbour" or a scene geom's name; empty: nothing
+  std::string carry_struck;
+  int retry = 0;                  // failed attempts on this object before (a retry turns the yaw)
+  int arm_plans_unreachable = 0;  // paths no shortening made reachable (they ran, counted)
+  int arm_ik_held = 0;            // controller ticks that held the last arm target
   int aim_assumed = 0;  // aimed closes at an object the inward rays had not seen (GraspStatus)
   int aim_circle_limited = 0;   // aimed closes at a clamped or off-palm-ray circle (GraspStatus)
   int return_held = 0;          // ticks the move back to the camera-clear pose held

@@ -88,8 +88,9 @@ ClassShape class_shape(const std::string& label) {
 }
 
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
-                                const ClutterConfig& config, const BinGeometry& bin, double shelf_z,
-                                int goal_id) {
+                                const ClutterConfig& config, const BinGeometry& bin,
+                                const ShelfGeometry& shelf, int goal_id) {
+  const double shelf_z = shelf.surface_z;
   PlannedGrasp plan;
   std::vector<TargetEstimate> estimates;
   plan.detection = closest_detection(frame, detections, config.depth_trim, estimates);

@@ -47,7 +47,7 @@ double highest_top(const RgbdFrame& frame, const std::vector<Detection>& detecti
                    const std::vector<TargetEstimate>& estimates, double shelf_z);
 
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
-                                const ClutterConfig& config, const BinGeometry& bin, double shelf_z,
-                                int goal_id);
+                                const ClutterConfig& config, const BinGeometry& bin,
+                                const ShelfGeometry& shelf, int goal_id);
 
 }  // namespace rg

@@ -99,7 +99,18 @@ std::vector<ObjectSpec> clutter_pool(const ClutterConfig& config) {
 }
 
 ClutterScene::ClutterScene(const mjModel* m, const ClutterConfig& config, double shelf_z)
-    : m_(m), config_(config), shelf_z_(shelf_z) {
+    : m_(m), config_(config) {
+  const int board = mj_name2id(m, mjOBJ_GEOM, "shelf_board");
+  const mjtNum* q = board >= 0 ? m->geom_quat + 4 * board : nullptr;
+  if (board < 0 || m->geom_type[board] != mjGEOM_BOX || m->geom_bodyid[board] != 0 || q[0] != 1.0) {
+    throw ConfigError(
+        "model.scene: no axis-aligned box geom 'shelf_board' in the worldbody (the clutter "
+        "study's shelf); use models/scenes/shelf.xml");
+  }
+  shelf_.surface_z = shelf_z;
+  shelf_.front_x = m->geom_pos[3 * board] - m->geom_size[3 * board];
+  shelf_.back_x = m->geom_pos[3 * board] + m->geom_size[3 * board];
+  shelf_.half_width = m->geom_size[3 * board + 1];
   for (const ObjectSpec& spec : clutter_pool(config)) {
     ClutterObject o;
     o.name = spec.name;
@@ -135,9 +146,9 @@ ObjectPlace ClutterScene::where(const mjData* d, int i) const {
       p[2] < bin_.bottom_z + 0.2) {
     return ObjectPlace::kBin;
   }
-  // on the shelf board: above it and within its extent (shelf.xml: x 0.30..0.75, |y| < 0.45)
-  if (p[2] > shelf_z_ - 0.01 && p[2] < shelf_z_ + 0.3 && p[0] > 0.30 && p[0] < 0.75 &&
-      std::abs(p[1]) < 0.45) {
+  // on the shelf board: above it and within its extent
+  if (p[2] > shelf_.surface_z - 0.01 && p[2] < shelf_.surface_z + 0.3 && p[0] > shelf_.front_x &&
+      p[0] < shelf_.back_x && std::abs(p[1]) < shelf_.half_width) {
     return ObjectPlace::kShelf;
   }
   return ObjectPlace::kElsewhere;
@@ -162,7 +173,7 @@ void ClutterScene::put(const mjModel* m, mjData* d, int i, double x, double y, d
   mjtNum* q = d->qpos + m->jnt_qposadr[joint];
   q[0] = x;
   q[1] = y;
-  q[2] = shelf_z_ + objects_[i].bottom + kDropHeight;
+  q[2] = shelf_.surface_z + objects_[i].bottom + kDropHeight;
   q[3] = std::cos(0.5 * yaw);
   q[4] = q[5] = 0.0;
   q[6] = std::sin(0.5 * yaw);

@@ -36,16 +36,26 @@ struct BinGeometry {
   double half_size = 0.12;  // [m] inner half width
 };
 
+// The shelf board's top surface and extent, world frame [m] (models/scenes/shelf.xml).
+struct ShelfGeometry {
+  double surface_z = 0.0;  // the board's top (scenario scene.surface_z)
+  double front_x = 0.0;    // its front edge, towards the robot: the opening the hand reaches in by
+  double back_x = 0.0;
+  double half_width = 0.0;  // |y| within this
+};
+
 class ClutterScene {
  public:
   // Objects of the pool as they are named in `m` (clutter_pool() below); the bin from the
-  // model's site "place_bin". Throws ConfigError when either is missing.
+  // model's site "place_bin", the shelf's extent from its geom "shelf_board". Throws ConfigError
+  // when any is missing.
   ClutterScene(const mjModel* m, const ClutterConfig& config, double shelf_z);
 
   const std::vector<ClutterObject>& objects() const { return objects_; }
   ClutterObject& object(int i) { return objects_[i]; }
   const BinGeometry& bin() const { return bin_; }
-  double shelf_z() const { return shelf_z_; }
+  double shelf_z() const { return shelf_.surface_z; }
+  const ShelfGeometry& shelf() const { return shelf_; }
 
   // Where object i is now (from its body position).
   ObjectPlace where(const mjData* d, int i) const;
@@ -67,7 +77,7 @@ class ClutterScene {
 
   const mjModel* m_;
   ClutterConfig config_;
-  double shelf_z_;
+  ShelfGeometry shelf_;
   std::vector<ClutterObject> objects_;
   BinGeometry bin_;
 };

@@ -96,7 +96,8 @@ void write_summary(const std::string& path, const ClutterSummary& s, const std::
                   {"objects_given_up", s.gave_up},
                   {"arm_pixels_in_detection_boxes", s.arm_pixels_in_boxes},
                   {"aims_at_an_unseen_object", s.aim_assumed},
-                  {"aims_at_a_limited_circle", s.aim_circle_limited}};
+                  {"aims_at_a_limited_circle", s.aim_circle_limited},
+                  {"carries_struck", s.carries_struck}};
   nlohmann::ordered_json paper;
   paper["attempts"] = 117;
   paper["successes"] = 106;
@@ -121,7 +122,7 @@ const char* const kClutterCsvHeader =
     "approach_yaw_deg,approach_distance_m,transit,retry,regrasp_kinds,trigger_hits,arm_plans_"
     "unreachable,"
     "arm_ik_held,return_held,return_joint_space,arm_pixels_in_boxes,object_end,gave_up,aim_assumed,"
-    "aim_circle_limited";
+    "aim_circle_limited,carry_struck";
 
 std::string clutter_csv_row(const ClutterAttempt& a) {
   std::ostringstream r;
@@ -138,7 +139,7 @@ std::string clutter_csv_row(const ClutterAttempt& a) {
     << ',' << a.trigger_hits << ',' << a.arm_plans_unreachable << ',' << a.arm_ik_held << ','
     << a.return_held << ',' << (a.return_joint_space ? 1 : 0) << ',' << a.arm_pixels_in_boxes << ','
     << a.object_end << ',' << (a.gave_up ? 1 : 0) << ',' << a.aim_assumed << ','
-    << a.aim_circle_limited;
+    << a.aim_circle_limited << ',' << (a.carry_struck.empty() ? "none" : a.carry_struck);
   return r.str();
 }
 
@@ -160,6 +161,7 @@ ClutterSummary summarize_clutter(const std::vector<ClutterAttempt>& attempts) {
     s.gave_up += a.gave_up;
     s.aim_assumed += a.aim_assumed;
     s.aim_circle_limited += a.aim_circle_limited;
+    s.carries_struck += !a.carry_struck.empty();
     if (a.target_error >= 0) {
       error += a.target_error;
       ++located;
@@ -429,9 +431,9 @@ void print_clutter_table(std::FILE* out, const ClutterSummary& s) {
       "  counted: %d arm paths not reachable, %d ticks the arm held its target, %d moves "
       "home in joint space, %d retries with a turned approach, %d objects given up, %d "
       "arm pixels in detection boxes, %d aims at an object the inward rays had not seen, %d "
-      "aims at a seen circle that had to be limited\n",
+      "aims at a seen circle that had to be limited, %d carried objects that struck the scene\n",
       s.arm_plans_unreachable, s.arm_ik_held, s.home_joint_moves, s.retries, s.gave_up,
-      s.arm_pixels_in_boxes, s.aim_assumed, s.aim_circle_limited);
+      s.arm_pixels_in_boxes, s.aim_assumed, s.aim_circle_limited, s.carries_struck);
   for (const std::string& e : s.scene_ends) std::fprintf(out, "  %s\n", e.c_str());
 }
 

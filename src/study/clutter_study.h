@@ -50,6 +50,7 @@ struct ClutterSummary {
   int aim_assumed = 0;
   int aim_circle_limited = 0;
   int home_joint_moves = 0;  // moves home in joint space: no Cartesian path was reachable
+  int carries_struck = 0;    // lifted targets that struck the scene or a neighbour (carry_struck)
   int retries = 0;
   int gave_up = 0;
   int arm_pixels_in_boxes = 0;

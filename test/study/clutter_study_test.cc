@@ -46,7 +46,7 @@ TEST(ClutterStudy, ShortRunMakesItsAttemptsAndReportsARate) {
   auto col = [&](const char* name) {
     return static_cast<int>(std::find(header.begin(), header.end(), name) - header.begin());
   };
-  int successes = 0;
+  int successes = 0, carries_struck = 0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), header.size()) << i;
     EXPECT_EQ(rows[i][col("scene")], std::to_string((i - 1) / 2));  // scene order, any --jobs
@@ -58,12 +58,20 @@ TEST(ClutterStudy, ShortRunMakesItsAttemptsAndReportsARate) {
     // until the approach: nothing ran unreachable, nothing held the arm
     EXPECT_EQ(rows[i][col("arm_plans_unreachable")], "0") << i;
     EXPECT_EQ(rows[i][col("arm_ik_held")], "0") << i;
+    // an object that was never lifted was not carried into anything
+    const std::string struck = rows[i][col("carry_struck")];
+    EXPECT_FALSE(struck.empty()) << i;
+    if (rows[i][col("pick_s")].empty()) {
+      EXPECT_EQ(struck, "none") << i;
+    }
+    carries_struck += struck != "none";
     const std::string transit = rows[i][col("transit")];
     EXPECT_TRUE(transit == "joint_over" || transit == "joint" || transit == "line") << transit;
   }
   const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["attempts"], 4);
   EXPECT_EQ(summary["successes"], successes);
+  EXPECT_EQ(summary["counted"]["carries_struck"], carries_struck);
   EXPECT_DOUBLE_EQ(summary["success_rate"].get<double>(), successes / 4.0);
   int per_object = 0;
   for (const auto& [name, o] : summary["per_object"].items())

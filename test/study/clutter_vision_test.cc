@@ -81,7 +81,7 @@ TEST_F(ClutterVisionTest, TargetOfAnObjectAloneIsItsCentre) {
       detector.detect(frame, detections);
       ASSERT_EQ(detections.size(), 1u) << o.kind;
       const PlannedGrasp plan =
-          plan_clutter_grasp(frame, detections, s.clutter, scene.bin(), scene.shelf_z(), 1);
+          plan_clutter_grasp(frame, detections, s.clutter, scene.bin(), scene.shelf(), 1);
       ASSERT_TRUE(plan.valid);
       const Pose3 truth = backend.body_pose(o.body);
       const Eigen::Vector3d e = plan.centre - Eigen::Vector3d(truth.pos.data());
