@@ -813,10 +813,33 @@ void GraspController::begin_transport(double time) {
     palm_place.z() = place.z() + task.place_clearance;
     Eigen::Vector3d above = palm_place + Eigen::Vector3d(0, 0, task.lift_height);
     above.z() = std::max(above.z(), goal_.carry_clear_z);
+    // the held object's centre where the carry starts and where it ends
+    const Eigen::Vector3d held_start = lifted + depth * axis + lateral * side;
+    const Eigen::Vector3d held_end = above + depth * a + lateral * across;
     for (bool via_front : {false, true}) {
       CartesianTrajectory path({arm_sample_.p, arm_sample_.yaw});
       path.add({lifted, goal_.approach_yaw}, 0.0, task.transport);
-      if (via_front) {
+      if (!via_front) {
+        // a palm that moves straight while it turns swings the object ahead of it out on an arc,
+        // by depth (1 - cos(turn / 2)): 3.4 cm on the shelf's 88 degree turn to the bin, into
+        // the shelf's side wall. Through a via point on the object's way (Goal::carry_via, or
+        // half way along its straight line), turned in proportion, each part's bulge is about a
+        // quarter of that. (Through the front of the shoulder the palm goes as it did: with the
+        // goal's via point too, that path is out of the arm's reach for targets left of it)
+        Eigen::Vector3d via = 0.5 * (held_start + held_end);
+        double f = 0.5;  // the share of the object's way (and of the turn) done at the via point
+        if (std::isfinite(goal_.carry_via[0]) && std::isfinite(goal_.carry_via[1])) {
+          via = Eigen::Vector3d(goal_.carry_via[0], goal_.carry_via[1], 0.0);
+          const double to = std::hypot(via.x() - held_start.x(), via.y() - held_start.y());
+          const double from = std::hypot(held_end.x() - via.x(), held_end.y() - via.y());
+          f = to + from > 1e-6 ? to / (to + from) : 0.5;
+          via.z() = held_start.z() + f * (held_end.z() - held_start.z());
+        }
+        const double via_yaw = goal_.approach_yaw + f * (yaw - goal_.approach_yaw);
+        const Eigen::Vector3d h = yaw_axis(via_yaw), h_across(-h.y(), h.x(), 0.0);
+        path.add({via - depth * h - lateral * h_across, via_yaw}, 0.0, task.transport,
+                 task.transport_blend);
+      } else {
         path.add({front_of_shoulder(lifted, above, lifted.z()), 0.5 * (goal_.approach_yaw + yaw)},
                  0.0, task.transport, task.transport_blend);
       }

@@ -31,6 +31,11 @@ struct Goal {
   // [m] world z the palm carries the grasped object at, from the lift to above the place, so
   // that the object's bottom clears the other objects; -inf: the task's lift height only
   double carry_clear_z = -std::numeric_limits<double>::infinity();
+  // [m] world x, y the held object's centre passes through between the lift and the place (the
+  // clutter planner: in front of the shelf's opening, so that it swings to the bin only once out
+  // of it); NaN: half way along its straight line from the lift to above the place
+  std::array<double, 2> carry_via{std::numeric_limits<double>::quiet_NaN(),
+                                  std::numeric_limits<double>::quiet_NaN()};
   // incremented by the planner for every new target; the controller restarts on a change.
   int id = 0;
 };

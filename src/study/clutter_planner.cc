@@ -1,6 +1,8 @@
 #include "study/clutter_planner.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace rg {
@@ -87,6 +89,17 @@ ClassShape class_shape(const std::string& label) {
   return {};
 }
 
+std::array<double, 2> shelf_exit(const std::array<double, 3>& target,
+                                 const std::array<double, 3>& place, double radius,
+                                 const ShelfGeometry& shelf) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double x = shelf.front_x - radius - kClearMargin;
+  if (target[0] <= x || place[0] >= x) return {nan, nan};
+  const double t = (target[0] - x) / (target[0] - place[0]);
+  const double inside = shelf.half_width - radius - kClearMargin;
+  return {x, std::clamp(target[1] + t * (place[1] - target[1]), -inside, inside)};
+}
+
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
                                 const ClutterConfig& config, const BinGeometry& bin,
                                 const ShelfGeometry& shelf, int goal_id) {
@@ -124,6 +137,8 @@ PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detect
   g.carry_clear_z = g.transit_clear_z + (g.target[2] - shelf_z);
   // the grasped point goes to the bin centre at the height it had above the shelf
   g.place = {bin.x, bin.y, bin.bottom_z + (g.target[2] - shelf_z) + kPlaceClearance};
+  // out of the shelf's opening before it swings to the bin
+  g.carry_via = shelf_exit(g.target, g.place, class_shape(d.label).radius, shelf);
   return plan;
 }
 

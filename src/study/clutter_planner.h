@@ -46,6 +46,14 @@ Eigen::Vector3d centre_from_top(const RgbdFrame& frame, const PixelBox& box,
 double highest_top(const RgbdFrame& frame, const std::vector<Detection>& detections,
                    const std::vector<TargetEstimate>& estimates, double shelf_z);
 
+// [m] world x, y the carried object's centre passes on its way from `target` to `place`
+// (Goal::carry_via): `radius` plus a margin in front of the shelf's front edge, where its straight
+// line crosses that plane, kept as far inside the side walls; NaN, NaN when the target is not
+// behind that plane.
+std::array<double, 2> shelf_exit(const std::array<double, 3>& target,
+                                 const std::array<double, 3>& place, double radius,
+                                 const ShelfGeometry& shelf);
+
 PlannedGrasp plan_clutter_grasp(const RgbdFrame& frame, const std::vector<Detection>& detections,
                                 const ClutterConfig& config, const BinGeometry& bin,
                                 const ShelfGeometry& shelf, int goal_id);

@@ -648,5 +648,66 @@ TEST(GraspController, ABlendedCarryMovesSidewaysOnlyNearTheCarryHeight) {
   EXPECT_GT(slowest, 0.02);
 }
 
+// The held object's centre (the baseline's, at the commanded grasp depth ahead of the palm) over
+// the lift and the carry of a place beside the arm, as the shelf's bin is.
+std::vector<Eigen::Vector3d> carried_object(const Goal& g, double& turn) {
+  const PlatformGeometry geometry;
+  GraspControllerConfig config = config_of(ControllerKind::kBaseline);
+  config.task.transport_blend = 0.25;
+  GraspController c(geometry, config);
+  RobotState s = at_home();
+  std::vector<Eigen::Vector3d> held;
+  double first_yaw = 0.0, last_yaw = 0.0;
+  for (int i = 0; i < 6000 && !c.status().finished(); ++i) {
+    s.time = i / 300.0;
+    const JointCommand cmd = c.update(s, empty_frame(), g);
+    for (int j = 0; j < kArmJoints; ++j) s.arm_q[j] = cmd.arm[j].q_des;
+    const FramePose palm = palm_pose(geometry.arm, to_arm_vector(s.arm_q));
+    const GraspPhase now = c.status().phase;
+    if (now != GraspPhase::kLift && now != GraspPhase::kTransport) continue;
+    const double yaw = std::atan2(palm.R(1, 0), palm.R(0, 0));
+    if (held.empty()) first_yaw = yaw;
+    last_yaw = yaw;
+    held.push_back(palm.p + config.task.grasp_depth * palm.R.col(0));
+  }
+  EXPECT_EQ(c.status().plans_unreachable, 0);
+  turn = std::abs(last_yaw - first_yaw);
+  return held;
+}
+
+// [m] the largest horizontal distance of the points from the line through the first and last
+double largest_deviation(const std::vector<Eigen::Vector3d>& points) {
+  const Eigen::Vector2d a = points.front().head<2>(), b = points.back().head<2>();
+  const Eigen::Vector2d u = (b - a).normalized();
+  double worst = 0.0;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector2d d = p.head<2>() - a;
+    worst = std::max(worst, std::abs(d.x() * u.y() - d.y() * u.x()));
+  }
+  return worst;
+}
+
+TEST(GraspController, ACarryThatTurnsKeepsTheObjectNearItsStraightLineOrPassesTheGoalsViaPoint) {
+  // a palm moving straight while it turns 80+ degrees swings the object ahead of it out by
+  // grasp_depth (1 - cos(turn / 2)), over 2 cm; through the object's half-way point it stays
+  // within a centimetre of its line
+  Goal g = nominal_goal();
+  g.place = {0.02, -0.50, 0.755};
+  double turn = 0.0;
+  const std::vector<Eigen::Vector3d> free = carried_object(g, turn);
+  ASSERT_GT(free.size(), 100u);
+  ASSERT_GT(turn, 1.3) << "the carry turns towards the place beside the arm";
+  EXPECT_LT(largest_deviation(free), 0.01);
+  // the goal's via point (in front of a shelf's opening) is on the object's way
+  g.carry_via = {0.30, -0.20};
+  const std::vector<Eigen::Vector3d> via = carried_object(g, turn);
+  ASSERT_GT(via.size(), 100u);
+  double nearest = 1.0;
+  for (const Eigen::Vector3d& p : via) {
+    nearest = std::min(nearest, std::hypot(p.x() - g.carry_via[0], p.y() - g.carry_via[1]));
+  }
+  EXPECT_LT(nearest, 0.015);
+}
+
 }  // namespace
 }  // namespace rg
