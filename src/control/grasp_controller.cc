@@ -126,7 +126,8 @@ void GraspController::start(const RobotState& state, const Goal& goal) {
 }
 
 double GraspController::approach_time(double distance) const {
-  return min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max);
+  return min_jerk_duration(distance, config_.task.approach_speed,
+                           config_.task.approach_acceleration);
 }
 
 void GraspController::plan_approach(const RobotState& state, const CartesianWaypoint& from,
@@ -342,8 +343,8 @@ void GraspController::reopen(double time, RegraspReason reason) {
     // pose moves with the hand: the object, not the commanded location, is now the target
     const Eigen::Vector3d axis = yaw_axis(goal_.approach_yaw);
     const Eigen::Vector3d shift = *blocked_y_ * Eigen::Vector3d(-axis.y(), axis.x(), 0.0);
-    sideways_time =
-        min_jerk_duration(shift.norm(), config_.task.approach_speed, config_.task.transport.a_max);
+    sideways_time = min_jerk_duration(shift.norm(), config_.task.approach_speed,
+                                      config_.task.approach_acceleration);
     trajectory_.add({arm_sample_.p + shift, arm_sample_.yaw}, sideways_time);
     palm_grasp_ += shift;
     blocked_y_.reset();
@@ -352,7 +353,7 @@ void GraspController::reopen(double time, RegraspReason reason) {
   const double distance = (palm_grasp_ - trajectory_.sample(trajectory_.duration()).p).norm();
   trajectory_.add(
       {palm_grasp_, goal_.approach_yaw},
-      min_jerk_duration(distance, config_.task.approach_speed, config_.task.transport.a_max));
+      min_jerk_duration(distance, config_.task.approach_speed, config_.task.approach_acceleration));
   trajectory_t0_ = time;
   check_plan();
   enter(GraspPhase::kApproach, time);

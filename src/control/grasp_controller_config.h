@@ -40,8 +40,11 @@ struct TaskMotion {
   // nominal location as beta_near would stop it there (docs/grid-study.md, "What was changed in the
   // simulated platform")
   double grasp_depth = 0.1035;
-  double approach_distance = 0.20;                     // [m] the approach's straight final segment
-  double approach_speed = 0.25;                        // [m/s] peak speed on it
+  double approach_distance = 0.20;  // [m] the approach's straight final segment
+  double approach_speed = 0.25;     // [m/s] peak speed on it
+  // [m/s^2] peak acceleration on it, apart from the transport's: at 2 a 0.25 m minimum-jerk
+  // approach peaks at 0.55 m/s whatever approach_speed asks (the bandwidth study's speed axis)
+  double approach_acceleration = 2.0;
   CartesianLimits transport{0.5, 2.0, 2.0, 8.0, 0.2};  // everything else
   double lift_height = 0.10;                           // [m]
   // the carry's via points (lifted, above the place) are passed without stopping: each move

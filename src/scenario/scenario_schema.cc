@@ -476,6 +476,9 @@ void task_keys(Keys& k) {
            "length of the straight final approach");
   s.number("approach_speed", &C::approach_speed, "m/s", {0.01, 5},
            "peak palm speed on the final approach");
+  s.number("approach_acceleration", &C::approach_acceleration, "m/s^2", {0.01, 50},
+           "peak palm acceleration on the final approach (at 2, a 0.25 m approach peaks at "
+           "0.55 m/s whatever approach_speed asks)");
   // the transport's CartesianLimits: its v_max and a_max are keys, the yaw limits are the
   // controller's
   SectionKeys<CartesianLimits> transport(
