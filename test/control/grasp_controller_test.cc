@@ -709,5 +709,42 @@ TEST(GraspController, ACarryThatTurnsKeepsTheObjectNearItsStraightLineOrPassesTh
   EXPECT_LT(nearest, 0.015);
 }
 
+TEST(GraspController, TheApproachsOwnAccelerationLimitsItsPeakSpeedAndOnlyIts) {
+  // a minimum-jerk approach of d asked for 2 m/s peaks at 1.875 sqrt(a d / 5.77) under an
+  // acceleration limit a, less where the fit to the joints' speed limits slows it: about
+  // 0.43 m/s at the default 2 m/s^2 and 1.03 m/s at 20 here; the move to the pre-grasp keeps the
+  // transport's limits
+  const PlatformGeometry geometry;
+  double approach_time[2] = {0, 0}, to_pregrasp[2] = {0, 0}, peaks[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    GraspControllerConfig config = config_of(ControllerKind::kBaseline);
+    config.task.approach_speed = 2.0;
+    config.task.approach_acceleration = k == 0 ? 2.0 : 20.0;
+    GraspController c(geometry, config);
+    RobotState s = at_home();
+    const Goal g = nominal_goal();
+    double peak = 0.0, approach_start = -1.0;
+    Eigen::Vector3d last = Eigen::Vector3d::Constant(std::nan(""));
+    for (int i = 0; i < 3000 && c.status().phase == GraspPhase::kApproach; ++i) {
+      s.time = i / 1000.0;
+      const JointCommand cmd = c.update(s, empty_frame(), g);
+      for (int j = 0; j < kArmJoints; ++j) s.arm_q[j] = cmd.arm[j].q_des;
+      const Eigen::Vector3d p = palm_pose(geometry.arm, to_arm_vector(s.arm_q)).p;
+      // the straight approach: on the target's line, within its final 0.2 m
+      const bool on_line =
+          std::abs(p.y() - g.target[1]) < 1e-3 && std::abs(p.z() - g.target[2]) < 1e-3;
+      if (on_line && approach_start < 0) approach_start = s.time;
+      if (approach_start < 0 && last.allFinite()) to_pregrasp[k] = s.time;
+      if (on_line && last.allFinite()) peak = std::max(peak, (p - last).norm() * 1000.0);
+      last = p;
+    }
+    approach_time[k] = s.time - approach_start;
+    peaks[k] = peak;
+  }
+  EXPECT_GT(peaks[1], 2.0 * peaks[0]);
+  EXPECT_LT(approach_time[1], 0.5 * approach_time[0]);
+  EXPECT_NEAR(to_pregrasp[1], to_pregrasp[0], 1e-9);
+}
+
 }  // namespace
 }  // namespace rg
