@@ -36,6 +36,11 @@ void add_bandwidth_command(CLI::App& app, int& exit_code) {
                   "(default 0,10,25,50)")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--approach-speeds", args->study.approach_speed,
+                  "task.approach_speed values [m/s]: every point above runs at each (default: "
+                  "the scenario's); the approach's acceleration is task.approach_acceleration")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 5.0));
   cmd->callback([args, &exit_code] {
     const Scenario s = sweep_scenario(args->scenario, args->sweep.step);
     BandwidthOptions o = args->study;

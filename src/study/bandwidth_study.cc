@@ -1,9 +1,11 @@
 #include "study/bandwidth_study.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -30,8 +32,9 @@ struct Axis {
   double nominal;  // the scenario's own value (latency: 0 added)
 };
 
-Scenario variant_scenario(const Scenario& s, const std::string& axis, double v) {
+Scenario variant_scenario(const Scenario& s, const std::string& axis, double v, double speed) {
   Scenario out = s;
+  out.task.approach_speed = speed;
   if (axis == "controller_hz") out.rates.controller_hz = v;
   if (axis == "sensor_hz") out.rates.sensor_hz = v;
   if (axis == "latency_ms") {
@@ -50,10 +53,68 @@ Scenario variant_scenario(const Scenario& s, const std::string& axis, double v) 
   return out;
 }
 
+// per controller, per value of the loop-rate and latency axes: area against approach speed
+std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> speed_lines(
+    const BandwidthReport& r, const std::string& axis) {
+  std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> lines;
+  for (const BandwidthPoint& p : r.points) {
+    if (p.axis != axis) continue;
+    const std::string line = g(p.value) + (axis == "controller_hz" ? " Hz" : " ms");
+    for (const ControllerSummary& c : p.summary.controllers) {
+      lines[c.name][line].push_back({p.approach_speed, c.area_mm2});
+    }
+  }
+  for (auto& [controller, by_line] : lines) {
+    for (auto& [line, points] : by_line) std::sort(points.begin(), points.end());
+  }
+  return lines;
+}
+
+nlohmann::ordered_json knees_json(const BandwidthReport& r) {
+  nlohmann::ordered_json knees = nlohmann::ordered_json::object();
+  for (const char* axis : {"controller_hz", "latency_ms"}) {
+    for (const auto& [controller, by_line] : speed_lines(r, axis)) {
+      for (const auto& [line, points] : by_line) {
+        const double knee = knee_speed(points, 0.9);
+        knees[axis][controller][line] =
+            std::isfinite(knee) ? nlohmann::ordered_json(knee) : nlohmann::ordered_json();
+      }
+    }
+  }
+  return knees;
+}
+
+void add_speed_panels(const BandwidthReport& r, const Scenario& s, LineFigure& fig) {
+  // one line colour per value of the axis, dark to light in the order the values come
+  const std::vector<Rgb> shades = {{0.10, 0.10, 0.45}, {0.15, 0.40, 0.75}, {0.30, 0.65, 0.35},
+                                   {0.85, 0.55, 0.10}, {0.80, 0.20, 0.20}, {0.50, 0.50, 0.50}};
+  for (const char* axis : {"controller_hz", "latency_ms"}) {
+    for (const auto& [controller, by_line] : speed_lines(r, axis)) {
+      LinePanel panel;
+      panel.title = controller + (axis == std::string("controller_hz") ? ", per loop rate"
+                                                                       : ", per added latency");
+      panel.x_label = "approach speed [m/s]";
+      panel.log_x = true;
+      panel.marker_x = s.task.approach_speed;
+      std::size_t k = 0;
+      for (const auto& [line, points] : by_line) {
+        LineSeries series{line, shades[k++ % shades.size()], {}};
+        for (const auto& [speed, area] : points) series.points.push_back({speed, area});
+        if (panel.x_ticks.empty()) {
+          for (const auto& pt : points) panel.x_ticks.push_back(pt.first);
+        }
+        panel.series.push_back(series);
+      }
+      fig.panels.push_back(panel);
+    }
+  }
+  fig.width_px = std::max(fig.width_px, 400 * static_cast<int>(fig.panels.size()));
+}
+
 void write_outputs(const BandwidthReport& r, const Scenario& s, const BandwidthOptions& o) {
   const std::string dir = o.grid.out_dir;
   std::ostringstream csv;
-  csv << "axis,value,variant,controller,cells,successes,area_mm2\n";
+  csv << "axis,value,approach_speed_m_s,variant,controller,cells,successes,area_mm2\n";
   nlohmann::ordered_json json;
   json["scenario"] = o.grid.scenario_name;
   json["step_mm"] = s.grid.step * 1e3;
@@ -66,13 +127,18 @@ void write_outputs(const BandwidthReport& r, const Scenario& s, const BandwidthO
   for (const BandwidthPoint& p : r.points) {
     nlohmann::ordered_json areas = nlohmann::ordered_json::object();
     for (const ControllerSummary& c : p.summary.controllers) {
-      csv << p.axis << "," << g(p.value) << "," << p.variant << "," << c.name << "," << c.trials
-          << "," << c.successes << "," << g(c.area_mm2) << "\n";
+      csv << p.axis << "," << g(p.value) << "," << g(p.approach_speed) << "," << p.variant << ","
+          << c.name << "," << c.trials << "," << c.successes << "," << g(c.area_mm2) << "\n";
       areas[c.name] = c.area_mm2;
     }
-    axes[p.axis].push_back({{"value", p.value}, {"variant", p.variant}, {"area_mm2", areas}});
+    axes[p.axis].push_back({{"value", p.value},
+                            {"approach_speed_m_s", p.approach_speed},
+                            {"variant", p.variant},
+                            {"area_mm2", areas}});
   }
   json["axes"] = axes;
+  const bool crossed = o.approach_speed.size() > 1;
+  if (crossed) json["knees"] = knees_json(r);
   write_file_atomically((std::filesystem::path(dir) / "bandwidth.csv").string(), csv.str());
   write_file_atomically((std::filesystem::path(dir) / "bandwidth.json").string(),
                         json.dump(2) + "\n");
@@ -98,7 +164,7 @@ void write_outputs(const BandwidthReport& r, const Scenario& s, const BandwidthO
     std::map<std::string, LineSeries> series;
     std::vector<std::string> order;
     for (const BandwidthPoint& p : r.points) {
-      if (p.axis != axis) continue;
+      if (p.axis != axis || std::abs(p.approach_speed - s.task.approach_speed) > 1e-9) continue;
       panel.x_ticks.push_back(p.value);
       for (const ControllerSummary& c : p.summary.controllers) {
         if (!series.count(c.name)) {
@@ -109,8 +175,9 @@ void write_outputs(const BandwidthReport& r, const Scenario& s, const BandwidthO
       }
     }
     for (const auto& name : order) panel.series.push_back(series[name]);
-    fig.panels.push_back(panel);
+    if (!panel.x_ticks.empty()) fig.panels.push_back(panel);
   }
+  if (crossed) add_speed_panels(r, s, fig);
   write_line_figure(fig, dir, "bandwidth");
 }
 
@@ -123,11 +190,32 @@ BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o
       {"sensor_hz", "Hz", "sensor_", &o.sensor_hz, s.rates.sensor_hz},
       {"latency_ms", "ms", "latency_", &o.latency_ms, 0.0}};
   // every variant is built (and validated) before the first trial runs
-  std::vector<SweepVariant> variants = {{"nominal", s}};
+  std::vector<double> speeds = o.approach_speed;
+  if (speeds.empty()) speeds.push_back(s.task.approach_speed);
+  std::sort(speeds.begin(), speeds.end());
+  for (double v : speeds) {
+    if (!std::isfinite(v) || v <= 0) {
+      throw ConfigError("--approach-speeds " + g(v) + ": must be positive; fix: e.g. " +
+                        "--approach-speeds 0.25,0.5,1");
+    }
+  }
+  std::vector<SweepVariant> variants;
+  const auto add_variant = [&](const std::string& name, const std::string& axis, double v,
+                               double speed) {
+    for (const auto& var : variants) {
+      if (var.name == name) return;
+    }
+    variants.push_back({name, axis.empty() ? Scenario(s) : variant_scenario(s, axis, v, speed)});
+    if (axis.empty()) {
+      variants.back().scenario.task.approach_speed = speed;
+      check_loadable(variants.back().scenario, "--approach-speeds " + g(speed));
+    }
+  };
   struct Planned {
     std::string axis;
     double value;
     std::string variant;
+    double speed;
   };
   std::vector<Planned> planned;
   for (const Axis& a : axes) {
@@ -142,21 +230,24 @@ BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o
                           "; fix: e.g. " + flag +
                           (a.unit == std::string("Hz") ? " 100,300" : " 0,10"));
       }
-      if (std::abs(v - a.nominal) < 1e-9) {
-        planned.push_back({a.key, v, "nominal"});
-        continue;
+      for (double speed : speeds) {
+        // at the scenario's own speed the plain names, so a one-axis study's points are shared
+        const std::string prefix =
+            std::abs(speed - s.task.approach_speed) < 1e-9 ? "" : "speed_" + g(speed) + "mps";
+        const bool nominal = std::abs(v - a.nominal) < 1e-9;
+        const std::string base = nominal ? "" : a.prefix + g(v) + a.unit;
+        const std::string name = prefix.empty() ? (nominal ? "nominal" : base)
+                                 : base.empty() ? prefix
+                                                : prefix + "_" + base;
+        if (nominal) {
+          add_variant(name, "", v, speed);
+        } else {
+          add_variant(name, a.key, v, speed);
+        }
+        planned.push_back({a.key, v, name, speed});
       }
-      const std::string name = a.prefix + g(v) + a.unit;
-      bool seen = false;
-      for (const auto& var : variants) seen = seen || var.name == name;
-      if (!seen) variants.push_back({name, variant_scenario(s, a.key, v)});
-      planned.push_back({a.key, v, name});
     }
   }
-  // the nominal point runs only when some axis has it
-  bool nominal_used = false;
-  for (const auto& p : planned) nominal_used = nominal_used || p.variant == "nominal";
-  if (!nominal_used) variants.erase(variants.begin());
 
   BandwidthReport report;
   const auto t0 = std::chrono::steady_clock::now();
@@ -170,15 +261,28 @@ BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const Planned& p : planned) {
     for (const auto& [name, summary] : report.variants) {
-      if (name == p.variant) report.points.push_back({p.axis, p.value, p.variant, summary});
+      if (name == p.variant) {
+        report.points.push_back({p.axis, p.value, p.variant, p.speed, summary});
+      }
     }
   }
   write_outputs(report, s, o);
   return report;
 }
 
+double knee_speed(const std::vector<std::pair<double, double>>& speed_area, double fraction) {
+  if (speed_area.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double keep = fraction * speed_area.front().second;
+  double knee = speed_area.front().first;
+  for (const auto& [speed, area] : speed_area) {
+    if (area < keep) break;
+    knee = speed;
+  }
+  return knee;
+}
+
 void print_bandwidth_table(std::FILE* out, const BandwidthReport& r) {
-  std::fprintf(out, "%-14s %8s  %-18s", "axis", "value", "variant");
+  std::fprintf(out, "%-14s %8s %6s  %-26s", "axis", "value", "m/s", "variant");
   if (!r.points.empty()) {
     for (const ControllerSummary& c : r.points[0].summary.controllers) {
       std::fprintf(out, " %12s", (c.name + " mm2").c_str());
@@ -186,7 +290,8 @@ void print_bandwidth_table(std::FILE* out, const BandwidthReport& r) {
   }
   std::fprintf(out, "\n");
   for (const BandwidthPoint& p : r.points) {
-    std::fprintf(out, "%-14s %8s  %-18s", p.axis.c_str(), g(p.value).c_str(), p.variant.c_str());
+    std::fprintf(out, "%-14s %8s %6s  %-26s", p.axis.c_str(), g(p.value).c_str(),
+                 g(p.approach_speed).c_str(), p.variant.c_str());
     for (const ControllerSummary& c : p.summary.controllers) {
       std::fprintf(out, " %12.1f", c.area_mm2);
     }

@@ -4,7 +4,11 @@
 // sensing latency (on both sensors.tof_latency and sensors.force_latency), one axis at a time
 // around the scenario's own point (the paper's 300 Hz, 200 Hz, 0 ms). Each point is a grid study
 // in DIR/<variant> (study_sweep.h); the point shared by the axes runs once, as DIR/nominal.
-// Writes DIR/bandwidth.csv, DIR/bandwidth.json and DIR/bandwidth.{png,svg}.
+// With approach speeds (task.approach_speed) every point of every axis runs at each of them
+// (DIR/speed_<v>mps_<variant>; at the scenario's own speed the plain variant), and the figure
+// shows area against approach speed, one line per loop rate and one per latency, a panel per
+// controller, with each line's knee: the fastest speed that keeps 90 % of its slowest speed's
+// area. Writes DIR/bandwidth.csv, DIR/bandwidth.json and DIR/bandwidth.{png,svg}.
 
 #include <string>
 #include <vector>
@@ -19,15 +23,22 @@ struct BandwidthOptions {
   std::vector<double> controller_hz = {30, 100, 300, 1000};
   std::vector<double> sensor_hz = {50, 200, 1000};
   std::vector<double> latency_ms = {0, 10, 25, 50};  // added to the scenario's latencies
+  std::vector<double> approach_speed;                // [m/s]; empty: the scenario's only
   GridStudyOptions grid;  // controllers, jobs, progress; out_dir is the study's
 };
 
 struct BandwidthPoint {
-  std::string axis;     // controller_hz | sensor_hz | latency_ms
-  double value = 0.0;   // on that axis
-  std::string variant;  // its sub-directory
+  std::string axis;             // controller_hz | sensor_hz | latency_ms
+  double value = 0.0;           // on that axis
+  std::string variant;          // its sub-directory
+  double approach_speed = 0.0;  // [m/s] task.approach_speed of the point
   StudySummary summary;
 };
+
+// The fastest of `speeds` (ascending) whose area is at least `fraction` of the slowest one's,
+// with every slower speed's too (the line has not dropped below it and come back); NaN for no
+// points.
+double knee_speed(const std::vector<std::pair<double, double>>& speed_area, double fraction);
 
 struct BandwidthReport {
   std::vector<std::pair<std::string, StudySummary>> variants;  // in run order

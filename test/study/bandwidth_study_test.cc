@@ -81,6 +81,35 @@ TEST(BandwidthStudy, TinySweepIsTheSameForAnyJobsAndMatchesItsGridStudies) {
   EXPECT_EQ(slurp((a / "bandwidth.json").string()), before);
 }
 
+TEST(BandwidthStudy, ApproachSpeedsCrossEveryPointAndKeepTheScenariosOwnNames) {
+  const fs::path a = fs::path(rg::testing::test_root()) / "bandwidth_speeds";
+  fs::remove_all(a);
+  const auto r = run_cli(std::string("bandwidth --scenario ") + RG_SOURCE_DIR +
+                         "/scenarios/grid_cup.yaml --set 'grid.x_range=[0,0]' --set "
+                         "'grid.y_range=[0,0]' --controllers full --controller-rates 100,300 "
+                         "--sensor-rates 200 --latencies 0 --approach-speeds 1,0.25 --quiet "
+                         "--jobs 2 --out " +
+                         a.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  // the scenario's 0.25 m/s keeps the one-axis names; 1 m/s is its own variant of each point
+  for (const char* v :
+       {"nominal", "controller_100Hz", "speed_1mps", "speed_1mps_controller_100Hz"}) {
+    EXPECT_TRUE(fs::exists(a / v / "summary.json")) << v;
+  }
+  const std::string yaml = slurp((a / "speed_1mps_controller_100Hz" / "scenario.yaml").string());
+  EXPECT_NE(yaml.find("approach_speed: 1\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("controller_hz: 100\n"), std::string::npos) << yaml;
+  const auto json = nlohmann::json::parse(slurp((a / "bandwidth.json").string()));
+  ASSERT_EQ(json["axes"]["controller_hz"].size(), 4u);  // 2 rates x 2 speeds, slowest first
+  EXPECT_EQ(json["axes"]["controller_hz"][0]["approach_speed_m_s"], 0.25);
+  EXPECT_EQ(json["axes"]["controller_hz"][1]["approach_speed_m_s"], 1.0);
+  // each line's knee is one of its speeds
+  for (const char* line : {"100 Hz", "300 Hz"}) {
+    const double knee = json["knees"]["controller_hz"]["full"][line].get<double>();
+    EXPECT_TRUE(knee == 0.25 || knee == 1.0) << line << " " << knee;
+  }
+}
+
 TEST(BandwidthStudy, BadInputIsOneLineAndWritesNothing) {
   const fs::path out = fs::path(rg::testing::test_root()) / "bandwidth_bad";
   fs::remove_all(out);
@@ -88,7 +117,7 @@ TEST(BandwidthStudy, BadInputIsOneLineAndWritesNothing) {
                      "/scenarios/grid_cup.yaml --quiet --out " + out.string();
   for (const std::string& bad :
        {std::string(" --controller-rates 0"), std::string(" --controller-rates 5000"),
-        std::string(" --latencies -10")}) {
+        std::string(" --latencies -10"), std::string(" --approach-speeds 0")}) {
     const auto r = run_cli(base + bad);
     EXPECT_EQ(r.code, 2) << bad;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
