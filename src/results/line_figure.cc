@@ -125,6 +125,20 @@ void draw(cairo_t* cr, const LineFigure& f) {
         }
       }
     }
+    if (p.own_legend) {
+      figure_font(cr, 11, false);
+      for (std::size_t i = 0; i < p.series.size(); ++i) {
+        const LineSeries& s = p.series[i];
+        const double ly = y0 + h - 12 - 15.0 * (p.series.size() - 1 - i);
+        cairo_set_source_rgb(cr, s.colour.r, s.colour.g, s.colour.b);
+        cairo_set_line_width(cr, 2.2);
+        cairo_move_to(cr, x0 + 10, ly - 4);
+        cairo_line_to(cr, x0 + 30, ly - 4);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text_at(cr, x0 + 35, ly, s.name, 0.0);
+      }
+    }
   }
   // legend: the series of the first panel
   if (!f.panels.empty()) {

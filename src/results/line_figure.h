@@ -32,6 +32,9 @@ struct LinePanel {
   // a vertical dashed line marking the reference value (the paper's); NaN: none
   double marker_x = std::numeric_limits<double>::quiet_NaN();
   std::vector<LineSeries> series;
+  // its own legend in its corner (its series differ from the first panel's, whose legend the
+  // figure draws below)
+  bool own_legend = false;
 };
 
 struct LineFigure {

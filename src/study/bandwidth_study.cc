@@ -45,23 +45,24 @@ Scenario variant_scenario(const Scenario& s, const std::string& axis, double v, 
   // through the key registry: a variant its own loader would refuse is never run or written
   char value[32];
   std::snprintf(value, sizeof value, "%g", v);
-  check_loadable(out, "--" +
-                          std::string(axis == "controller_hz" ? "controller-rates"
-                                      : axis == "sensor_hz"   ? "sensor-rates"
-                                                              : "latencies") +
-                          " " + value);
+  check_loadable(out, axis.empty() ? "--approach-speeds " + g(speed)
+                                   : "--" +
+                                         std::string(axis == "controller_hz" ? "controller-rates"
+                                                     : axis == "sensor_hz"   ? "sensor-rates"
+                                                                             : "latencies") +
+                                         " " + value);
   return out;
 }
 
-// per controller, per value of the loop-rate and latency axes: area against approach speed
-std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> speed_lines(
-    const BandwidthReport& r, const std::string& axis) {
-  std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> lines;
+// per controller, per value of the loop-rate or latency axis (in order): area against approach
+// speed
+using SpeedLines = std::map<std::string, std::map<double, std::vector<std::pair<double, double>>>>;
+SpeedLines speed_lines(const BandwidthReport& r, const std::string& axis) {
+  SpeedLines lines;
   for (const BandwidthPoint& p : r.points) {
     if (p.axis != axis) continue;
-    const std::string line = g(p.value) + (axis == "controller_hz" ? " Hz" : " ms");
     for (const ControllerSummary& c : p.summary.controllers) {
-      lines[c.name][line].push_back({p.approach_speed, c.area_mm2});
+      lines[c.name][p.value].push_back({p.approach_speed, c.area_mm2});
     }
   }
   for (auto& [controller, by_line] : lines) {
@@ -70,13 +71,17 @@ std::map<std::string, std::map<std::string, std::vector<std::pair<double, double
   return lines;
 }
 
+std::string line_name(const std::string& axis, double value) {
+  return g(value) + (axis == "controller_hz" ? " Hz" : " ms");
+}
+
 nlohmann::ordered_json knees_json(const BandwidthReport& r) {
   nlohmann::ordered_json knees = nlohmann::ordered_json::object();
   for (const char* axis : {"controller_hz", "latency_ms"}) {
     for (const auto& [controller, by_line] : speed_lines(r, axis)) {
-      for (const auto& [line, points] : by_line) {
+      for (const auto& [value, points] : by_line) {
         const double knee = knee_speed(points, 0.9);
-        knees[axis][controller][line] =
+        knees[axis][controller][line_name(axis, value)] =
             std::isfinite(knee) ? nlohmann::ordered_json(knee) : nlohmann::ordered_json();
       }
     }
@@ -96,9 +101,10 @@ void add_speed_panels(const BandwidthReport& r, const Scenario& s, LineFigure& f
       panel.x_label = "approach speed [m/s]";
       panel.log_x = true;
       panel.marker_x = s.task.approach_speed;
+      panel.own_legend = true;
       std::size_t k = 0;
-      for (const auto& [line, points] : by_line) {
-        LineSeries series{line, shades[k++ % shades.size()], {}};
+      for (const auto& [value, points] : by_line) {
+        LineSeries series{line_name(axis, value), shades[k++ % shades.size()], {}};
         for (const auto& [speed, area] : points) series.points.push_back({speed, area});
         if (panel.x_ticks.empty()) {
           for (const auto& pt : points) panel.x_ticks.push_back(pt.first);
@@ -205,11 +211,7 @@ BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o
     for (const auto& var : variants) {
       if (var.name == name) return;
     }
-    variants.push_back({name, axis.empty() ? Scenario(s) : variant_scenario(s, axis, v, speed)});
-    if (axis.empty()) {
-      variants.back().scenario.task.approach_speed = speed;
-      check_loadable(variants.back().scenario, "--approach-speeds " + g(speed));
-    }
+    variants.push_back({name, variant_scenario(s, axis, v, speed)});
   };
   struct Planned {
     std::string axis;
@@ -239,11 +241,7 @@ BandwidthReport run_bandwidth_study(const Scenario& s, const BandwidthOptions& o
         const std::string name = prefix.empty() ? (nominal ? "nominal" : base)
                                  : base.empty() ? prefix
                                                 : prefix + "_" + base;
-        if (nominal) {
-          add_variant(name, "", v, speed);
-        } else {
-          add_variant(name, a.key, v, speed);
-        }
+        add_variant(name, nominal ? "" : a.key, v, speed);
         planned.push_back({a.key, v, name, speed});
       }
     }

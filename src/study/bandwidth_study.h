@@ -7,8 +7,8 @@
 // With approach speeds (task.approach_speed) every point of every axis runs at each of them
 // (DIR/speed_<v>mps_<variant>; at the scenario's own speed the plain variant), and the figure
 // shows area against approach speed, one line per loop rate and one per latency, a panel per
-// controller, with each line's knee: the fastest speed that keeps 90 % of its slowest speed's
-// area. Writes DIR/bandwidth.csv, DIR/bandwidth.json and DIR/bandwidth.{png,svg}.
+// controller; bandwidth.json gives each line's knee: the fastest speed that keeps 90 % of its
+// slowest speed's area. Writes DIR/bandwidth.csv, DIR/bandwidth.json and DIR/bandwidth.{png,svg}.
 
 #include <string>
 #include <vector>
