@@ -324,7 +324,7 @@ class EpisodeRunner {
         constexpr int kFreeTicks = 50;
         const std::string touched = carry_struck(at.truth_body);
         if (at.free_ticks >= kFreeTicks) a.carry_struck = touched;
-        at.free_ticks = touched.empty() ? at.free_ticks + 1 : std::min(at.free_ticks, 0);
+        at.free_ticks = touched.empty() ? at.free_ticks + 1 : 0;
       }
       if (at.release_at < 0 && g.phase == GraspPhase::kRelease) at.release_at = now.time;
     };
